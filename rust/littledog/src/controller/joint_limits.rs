@@ -1,0 +1,137 @@
+//! The joint-limit task (paper §IV-E, last paragraph) and the joint speed limits, shared by all
+//! three controllers.
+//!
+//! Position limits: a top-priority task activated only near a limit. A joint within `margin`
+//! of a limit whose rate would carry it further towards that limit is locked to the rate
+//! gain·(penetration into the margin band), pointing away from the limit; the controller then
+//! re-solves its tasks with the locked joints' columns removed and their prescribed motion
+//! subtracted from the task velocities (the tasks are solved in the nullspace of the limit
+//! task). The active set only grows, so at most 12 re-solves; in practice 0 or 1.
+//!
+//! Speed limits (DESIGN.md §3): hips 7 rad/s, knee 10 rad/s; if any joint exceeds its limit the
+//! whole q̇ is scaled down uniformly, which keeps its direction (and so the task directions).
+
+use crate::error::Error;
+use crate::model::{JointVector, Model, NUM_JOINTS};
+
+/// Options of the joint-limit task and speed limiting.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimitOptions {
+    /// Enforce the position limits. Default true.
+    pub position_limits: bool,
+    /// Width of the band inside each position limit where the task activates, rad.
+    /// Default 0.05 (project choice: about 3°, 1–4 % of each joint's range).
+    pub margin: f64,
+    /// Rate per radian of penetration into the band that pushes a locked joint back, 1/s.
+    /// Default 10 (the task gains' value).
+    pub gain: f64,
+    /// Scale q̇ uniformly to respect the joint speed limits. Default true.
+    pub speed_limits: bool,
+}
+
+impl Default for JointLimitOptions {
+    fn default() -> Self {
+        JointLimitOptions {
+            position_limits: true,
+            margin: 0.05,
+            gain: 10.0,
+            speed_limits: true,
+        }
+    }
+}
+
+impl JointLimitOptions {
+    /// Fails unless margin and gain are finite and non-negative.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(self.margin.is_finite() && self.margin >= 0.0) {
+            return Err(Error::invalid("limits.margin", "must be finite and >= 0"));
+        }
+        if !(self.gain.is_finite() && self.gain >= 0.0) {
+            return Err(Error::invalid("limits.gain", "must be finite and >= 0"));
+        }
+        Ok(())
+    }
+}
+
+/// Joints held by the limit task and the rates prescribed to them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LockedJoints {
+    /// Which joints are locked.
+    pub mask: [bool; NUM_JOINTS],
+    /// Prescribed rates (zero for free joints), rad/s.
+    pub rates: JointVector,
+}
+
+impl LockedJoints {
+    /// No joint locked.
+    pub fn none() -> LockedJoints {
+        LockedJoints {
+            mask: [false; NUM_JOINTS],
+            rates: JointVector::zeros(),
+        }
+    }
+
+    /// 1 for free joints, 0 for locked ones: multiply a Jacobian's columns by it.
+    pub fn free(&self) -> JointVector {
+        JointVector::from_fn(|j, _| if self.mask[j] { 0.0 } else { 1.0 })
+    }
+
+    /// True when no joint is locked.
+    pub fn is_empty(&self) -> bool {
+        !self.mask.iter().any(|&m| m)
+    }
+}
+
+/// Runs `solve` under the position-limit task: `solve(locked)` must return rates that equal
+/// `locked.rates` on locked joints. Returns the rates and the locked mask.
+pub fn solve_with_limits(
+    model: &Model,
+    opts: &JointLimitOptions,
+    q: &JointVector,
+    mut solve: impl FnMut(&LockedJoints) -> JointVector,
+) -> (JointVector, [bool; NUM_JOINTS]) {
+    let mut locked = LockedJoints::none();
+    let mut qdot = solve(&locked);
+    if !opts.position_limits {
+        return (qdot, locked.mask);
+    }
+    let (lo, hi) = (model.lower_limits(), model.upper_limits());
+    for _ in 0..NUM_JOINTS {
+        let mut grew = false;
+        for j in 0..NUM_JOINTS {
+            if locked.mask[j] {
+                continue;
+            }
+            let into_low = lo[j] + opts.margin - q[j];
+            let into_high = q[j] - (hi[j] - opts.margin);
+            if into_low > 0.0 && qdot[j] < 0.0 {
+                locked.mask[j] = true;
+                locked.rates[j] = opts.gain * into_low;
+                grew = true;
+            } else if into_high > 0.0 && qdot[j] > 0.0 {
+                locked.mask[j] = true;
+                locked.rates[j] = -opts.gain * into_high;
+                grew = true;
+            }
+        }
+        if !grew {
+            break;
+        }
+        qdot = solve(&locked);
+    }
+    (qdot, locked.mask)
+}
+
+/// Factor s ≤ 1 such that s·q̇ respects every joint's speed limit.
+pub fn speed_scale(model: &Model, qdot: &JointVector) -> f64 {
+    let limits = model.speed_limit_vector();
+    (0..NUM_JOINTS)
+        .map(|j| {
+            if qdot[j].abs() > limits[j] {
+                limits[j] / qdot[j].abs()
+            } else {
+                1.0
+            }
+        })
+        .fold(1.0, f64::min)
+}

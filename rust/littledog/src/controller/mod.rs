@@ -1,0 +1,265 @@
+//! The paper's three inverse-kinematics controllers behind one trait (§III, §IV-E, §V-A):
+//!
+//! 1. [`SingleLegController`]: each leg solved alone, eqs. (1)–(3), with the body's velocity
+//!    and orientation commanded (zero roll and pitch, a given yaw).
+//! 2. [`WholeBodyController`] with [`Redundancy::WorkspaceCentering`]: eq. (18) with
+//!    q̇_ref = −k(q − q₀) (static redundancy resolution).
+//! 3. [`WholeBodyController`] with [`Redundancy::Hybrid`]: eq. (18) with q̇_ref the
+//!    single-leg solution, eq. (17) (dynamic redundancy resolution).
+//!
+//! All three take the same [`TaskCommand`] and [`MeasuredState`] and return 12 joint rates.
+//! Task commands get feedback, ẋ_cmd = ẋ_des + K(x_des − x_measured) ([`gains`]); the joint
+//! position limits are a top-priority task activated near the limits and the joint speed
+//! limits scale the whole q̇ ([`joint_limits`]). The caller integrates q_cmd ← q_cmd + q̇ Δt
+//! and the servos track q_cmd.
+
+pub mod gains;
+pub mod hierarchy;
+pub mod joint_limits;
+pub mod single_leg;
+pub mod whole_body;
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+pub use gains::Gains;
+pub use joint_limits::JointLimitOptions;
+pub use single_leg::SingleLegController;
+pub use whole_body::{Redundancy, WholeBodyController};
+
+use crate::error::{ensure_finite, Error};
+use crate::kinematics::Kinematics;
+use crate::model::{JointVector, Leg, Model, NUM_JOINTS};
+use crate::pinv::PinvOptions;
+use crate::stance::StanceSet;
+
+/// The measured state the controllers run on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeasuredState {
+    /// Joint angles, rad.
+    pub q: JointVector,
+    /// Body (COB) position in the world, m.
+    pub base_position: Vector3<f64>,
+    /// Body orientation, world from body.
+    pub base_orientation: UnitQuaternion<f64>,
+}
+
+/// Desired swing-foot position and velocity, world frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SwingTarget {
+    /// Desired foot-centre position, m.
+    pub position: Vector3<f64>,
+    /// Desired foot-centre velocity (feed-forward), m/s.
+    pub velocity: Vector3<f64>,
+}
+
+/// What the controller is asked to do in one control step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TaskCommand {
+    /// Feet on the ground; three or four.
+    pub stance: StanceSet,
+    /// Desired whole-robot COM position, world, m.
+    pub com_position: Vector3<f64>,
+    /// Desired COM velocity (feed-forward), world, m/s.
+    pub com_velocity: Vector3<f64>,
+    /// The swing foot's target; required exactly when `stance` has three feet (the fourth foot
+    /// swings), absent with four.
+    pub swing: Option<SwingTarget>,
+    /// Desired body yaw, rad. Used where the body orientation is commanded: by the single-leg
+    /// controller and by the hybrid controller's single-leg reference (roll and pitch are
+    /// commanded to zero, as in the paper's §V-A).
+    pub body_yaw: f64,
+}
+
+/// Options shared by every controller. Defaults are documented on each field's type.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ControllerOptions {
+    /// Task feedback gains.
+    pub gains: Gains,
+    /// Singularity-robust pseudo-inverse.
+    pub pinv: PinvOptions,
+    /// Joint position and speed limits.
+    pub limits: JointLimitOptions,
+}
+
+impl ControllerOptions {
+    /// Fails if any option is out of its domain.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.gains.validate()?;
+        self.limits.validate()?;
+        let p = &self.pinv;
+        if !(p.threshold.is_finite() && p.threshold > 0.0) {
+            return Err(Error::invalid("pinv.threshold", "must be finite and > 0"));
+        }
+        if !(p.max_damping.is_finite() && p.max_damping >= 0.0) {
+            return Err(Error::invalid(
+                "pinv.max_damping",
+                "must be finite and >= 0",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One control step's result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Solution {
+    /// Joint rates to integrate into the position command, rad/s.
+    pub qdot: JointVector,
+    /// Commanded COM velocity after feedback, world, m/s.
+    pub com_velocity: Vector3<f64>,
+    /// Commanded swing-foot velocity after feedback, world, m/s (zero without a swing foot).
+    pub swing_velocity: Vector3<f64>,
+    /// Joints whose position-limit task was active this step.
+    pub limited: [bool; NUM_JOINTS],
+    /// Factor (≤ 1) by which q̇ was scaled to respect the joint speed limits.
+    pub speed_scale: f64,
+}
+
+impl Solution {
+    /// Number of joints whose position-limit task was active.
+    pub fn limit_activations(&self) -> usize {
+        self.limited.iter().filter(|&&b| b).count()
+    }
+}
+
+/// Which of the paper's three controllers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ControllerKind {
+    /// Single-leg (partial) IK.
+    SingleLeg,
+    /// Whole-body with workspace centering.
+    WorkspaceCentering,
+    /// Whole-body hybrid (dynamic redundancy resolution).
+    Hybrid,
+}
+
+impl ControllerKind {
+    /// All three, in the paper's order.
+    pub const ALL: [ControllerKind; 3] = [
+        ControllerKind::SingleLeg,
+        ControllerKind::WorkspaceCentering,
+        ControllerKind::Hybrid,
+    ];
+
+    /// Public name: `single_leg`, `workspace_centering`, `hybrid`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::SingleLeg => "single_leg",
+            ControllerKind::WorkspaceCentering => "workspace_centering",
+            ControllerKind::Hybrid => "hybrid",
+        }
+    }
+
+    /// Parses a public name.
+    pub fn from_name(name: &str) -> Result<ControllerKind, Error> {
+        ControllerKind::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| {
+                Error::invalid(
+                    "controller",
+                    format!("unknown controller {name:?}; expected single_leg, workspace_centering or hybrid"),
+                )
+            })
+    }
+
+    /// Builds the controller for `model` with `options`.
+    pub fn build(
+        self,
+        model: &Model,
+        options: ControllerOptions,
+    ) -> Result<Box<dyn Controller + Send + Sync>, Error> {
+        Ok(match self {
+            ControllerKind::SingleLeg => Box::new(SingleLegController::new(model, options)?),
+            ControllerKind::WorkspaceCentering => Box::new(WholeBodyController::new(
+                model,
+                options,
+                Redundancy::WorkspaceCentering,
+            )?),
+            ControllerKind::Hybrid => Box::new(WholeBodyController::new(
+                model,
+                options,
+                Redundancy::Hybrid,
+            )?),
+        })
+    }
+}
+
+/// A controller maps a task command and the measured state to 12 joint rates.
+pub trait Controller {
+    /// Which controller this is.
+    fn kind(&self) -> ControllerKind;
+    /// Its options.
+    fn options(&self) -> &ControllerOptions;
+    /// One control step. Fails on non-finite input, a stance of fewer than three feet, a
+    /// swing target that does not match the stance, or a degenerate stance.
+    fn solve(&self, cmd: &TaskCommand, state: &MeasuredState) -> Result<Solution, Error>;
+}
+
+/// Everything a controller derives from one command and state before solving.
+#[derive(Clone, Debug)]
+pub(crate) struct StepContext {
+    pub kin: Kinematics,
+    pub r_b: Matrix3<f64>,
+    pub swing_leg: Option<Leg>,
+    /// Feedback COM velocity command, world.
+    pub com_velocity: Vector3<f64>,
+    /// Feedback swing velocity command, world (zero without swing).
+    pub swing_velocity: Vector3<f64>,
+}
+
+impl StepContext {
+    /// Validates the inputs and applies the task feedback.
+    pub fn new(
+        model: &Model,
+        gains: &Gains,
+        cmd: &TaskCommand,
+        state: &MeasuredState,
+    ) -> Result<StepContext, Error> {
+        ensure_finite("q", state.q.iter())?;
+        ensure_finite("base_position", state.base_position.iter())?;
+        ensure_finite("base_orientation", state.base_orientation.coords.iter())?;
+        ensure_finite("com_position", cmd.com_position.iter())?;
+        ensure_finite("com_velocity", cmd.com_velocity.iter())?;
+        ensure_finite("body_yaw", [cmd.body_yaw].iter())?;
+        cmd.stance.require_support()?;
+        let swing_leg = cmd.stance.swing_leg();
+        match (swing_leg, &cmd.swing) {
+            (Some(_), None) => {
+                return Err(Error::invalid(
+                    "swing",
+                    "a three-foot stance needs a swing target",
+                ));
+            }
+            (None, Some(_)) => {
+                return Err(Error::invalid(
+                    "swing",
+                    "a four-foot stance has no swing foot to target",
+                ));
+            }
+            (_, Some(s)) => {
+                ensure_finite("swing.position", s.position.iter())?;
+                ensure_finite("swing.velocity", s.velocity.iter())?;
+            }
+            (None, None) => {}
+        }
+        let kin = Kinematics::new(model, &state.q);
+        let r_b = *state.base_orientation.to_rotation_matrix().matrix();
+        let com_measured = state.base_position + r_b * kin.com;
+        let com_velocity = cmd.com_velocity + gains.com * (cmd.com_position - com_measured);
+        let swing_velocity = match (swing_leg, &cmd.swing) {
+            (Some(leg), Some(s)) => {
+                let measured = state.base_position + r_b * kin.feet[leg.index()];
+                s.velocity + gains.swing * (s.position - measured)
+            }
+            _ => Vector3::zeros(),
+        };
+        Ok(StepContext {
+            kin,
+            r_b,
+            swing_leg,
+            com_velocity,
+            swing_velocity,
+        })
+    }
+}

@@ -1,0 +1,144 @@
+//! Single-leg (partial) inverse kinematics, paper §III, eqs. (1)–(3), and the reference rates
+//! of the hybrid controller, eq. (17).
+//!
+//! The body is commanded directly: its linear velocity is the feedback COM velocity command
+//! (the paper notes this controls the COB, not the COM; feeding back the measured COM error
+//! makes it track the COM in steady state), its angular velocity ω = K_R·log(R_des R_Bᵀ)
+//! drives it to zero roll and pitch at the commanded yaw. Each foot's body-frame velocity is
+//! eq. (2), Ṗ_L,i = R_Bᵀ(Ṗ_G,i − Ẋ_B − ω × R_B P_L,i), with Ṗ_G,i = 0 for stance feet and the
+//! swing command for the swing foot, and each leg's rates are eq. (3), q̇_i = J_leg,i⁻¹ Ṗ_L,i.
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+use super::joint_limits::{solve_with_limits, speed_scale, LockedJoints};
+use super::{
+    Controller, ControllerKind, ControllerOptions, MeasuredState, Solution, StepContext,
+    TaskCommand,
+};
+use crate::error::Error;
+use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_LEGS};
+use crate::pinv::damped_pinv;
+
+/// The single-leg IK controller.
+#[derive(Clone, Debug)]
+pub struct SingleLegController {
+    model: Model,
+    options: ControllerOptions,
+}
+
+impl SingleLegController {
+    /// A controller for `model`; fails on invalid options or model.
+    pub fn new(model: &Model, options: ControllerOptions) -> Result<Self, Error> {
+        model.validate()?;
+        options.validate()?;
+        Ok(SingleLegController {
+            model: model.clone(),
+            options,
+        })
+    }
+
+    /// Commanded body twist (linear, angular), world frame.
+    fn body_twist(
+        &self,
+        ctx: &StepContext,
+        cmd: &TaskCommand,
+        state: &MeasuredState,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let desired = UnitQuaternion::from_euler_angles(0.0, 0.0, cmd.body_yaw);
+        let error = (desired * state.base_orientation.inverse()).scaled_axis();
+        (ctx.com_velocity, self.options.gains.orientation * error)
+    }
+
+    /// Eq. (2): every foot's commanded velocity in the body frame.
+    fn foot_rates(
+        &self,
+        ctx: &StepContext,
+        cmd: &TaskCommand,
+        state: &MeasuredState,
+    ) -> [Vector3<f64>; NUM_LEGS] {
+        let (v, w) = self.body_twist(ctx, cmd, state);
+        let rt = ctx.r_b.transpose();
+        Leg::ALL.map(|leg| {
+            let i = leg.index();
+            let foot_world = if ctx.swing_leg == Some(leg) {
+                ctx.swing_velocity
+            } else {
+                Vector3::zeros()
+            };
+            rt * (foot_world - v - w.cross(&(ctx.r_b * ctx.kin.feet[i])))
+        })
+    }
+
+    /// Eq. (3) for each leg, with locked joints' columns removed and their motion subtracted.
+    fn leg_rates(
+        ctx: &StepContext,
+        pdot: &[Vector3<f64>; NUM_LEGS],
+        locked: &LockedJoints,
+        opts: &ControllerOptions,
+    ) -> JointVector {
+        let mut qdot = locked.rates;
+        for leg in Leg::ALL {
+            let i = leg.index();
+            let j0 = leg.first_joint();
+            let mut jac: Matrix3<f64> = ctx.kin.leg_jacobians[i];
+            let fixed = Vector3::new(locked.rates[j0], locked.rates[j0 + 1], locked.rates[j0 + 2]);
+            let target = pdot[i] - jac * fixed;
+            for k in 0..JOINTS_PER_LEG {
+                if locked.mask[j0 + k] {
+                    jac.column_mut(k).fill(0.0);
+                }
+            }
+            let (p, _) = damped_pinv(&jac, &opts.pinv);
+            let rates = p * target;
+            for k in 0..JOINTS_PER_LEG {
+                if !locked.mask[j0 + k] {
+                    qdot[j0 + k] = rates[k];
+                }
+            }
+        }
+        qdot
+    }
+
+    /// Eq. (17): the single-leg solution without limit handling, the hybrid's q̇_ref.
+    pub(crate) fn reference(
+        &self,
+        ctx: &StepContext,
+        cmd: &TaskCommand,
+        state: &MeasuredState,
+    ) -> JointVector {
+        let pdot = self.foot_rates(ctx, cmd, state);
+        Self::leg_rates(ctx, &pdot, &LockedJoints::none(), &self.options)
+    }
+}
+
+impl Controller for SingleLegController {
+    fn kind(&self) -> ControllerKind {
+        ControllerKind::SingleLeg
+    }
+
+    fn options(&self) -> &ControllerOptions {
+        &self.options
+    }
+
+    fn solve(&self, cmd: &TaskCommand, state: &MeasuredState) -> Result<Solution, Error> {
+        let ctx = StepContext::new(&self.model, &self.options.gains, cmd, state)?;
+        let pdot = self.foot_rates(&ctx, cmd, state);
+        let (mut qdot, limited) =
+            solve_with_limits(&self.model, &self.options.limits, &state.q, |locked| {
+                Self::leg_rates(&ctx, &pdot, locked, &self.options)
+            });
+        let scale = if self.options.limits.speed_limits {
+            speed_scale(&self.model, &qdot)
+        } else {
+            1.0
+        };
+        qdot *= scale;
+        Ok(Solution {
+            qdot,
+            com_velocity: ctx.com_velocity,
+            swing_velocity: ctx.swing_velocity,
+            limited,
+            speed_scale: scale,
+        })
+    }
+}
