@@ -28,12 +28,16 @@ use crate::model::{Leg, JOINTS_PER_LEG, NUM_JOINTS, NUM_LEGS};
 use crate::pinv::min_eigenvalue_sym3;
 use crate::stance::StanceSet;
 
-/// Smallest eigenvalue of AᵀA (A's rows are unit vectors) below which the stance is called
-/// degenerate: the feet lie (nearly) on one line through the body. Project choice.
-const MIN_DISTANCE_RANK: f64 = 1e-6;
-/// Smallest ratio λ_min/λ_max of P_L P_Lᵀ below which the foot vectors are called coplanar
-/// with the body origin (no body rotation can be resolved). Project choice.
-const MIN_FOOT_SPAN: f64 = 1e-8;
+/// Smallest eigenvalue of AᵀA (A's rows are unit vectors, so its eigenvalues lie in [0, n])
+/// below which the stance is called degenerate: the stance feet are (nearly) collinear, so the
+/// body could swing about their line without changing any leg length. Project choice: 1e-10
+/// (σ_min(A) = 1e-5) rejects only numerically singular stances; random poses within ±0.4 rad
+/// of home reach 1e-8 with three feet on a skinny support triangle, and the Jacobians are
+/// still accurate there (the test suite checks them).
+const MIN_DISTANCE_RANK: f64 = 1e-10;
+/// Smallest ratio λ_min/trace of P_L P_Lᵀ below which the foot vectors are called coplanar
+/// with the body origin (no body rotation can be resolved). Project choice, as above.
+const MIN_FOOT_SPAN: f64 = 1e-10;
 
 /// The whole-body Jacobians at one configuration.
 #[derive(Clone, Debug)]
