@@ -1,1 +1,20 @@
-//! placeholder
+//! `littledog._core`: thin pyo3 bindings of the littledog core crate. This crate only
+//! converts (array-likes in, fresh numpy arrays out) and maps errors (every core
+//! [`littledog::Error`] and every malformed argument becomes a `ValueError` naming the
+//! argument); all behaviour lives in the core crate.
+
+mod controller;
+mod convert;
+mod robot;
+
+use pyo3::prelude::*;
+
+/// The compiled core of the littledog package.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<robot::Robot>()?;
+    m.add_class::<controller::PyController>()?;
+    m.add_function(wrap_pyfunction!(robot::whole_body_jacobians, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -362,6 +362,14 @@ impl Model {
             ] {
                 finite3(&format!("{n}.{name}"), x)?;
             }
+            // The pitch and knee axes are +y: the closed-form IK needs the chain below the hip
+            // pitch to lie in one y = const plane.
+            if p.pitch_to_knee.y != 0.0 || p.knee_to_foot.y != 0.0 {
+                return Err(Error::invalid(
+                    format!("{n}.pitch_to_knee/knee_to_foot"),
+                    "must have no y offset (the leg below the hip pitch is planar)",
+                ));
+            }
             for k in 0..JOINTS_PER_LEG {
                 let (lo, hi, h) = (p.lower_limits[k], p.upper_limits[k], p.home[k]);
                 if !(lo.is_finite() && hi.is_finite() && lo < hi) {

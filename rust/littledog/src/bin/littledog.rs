@@ -34,12 +34,22 @@ enum Command {
         #[arg(long, default_value = "hybrid")]
         controller: String,
         /// Commanded COM velocity vx,vy,vz in m/s (world frame).
-        #[arg(long, default_value = "0.05,0,0", value_delimiter = ',', num_args = 3)]
+        #[arg(
+            long,
+            default_value = "0.05,0,0",
+            value_delimiter = ',',
+            allow_negative_numbers = true
+        )]
         com_velocity: Vec<f64>,
     },
 }
 
 fn step(controller: &str, vel: &[f64]) -> Result<(), String> {
+    if vel.len() != 3 || vel.iter().any(|v| !v.is_finite()) {
+        return Err(format!(
+            "--com-velocity needs three finite numbers vx,vy,vz, got {vel:?}"
+        ));
+    }
     let model = Model::littledog();
     let kind = ControllerKind::from_name(controller).map_err(|e| e.to_string())?;
     let ctrl = kind

@@ -1,0 +1,50 @@
+# Quick start (README): `make demo` sets everything up and runs the main job; `make test`
+# sets everything up and runs every test. Both work on a fresh machine with Rust and
+# Python 3.11.
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.littledog-installed
+OUT    ?= out
+
+.PHONY: all setup build test test-rust test-python lint demo clean
+
+all: test
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+
+# Reinstall whenever the Rust or Python sources or the packaging change.
+$(STAMP): $(PY) pyproject.toml Cargo.toml $(shell find rust python -type f \( -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name 'Cargo.toml' \))
+	$(PY) -m pip install --quiet "maturin>=1.9.4,<2"
+	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin develop --release --extras test --quiet
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+build: setup
+	cargo build --release -p littledog
+
+test-rust:
+	cargo test --workspace
+
+test-python: setup
+	$(PY) -m pytest -q
+
+lint: setup
+	cargo fmt --all -- --check
+	cargo clippy --workspace --all-targets -- -D warnings
+	$(VENV)/bin/ruff check python tests
+
+test: setup test-rust test-python
+
+demo: build
+	mkdir -p $(OUT)
+	./target/release/littledog urdf --out $(OUT)/littledog.urdf
+	./target/release/littledog step --controller hybrid --com-velocity 0.05,0,0
+	@echo "Outputs: $(OUT)/littledog.urdf"
+
+clean:
+	rm -rf $(VENV) $(OUT) target

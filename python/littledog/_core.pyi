@@ -1,0 +1,72 @@
+"""Type stubs of the compiled core, littledog._core."""
+
+from collections.abc import Sequence
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__version__: str
+
+LegName = Literal["FL", "FR", "HL", "HR"]
+ControllerName = Literal["single_leg", "workspace_centering", "hybrid"]
+
+class Robot:
+    """The LittleDog robot model: parameters, URDF, body-frame kinematics."""
+
+    def __init__(self) -> None: ...
+    def urdf(self) -> str: ...
+    def home_pose(self) -> NDArray[np.float64]: ...
+    def joint_names(self) -> list[str]: ...
+    def joint_limits(self) -> dict[str, NDArray[np.float64]]: ...
+    @property
+    def total_mass(self) -> float: ...
+    @property
+    def foot_radius(self) -> float: ...
+    def foot_positions(self, q: ArrayLike) -> NDArray[np.float64]: ...
+    def com(self, q: ArrayLike) -> NDArray[np.float64]: ...
+    def com_jacobian(self, q: ArrayLike) -> NDArray[np.float64]: ...
+    def leg_jacobians(self, q: ArrayLike) -> NDArray[np.float64]: ...
+    def leg_ik(
+        self, leg: LegName | int, foot_position: ArrayLike, seed: ArrayLike | None = None
+    ) -> NDArray[np.float64]: ...
+
+def whole_body_jacobians(
+    q: ArrayLike,
+    base_position: ArrayLike,
+    base_quaternion_wxyz: ArrayLike,
+    stance: Sequence[bool],
+) -> dict[str, NDArray[np.float64]]: ...
+
+class Controller:
+    """One of the paper's IK controllers."""
+
+    def __init__(
+        self,
+        kind: ControllerName = "hybrid",
+        *,
+        com_gain: float | None = None,
+        swing_gain: float | None = None,
+        orientation_gain: float | None = None,
+        centering_gain: float | None = None,
+        position_limits: bool | None = None,
+        limit_margin: float | None = None,
+        limit_gain: float | None = None,
+        speed_limits: bool | None = None,
+        pinv_threshold: float | None = None,
+        pinv_damping: float | None = None,
+    ) -> None: ...
+    @property
+    def kind(self) -> ControllerName: ...
+    def solve(
+        self,
+        q: ArrayLike,
+        base_position: ArrayLike,
+        base_quaternion_wxyz: ArrayLike,
+        stance: Sequence[bool],
+        com_position: ArrayLike,
+        com_velocity: ArrayLike,
+        swing_position: ArrayLike | None = None,
+        swing_velocity: ArrayLike | None = None,
+        body_yaw: float = 0.0,
+    ) -> dict[str, object]: ...
