@@ -19,7 +19,9 @@ pub mod leg;
 pub mod leg_ik;
 pub mod model;
 pub mod pinv;
+pub mod sim;
 pub mod stance;
+pub mod support;
 pub mod urdf;
 pub mod whole_body;
 

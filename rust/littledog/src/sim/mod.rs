@@ -1,0 +1,10 @@
+//! Physics simulation of LittleDog with rapier3d: the only module that touches the physics
+//! engine. [`Simulation`] steps the world at the control rate and reads out a [`SimState`].
+
+mod options;
+mod state;
+mod world;
+
+pub use options::SimOptions;
+pub use state::SimState;
+pub use world::{Simulation, CONTACT_FORCE_THRESHOLD};

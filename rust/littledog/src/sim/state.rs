@@ -1,0 +1,100 @@
+//! What the simulation reads out every control step: body pose and twist, joint angles and
+//! rates, foot positions, contacts, foot forces, the ZMP, the COM, and non-foot contact.
+
+use nalgebra::{UnitQuaternion, Vector2, Vector3};
+
+use super::world::CONTACT_FORCE_THRESHOLD;
+use crate::kinematics::Kinematics;
+use crate::model::{JointVector, Model, NUM_LEGS};
+
+/// The measured state after a control step (world frame, SI units).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimState {
+    /// Simulated time since reset, s.
+    pub time: f64,
+    /// Body frame origin (COB), m.
+    pub base_position: Vector3<f64>,
+    /// Body orientation, world from body.
+    pub base_orientation: UnitQuaternion<f64>,
+    /// Body linear velocity (of its origin, which is its COM), m/s.
+    pub base_linear_velocity: Vector3<f64>,
+    /// Body angular velocity, world frame, rad/s.
+    pub base_angular_velocity: Vector3<f64>,
+    /// Joint angles, rad.
+    pub q: JointVector,
+    /// Joint rates, rad/s.
+    pub qdot: JointVector,
+    /// Servo position targets in force during the last step (clamped to the limits), rad.
+    pub q_target: JointVector,
+    /// Servo velocity references during the last step, rad/s.
+    pub qdot_target: JointVector,
+    /// Servo torques implied by the PD law at the end of the step (clamped to the torque
+    /// limit), N·m. rapier does not report motor torques; this is the law it applies.
+    pub torques: JointVector,
+    /// Foot centres, m.
+    pub feet: [Vector3<f64>; NUM_LEGS],
+    /// Normal contact force on each foot from the ground, averaged over the control step, N.
+    pub foot_forces: [Vector3<f64>; NUM_LEGS],
+    /// Whether each foot touches the ground (mean normal force above
+    /// [`CONTACT_FORCE_THRESHOLD`]).
+    pub contacts: [bool; NUM_LEGS],
+    /// Whole-robot centre of mass, m.
+    pub com: Vector3<f64>,
+    /// Zero-moment point on the ground: the centre of pressure of the foot forces (equal to
+    /// the ZMP on flat ground); `None` when no foot pushes.
+    pub zmp: Option<Vector2<f64>>,
+    /// Whether the body box or a knee touches the ground.
+    pub non_foot_contact: bool,
+}
+
+impl Default for SimState {
+    fn default() -> Self {
+        SimState {
+            time: 0.0,
+            base_position: Vector3::zeros(),
+            base_orientation: UnitQuaternion::identity(),
+            base_linear_velocity: Vector3::zeros(),
+            base_angular_velocity: Vector3::zeros(),
+            q: JointVector::zeros(),
+            qdot: JointVector::zeros(),
+            q_target: JointVector::zeros(),
+            qdot_target: JointVector::zeros(),
+            torques: JointVector::zeros(),
+            feet: [Vector3::zeros(); NUM_LEGS],
+            foot_forces: [Vector3::zeros(); NUM_LEGS],
+            contacts: [false; NUM_LEGS],
+            com: Vector3::zeros(),
+            zmp: None,
+            non_foot_contact: false,
+        }
+    }
+}
+
+impl SimState {
+    /// Recomputes feet, COM, contacts and ZMP from the base pose, joints and foot forces.
+    pub(crate) fn update_derived(&mut self, model: &Model) {
+        let kin = Kinematics::new(model, &self.q);
+        let r = self.base_orientation;
+        self.feet = kin.feet.map(|p| self.base_position + r * p);
+        self.com = self.base_position + r * kin.com;
+        self.contacts = self.foot_forces.map(|f| f.z > CONTACT_FORCE_THRESHOLD);
+        let total: f64 = self.foot_forces.iter().map(|f| f.z.max(0.0)).sum();
+        self.zmp = (total > CONTACT_FORCE_THRESHOLD).then(|| {
+            let moment: Vector2<f64> = (0..NUM_LEGS)
+                .map(|i| self.feet[i].xy() * self.foot_forces[i].z.max(0.0))
+                .sum();
+            moment / total
+        });
+    }
+
+    /// Body tilt: the angle between the body's z axis and the world's, rad.
+    pub fn tilt(&self) -> f64 {
+        let z = self.base_orientation * Vector3::z();
+        z.z.clamp(-1.0, 1.0).acos()
+    }
+
+    /// Total normal force of the ground on the feet, N.
+    pub fn total_foot_force(&self) -> f64 {
+        self.foot_forces.iter().map(|f| f.z).sum()
+    }
+}

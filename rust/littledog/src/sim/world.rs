@@ -1,0 +1,372 @@
+//! The LittleDog in a rapier3d world: a reduced-coordinate multibody with a floating body and
+//! 12 revolute joints (the hip-roll link is its own body: rapier has no two-axis multibody
+//! joint), position-controlled by force-based PD motors with the model's gains and torque
+//! limit, spherical point feet with friction on a flat ground, and massless sensors on the body
+//! box and the knees that detect any non-foot contact with the ground. Only the feet collide.
+//!
+//! rapier's maths types are glam `f32`; the conversions to the project's `f64` nalgebra types
+//! happen here and nowhere else. Settings found by the prototypes (DESIGN.md §4):
+//! `friction_in_bias_pass = true` (else the feet creep), force-based motors (acceleration-based
+//! ones scale gains by effective mass and collapse), the multibody's default 0.1 N·m·s/rad
+//! damping removed (the servo's kd is the only damping), no internal stabilisation iterations
+//! (so joint velocities read back equal the rates the positions were integrated with), and no
+//! sleeping.
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use rapier3d::prelude::*;
+
+use super::options::SimOptions;
+use super::state::SimState;
+use crate::error::Error;
+use crate::kinematics::Kinematics;
+use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_JOINTS, NUM_LEGS};
+
+const GROUND_GROUP: Group = Group::GROUP_1;
+const FOOT_GROUP: Group = Group::GROUP_2;
+const SENSOR_GROUP: Group = Group::GROUP_3;
+/// Radius of the knee sensors that flag a knee touching the ground, m (the lower-leg
+/// capsule's radius in `littledog-model.md`).
+const KNEE_SENSOR_RADIUS: f64 = 0.012;
+/// Gap left under the lowest foot when the robot is placed at reset, m.
+const PLACEMENT_GAP: f64 = 1e-4;
+/// Mean normal force above which a foot counts as touching the ground, N. Project choice:
+/// 0.5 % of a foot's share of the weight.
+pub const CONTACT_FORCE_THRESHOLD: f64 = 0.03;
+
+pub(crate) fn v32(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+pub(crate) fn v64(v: Vector) -> Vector3<f64> {
+    Vector3::new(v.x as f64, v.y as f64, v.z as f64)
+}
+
+fn q64(r: &Rotation) -> UnitQuaternion<f64> {
+    UnitQuaternion::new_normalize(Quaternion::new(
+        r.w as f64, r.x as f64, r.y as f64, r.z as f64,
+    ))
+}
+
+fn q32(r: &UnitQuaternion<f64>) -> Rotation {
+    Rotation::from_xyzw(r.i as f32, r.j as f32, r.k as f32, r.w as f32)
+}
+
+struct Handles {
+    body: RigidBodyHandle,
+    joints: [MultibodyJointHandle; NUM_JOINTS],
+    feet: [ColliderHandle; NUM_LEGS],
+    sensors: Vec<ColliderHandle>,
+    ground: ColliderHandle,
+}
+
+/// A LittleDog standing on flat ground, stepped at the control rate.
+pub struct Simulation {
+    world: PhysicsWorld,
+    handles: Handles,
+    model: Model,
+    options: SimOptions,
+    kp: JointVector,
+    kd: JointVector,
+    state: SimState,
+}
+
+impl Simulation {
+    /// Builds the world with the robot standing at the home pose.
+    pub fn new(model: &Model, options: SimOptions) -> Result<Simulation, Error> {
+        model.validate()?;
+        options.validate()?;
+        let friction = options.friction.unwrap_or(model.friction) as f32;
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::new(0.0, 0.0, -model.gravity as f32);
+        {
+            let ip = &mut world.integration_parameters;
+            ip.dt = options.physics_dt as f32;
+            ip.num_solver_iterations = options.solver_iterations;
+            ip.friction_in_bias_pass = true;
+            ip.num_internal_stabilization_iterations = 0;
+        }
+        let ground_body = world
+            .bodies
+            .insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.5)));
+        let ground = world.colliders.insert_with_parent(
+            ColliderBuilder::cuboid(100.0, 100.0, 0.5)
+                .friction(friction)
+                .collision_groups(InteractionGroups::new(
+                    GROUND_GROUP,
+                    Group::ALL,
+                    InteractionTestMode::And,
+                )),
+            ground_body,
+            &mut world.bodies,
+        );
+        let inertial = |i: &crate::model::Inertial| {
+            MassProperties::new(v32(&i.com), i.mass as f32, v32(&i.inertia))
+        };
+        let z0 = 0.2f32;
+        let body = world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(0.0, 0.0, z0))
+                .can_sleep(false)
+                .additional_mass_properties(inertial(&model.body)),
+        );
+        let sensor = |shape: ColliderBuilder| {
+            shape
+                .density(0.0)
+                .sensor(true)
+                .collision_groups(InteractionGroups::new(
+                    SENSOR_GROUP,
+                    GROUND_GROUP,
+                    InteractionTestMode::And,
+                ))
+        };
+        let half = model.body_size / 2.0;
+        let mut sensors = vec![world.colliders.insert_with_parent(
+            sensor(ColliderBuilder::cuboid(
+                half.x as f32,
+                half.y as f32,
+                half.z as f32,
+            )),
+            body,
+            &mut world.bodies,
+        )];
+        let mut joints = Vec::with_capacity(NUM_JOINTS);
+        let mut feet = Vec::with_capacity(NUM_LEGS);
+        let mut kp = JointVector::zeros();
+        let mut kd = JointVector::zeros();
+        for leg in Leg::ALL {
+            let p = model.leg(leg);
+            // Zero configuration (legs straight down); the home pose is applied by reset().
+            let root = Vector::new(0.0, 0.0, z0);
+            let origins = [
+                root + v32(&p.hip_position),
+                root + v32(&(p.hip_position + p.roll_to_pitch)),
+                root + v32(&(p.hip_position + p.roll_to_pitch + p.pitch_to_knee)),
+            ];
+            let links: Vec<RigidBodyHandle> = [p.hip, p.upper, p.lower]
+                .iter()
+                .zip(origins)
+                .map(|(i, o)| {
+                    world.bodies.insert(
+                        RigidBodyBuilder::dynamic()
+                            .translation(o)
+                            .can_sleep(false)
+                            .additional_mass_properties(inertial(i)),
+                    )
+                })
+                .collect();
+            let parents = [body, links[0], links[1]];
+            let anchors = [p.hip_position, p.roll_to_pitch, p.pitch_to_knee];
+            for k in 0..JOINTS_PER_LEG {
+                let axis = if k == 0 { Vector::X } else { Vector::Y };
+                let (kp_k, kd_k) = (model.servo.kp[k], model.servo.kd[k]);
+                let joint = RevoluteJointBuilder::new(axis)
+                    .local_anchor1(v32(&anchors[k]))
+                    .local_anchor2(Vector::ZERO)
+                    .limits([p.lower_limits[k] as f32, p.upper_limits[k] as f32])
+                    .motor_model(MotorModel::ForceBased)
+                    .motor_position(p.home[k] as f32, kp_k as f32, kd_k as f32)
+                    .motor_max_force(model.servo.torque_limit as f32);
+                let handle = world
+                    .multibody_joints
+                    .insert(parents[k], links[k], joint, true)
+                    .ok_or_else(|| Error::invalid("model", "multibody joint would close a loop"))?;
+                joints.push(handle);
+                kp[leg.first_joint() + k] = kp_k;
+                kd[leg.first_joint() + k] = kd_k;
+            }
+            feet.push(
+                world.colliders.insert_with_parent(
+                    ColliderBuilder::ball(model.foot_radius as f32)
+                        .translation(v32(&p.knee_to_foot))
+                        .density(0.0)
+                        .friction(friction)
+                        .collision_groups(InteractionGroups::new(
+                            FOOT_GROUP,
+                            GROUND_GROUP,
+                            InteractionTestMode::And,
+                        )),
+                    links[2],
+                    &mut world.bodies,
+                ),
+            );
+            sensors.push(world.colliders.insert_with_parent(
+                sensor(ColliderBuilder::ball(KNEE_SENSOR_RADIUS as f32)),
+                links[2],
+                &mut world.bodies,
+            ));
+        }
+        let handles = Handles {
+            body,
+            joints: joints.try_into().expect("12 joints"),
+            feet: feet.try_into().expect("4 feet"),
+            sensors,
+            ground,
+        };
+        let mut sim = Simulation {
+            world,
+            handles,
+            model: model.clone(),
+            options,
+            kp,
+            kd,
+            state: SimState::default(),
+        };
+        sim.reset(&model.home_pose(), 0.0, 0.0, 0.0)?;
+        Ok(sim)
+    }
+
+    /// The options in use.
+    pub fn options(&self) -> &SimOptions {
+        &self.options
+    }
+
+    /// The model simulated.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The latest readout.
+    pub fn state(&self) -> &SimState {
+        &self.state
+    }
+
+    /// Places the robot at rest with joint angles `q`, its body level at yaw `yaw` over
+    /// (`x`, `y`), and its lowest foot just above the ground; servo targets are set to `q`.
+    pub fn reset(&mut self, q: &JointVector, x: f64, y: f64, yaw: f64) -> Result<(), Error> {
+        crate::error::ensure_finite("q", q.iter())?;
+        crate::error::ensure_finite("reset position", [x, y, yaw].iter())?;
+        if !self.model.within_limits(q) {
+            return Err(Error::invalid(
+                "q",
+                "joint angles outside the position limits",
+            ));
+        }
+        let kin = Kinematics::new(&self.model, q);
+        let lowest = kin.feet.iter().map(|f| f.z).fold(f64::INFINITY, f64::min);
+        let z = -lowest + self.model.foot_radius + PLACEMENT_GAP;
+        let orientation = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
+        let w = &mut self.world;
+        {
+            let b = &mut w.bodies[self.handles.body];
+            b.set_position(
+                Pose::from_parts(Vector::new(x as f32, y as f32, z as f32), q32(&orientation)),
+                true,
+            );
+            b.set_linvel(Vector::ZERO, true);
+            b.set_angvel(Vector::ZERO, true);
+        }
+        for (j, h) in self.handles.joints.iter().enumerate() {
+            let (mb, id) = w.multibody_joints.get_mut(*h).expect("joint handle");
+            let link = mb.link_mut(id).expect("link");
+            let current = link.joint.coords()[3];
+            link.joint.apply_displacement(&[q[j] as f32 - current]);
+            link.joint.data.set_motor(
+                JointAxis::AngX,
+                q[j] as f32,
+                0.0,
+                self.kp[j] as f32,
+                self.kd[j] as f32,
+            );
+        }
+        let (mb, _) = w
+            .multibody_joints
+            .get_mut(self.handles.joints[0])
+            .expect("joint handle");
+        mb.damping_mut().fill(0.0);
+        mb.generalized_velocity_mut().fill(0.0);
+        mb.forward_kinematics(&w.bodies, true);
+        mb.update_rigid_bodies(&mut w.bodies, true);
+        // A zero-length step applies the new poses and runs collision detection.
+        let dt = w.integration_parameters.dt;
+        w.integration_parameters.dt = 0.0;
+        w.step();
+        w.integration_parameters.dt = dt;
+        self.state = SimState {
+            q_target: *q,
+            ..SimState::default()
+        };
+        self.read_state(0.0, [Vector3::zeros(); NUM_LEGS], 0);
+        Ok(())
+    }
+
+    /// One control period: the servos track `q_target` (with `qdot_target` as the velocity
+    /// reference of their damping term) for `control_dt / physics_dt` physics steps. The
+    /// targets must be finite; they are clamped to the joint limits.
+    pub fn step(&mut self, q_target: &JointVector, qdot_target: &JointVector) -> Result<(), Error> {
+        crate::error::ensure_finite("q_target", q_target.iter())?;
+        crate::error::ensure_finite("qdot_target", qdot_target.iter())?;
+        let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
+        for (j, h) in self.handles.joints.iter().enumerate() {
+            let (mb, id) = self
+                .world
+                .multibody_joints
+                .get_mut(*h)
+                .expect("joint handle");
+            let link = mb.link_mut(id).expect("link");
+            let target = q_target[j].clamp(lo[j], hi[j]);
+            link.joint.data.set_motor(
+                JointAxis::AngX,
+                target as f32,
+                qdot_target[j] as f32,
+                self.kp[j] as f32,
+                self.kd[j] as f32,
+            );
+        }
+        let n = self.options.substeps();
+        let mut force_sum = [Vector3::zeros(); NUM_LEGS];
+        let inv_dt = 1.0 / self.world.integration_parameters.dt as f64;
+        for _ in 0..n {
+            self.world.step();
+            for (i, foot) in self.handles.feet.iter().enumerate() {
+                if let Some(pair) = self
+                    .world
+                    .narrow_phase
+                    .contact_pair(*foot, self.handles.ground)
+                {
+                    let sign = if pair.collider2 == *foot { 1.0 } else { -1.0 };
+                    force_sum[i] += v64(pair.total_impulse()) * (sign * inv_dt);
+                }
+            }
+        }
+        let time = self.state.time + n as f64 * self.options.physics_dt;
+        let mean = force_sum.map(|f| f / n as f64);
+        self.state.q_target = q_target.zip_map(&lo, f64::max).zip_map(&hi, f64::min);
+        self.state.qdot_target = *qdot_target;
+        self.read_state(time, mean, n);
+        Ok(())
+    }
+
+    fn read_state(&mut self, time: f64, forces: [Vector3<f64>; NUM_LEGS], _substeps: usize) {
+        let w = &self.world;
+        let b = &w.bodies[self.handles.body];
+        let mut q = JointVector::zeros();
+        let mut qdot = JointVector::zeros();
+        for (j, h) in self.handles.joints.iter().enumerate() {
+            let (mb, id) = w.multibody_joints.get(*h).expect("joint handle");
+            let link = mb.link(id).expect("link");
+            q[j] = link.joint.coords()[3] as f64;
+            qdot[j] = mb.joint_velocity(link)[0] as f64;
+        }
+        let non_foot_contact = self
+            .handles
+            .sensors
+            .iter()
+            .any(|s| w.narrow_phase.intersection_pair(*s, self.handles.ground) == Some(true));
+        let limit = self.model.servo.torque_limit;
+        let s = &mut self.state;
+        s.time = time;
+        s.base_position = v64(b.translation());
+        s.base_orientation = q64(b.rotation());
+        s.base_linear_velocity = v64(b.linvel());
+        s.base_angular_velocity = v64(b.angvel());
+        s.torques = JointVector::from_fn(|j, _| {
+            (self.kp[j] * (s.q_target[j] - q[j]) + self.kd[j] * (s.qdot_target[j] - qdot[j]))
+                .clamp(-limit, limit)
+        });
+        s.q = q;
+        s.qdot = qdot;
+        s.foot_forces = forces;
+        s.non_foot_contact = non_foot_contact;
+        s.update_derived(&self.model);
+    }
+}

@@ -1,0 +1,46 @@
+//! The simulated robot standing still at the home pose: height, slip, force balance, ZMP.
+
+use littledog::model::Model;
+use littledog::sim::{SimOptions, Simulation};
+
+const SETTLE_S: f64 = 0.5;
+
+#[test]
+fn standing_still_for_ten_seconds() {
+    let model = Model::littledog();
+    let mut sim = Simulation::new(&model, SimOptions::default()).unwrap();
+    let q = model.home_pose();
+    let zero = littledog::JointVector::zeros();
+    let weight = model.total_mass() * model.gravity;
+    let nominal_height = 0.146;
+    let mut feet0 = None;
+    let (mut worst_height, mut worst_slip, mut worst_force, mut worst_zmp) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    while sim.state().time < 10.0 {
+        sim.step(&q, &zero).unwrap();
+        let s = sim.state();
+        assert!(!s.non_foot_contact);
+        if s.time < SETTLE_S {
+            continue;
+        }
+        let feet0 = *feet0.get_or_insert(s.feet);
+        worst_height = worst_height.max((s.base_position.z - nominal_height).abs());
+        for i in 0..4 {
+            assert!(s.contacts[i]);
+            worst_slip = worst_slip.max((s.feet[i].xy() - feet0[i].xy()).norm());
+        }
+        worst_force = worst_force.max((s.total_foot_force() - weight).abs() / weight);
+        worst_zmp = worst_zmp.max((s.zmp.unwrap() - s.com.xy()).norm());
+    }
+    eprintln!(
+        "standing 10 s: height error {:.2} mm, slip {:.3} mm, force error {:.3} %, ZMP-COM {:.3} mm",
+        worst_height * 1e3,
+        worst_slip * 1e3,
+        worst_force * 100.0,
+        worst_zmp * 1e3
+    );
+    assert!(worst_height < 0.005, "height error {worst_height}");
+    assert!(worst_slip < 0.001, "slip {worst_slip}");
+    assert!(worst_force < 0.01, "force error {worst_force}");
+    assert!(worst_zmp < 0.002, "ZMP error {worst_zmp}");
+}
