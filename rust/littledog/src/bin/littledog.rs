@@ -42,6 +42,23 @@ enum Command {
         )]
         com_velocity: Vec<f64>,
     },
+    /// Run the paper's four test cases with its three controllers in the simulation: print
+    /// the table and write DIR/cases.csv and DIR/series/*.csv.
+    Cases {
+        /// Output folder.
+        #[arg(long, default_value = "out/cases")]
+        out: PathBuf,
+        /// Physics time step, s (default: the simulation's, 0.001).
+        #[arg(long)]
+        dt: Option<f64>,
+        /// Also run the table at each of these physics time steps (comma-separated, s) and
+        /// write DIR/dt_sweep.csv.
+        #[arg(long, value_delimiter = ',')]
+        sweep: Vec<f64>,
+        /// Worker threads.
+        #[arg(long, default_value_t = 2)]
+        threads: usize,
+    },
 }
 
 fn step(controller: &str, vel: &[f64]) -> Result<(), String> {
@@ -99,6 +116,56 @@ fn step(controller: &str, vel: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
+fn cases(
+    out: &std::path::Path,
+    dt: Option<f64>,
+    sweep: &[f64],
+    threads: usize,
+) -> Result<(), String> {
+    use littledog::cases::{table, RunOptions};
+    let model = Model::littledog();
+    let mut opts = RunOptions::default();
+    if let Some(dt) = dt {
+        opts.sim.physics_dt = dt;
+    }
+    let started = std::time::Instant::now();
+    let results = table::run_all(&model, &opts, threads).map_err(|e| e.to_string())?;
+    println!(
+        "The paper's four cases, physics dt {} ms, control {} Hz ({:.1} s wall):",
+        opts.sim.physics_dt * 1e3,
+        1.0 / opts.sim.control_dt,
+        started.elapsed().as_secs_f64()
+    );
+    print!("{}", table::format_table(&results));
+    table::write(out, &results).map_err(|e| e.to_string())?;
+    println!(
+        "wrote {}/cases.csv and {}/series/",
+        out.display(),
+        out.display()
+    );
+    if !sweep.is_empty() {
+        let mut w = csv::Writer::from_path(out.join("dt_sweep.csv")).map_err(|e| e.to_string())?;
+        let mut header = vec!["physics_dt_s".to_string()];
+        header.extend(table::TABLE_COLUMNS.iter().map(|s| s.to_string()));
+        w.write_record(&header).map_err(|e| e.to_string())?;
+        for &dt in sweep {
+            let mut o = opts;
+            o.sim.physics_dt = dt;
+            let results = table::run_all(&model, &o, threads).map_err(|e| e.to_string())?;
+            println!("\nphysics dt {} ms:", dt * 1e3);
+            print!("{}", table::format_table(&results));
+            for r in &results {
+                let mut row = vec![dt.to_string()];
+                row.extend(table::row(r));
+                w.write_record(&row).map_err(|e| e.to_string())?;
+            }
+        }
+        w.flush().map_err(|e| e.to_string())?;
+        println!("wrote {}/dt_sweep.csv", out.display());
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -118,6 +185,12 @@ fn main() -> ExitCode {
             controller,
             com_velocity,
         } => step(&controller, &com_velocity),
+        Command::Cases {
+            out,
+            dt,
+            sweep,
+            threads,
+        } => cases(&out, dt, &sweep, threads),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
