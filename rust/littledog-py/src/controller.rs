@@ -14,8 +14,8 @@ use crate::convert::{array1, joints, quaternion_wxyz, stance as stance_set, to_p
 
 /// One of the paper's IK controllers: `single_leg`, `workspace_centering` or `hybrid`.
 ///
-/// Keyword options (defaults are the core's, documented there): `com_gain` (10 /s),
-/// `swing_gain` (10 /s), `orientation_gain` (5 /s), `centering_gain` (2 /s), `position_limits`
+/// Keyword options (defaults are the core's, documented there): `com_gain` (2 /s),
+/// `swing_gain` (2 /s), `orientation_gain` (5 /s), `centering_gain` (2 /s), `position_limits`
 /// (True), `limit_margin` (0.05 rad), `limit_gain` (10 /s), `speed_limits` (True),
 /// `pinv_threshold` (1e-3), `pinv_damping` (1e-3).
 #[pyclass(module = "littledog._core", name = "Controller", frozen)]

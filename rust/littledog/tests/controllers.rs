@@ -186,7 +186,8 @@ fn whole_body_controllers_track_the_commanded_com_velocity() {
                 "{kind:?} trial {trial}"
             );
             // The feedback is what the gains say.
-            let expected = cmd.com_velocity + 10.0 * (cmd.com_position - com);
+            let expected = cmd.com_velocity
+                + ControllerOptions::default().gains.com * (cmd.com_position - com);
             assert!((sol.com_velocity - expected).norm() < 1e-12);
             checked += 1;
         }

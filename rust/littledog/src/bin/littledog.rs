@@ -58,6 +58,19 @@ enum Command {
         /// Worker threads.
         #[arg(long, default_value_t = 2)]
         threads: usize,
+        /// COM feedback gain, 1/s (default: the controllers' default).
+        #[arg(long)]
+        com_gain: Option<f64>,
+        /// Swing-foot feedback gain, 1/s (default: the controllers' default).
+        #[arg(long)]
+        swing_gain: Option<f64>,
+        /// rapier solver iterations (default: the simulation's).
+        #[arg(long)]
+        solver_iterations: Option<usize>,
+        /// Multiply the servo gains kp and kd by this factor (default 1: LittleDog's hardware
+        /// gains), to study how servo stiffness changes the table.
+        #[arg(long, default_value_t = 1.0)]
+        servo_scale: f64,
     },
 }
 
@@ -116,18 +129,41 @@ fn step(controller: &str, vel: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
-fn cases(
-    out: &std::path::Path,
+struct CasesArgs {
+    out: PathBuf,
     dt: Option<f64>,
-    sweep: &[f64],
+    sweep: Vec<f64>,
     threads: usize,
-) -> Result<(), String> {
+    com_gain: Option<f64>,
+    swing_gain: Option<f64>,
+    solver_iterations: Option<usize>,
+    servo_scale: f64,
+}
+
+fn cases(args: CasesArgs) -> Result<(), String> {
     use littledog::cases::{table, RunOptions};
-    let model = Model::littledog();
+    let (out, sweep, threads) = (args.out.as_path(), &args.sweep, args.threads);
+    let mut model = Model::littledog();
+    for k in 0..3 {
+        model.servo.kp[k] *= args.servo_scale;
+        model.servo.kd[k] *= args.servo_scale;
+    }
+    model.validate().map_err(|e| e.to_string())?;
     let mut opts = RunOptions::default();
-    if let Some(dt) = dt {
+    if let Some(dt) = args.dt {
         opts.sim.physics_dt = dt;
     }
+    if let Some(g) = args.com_gain {
+        opts.controller.gains.com = g;
+    }
+    if let Some(g) = args.swing_gain {
+        opts.controller.gains.swing = g;
+    }
+    if let Some(n) = args.solver_iterations {
+        opts.sim.solver_iterations = n;
+    }
+    opts.sim.validate().map_err(|e| e.to_string())?;
+    opts.controller.validate().map_err(|e| e.to_string())?;
     let started = std::time::Instant::now();
     let results = table::run_all(&model, &opts, threads).map_err(|e| e.to_string())?;
     println!(
@@ -148,7 +184,7 @@ fn cases(
         let mut header = vec!["physics_dt_s".to_string()];
         header.extend(table::TABLE_COLUMNS.iter().map(|s| s.to_string()));
         w.write_record(&header).map_err(|e| e.to_string())?;
-        for &dt in sweep {
+        for &dt in sweep.iter() {
             let mut o = opts;
             o.sim.physics_dt = dt;
             let results = table::run_all(&model, &o, threads).map_err(|e| e.to_string())?;
@@ -190,7 +226,20 @@ fn main() -> ExitCode {
             dt,
             sweep,
             threads,
-        } => cases(&out, dt, &sweep, threads),
+            com_gain,
+            swing_gain,
+            solver_iterations,
+            servo_scale,
+        } => cases(CasesArgs {
+            out,
+            dt,
+            sweep,
+            threads,
+            com_gain,
+            swing_gain,
+            solver_iterations,
+            servo_scale,
+        }),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

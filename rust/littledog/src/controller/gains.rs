@@ -1,18 +1,21 @@
 //! Feedback gains of the task commands, ẋ_cmd = ẋ_des + K (x_des − x_measured), and of the
 //! redundancy-resolution references. One set is shared by every controller in a comparison.
 //!
-//! The paper gives no values; these are the project's choices, tuned once for a 100 Hz
-//! control loop (K·Δt = 0.1, a 0.1 s time constant, well inside the discrete stability bound
-//! K·Δt < 2) and used unchanged by all three controllers.
+//! The paper gives no values; these are the project's choices, made once and used unchanged by
+//! all three controllers. The task gains were chosen from a sweep of the case table
+//! (`littledog cases --com-gain K --swing-gain K`, K = 1 … 10; README, "Choosing the gains"):
+//! the simulated robot stands on compliant position servos (kp = 7.5 N·m/rad), and from
+//! K ≈ 4 /s up the COM loop rocks the body in pitch at about 2.5 Hz until it tips over, for
+//! every controller; at 2 /s none of the tracking loops oscillates.
 
 use crate::error::Error;
 
 /// Task feedback gains, 1/s.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gains {
-    /// COM position feedback K_M. Default 10 /s.
+    /// COM position feedback K_M. Default 2 /s.
     pub com: f64,
-    /// Swing-foot position feedback K_SW. Default 10 /s.
+    /// Swing-foot position feedback K_SW. Default 2 /s.
     pub swing: f64,
     /// Body orientation feedback K_R (single-leg controller and the hybrid's reference).
     /// Default 5 /s.
@@ -24,8 +27,8 @@ pub struct Gains {
 impl Default for Gains {
     fn default() -> Self {
         Gains {
-            com: 10.0,
-            swing: 10.0,
+            com: 2.0,
+            swing: 2.0,
             orientation: 5.0,
             centering: 2.0,
         }

@@ -8,9 +8,20 @@
 //! happen here and nowhere else. Settings found by the prototypes (DESIGN.md §4):
 //! `friction_in_bias_pass = true` (else the feet creep), force-based motors (acceleration-based
 //! ones scale gains by effective mass and collapse), the multibody's default 0.1 N·m·s/rad
-//! damping removed (the servo's kd is the only damping), no internal stabilisation iterations
-//! (so joint velocities read back equal the rates the positions were integrated with), and no
-//! sleeping.
+//! damping removed (the servo's kd is the only damping), and no sleeping. Joint rates are read
+//! out as (q − q_prev)/Δt over the control period, like differentiated encoders: rapier's
+//! multibody velocity after its stabilisation pass is not the rate the positions moved at
+//! (it reads 0.02 rad/s standing still), and without that pass the welded feet slip.
+//!
+//! Feet as their own bodies. With the foot collider on the lower-leg link, rapier 0.36's
+//! recycled contacts anchor friction at the link's centre of mass plus a lever arm frozen in
+//! world space (`GenericContactConstraintBuilder::generate`), 8 cm above the contact: the
+//! stance feet slid 15 mm whenever a leg rotated, although friction stayed far below μN. Each
+//! foot is therefore a small rigid body ([`FOOT_MASS`], taken from the lower leg so the leg's
+//! mass and COM are unchanged) welded to its lower-leg link by a fixed impulse joint; contact
+//! recycling is off so the anchor follows the contact; and the static contact stiffness is
+//! raised (its natural frequency scales with the mass the contact sees, now the light foot).
+//! Stance feet then hold to 0.2 mm in the prototype's leg sweeps.
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
@@ -32,6 +43,14 @@ const PLACEMENT_GAP: f64 = 1e-4;
 /// Mean normal force above which a foot counts as touching the ground, N. Project choice:
 /// 0.5 % of a foot's share of the weight.
 pub const CONTACT_FORCE_THRESHOLD: f64 = 0.03;
+/// Mass of each foot body, kg, taken from the lower leg (project choice: 5 g sank 9.5 mm into
+/// the soft contact and fell under a 5 N push, 20 g jittered). The lower leg keeps its
+/// inertia; the foot adds 2/5·m·r² about its own centre and m·d² about the leg's COM, so the
+/// lower leg's pitch inertia about its COM grows from 3.5e-5 to about 1.1e-4 kg·m².
+pub const FOOT_MASS: f64 = 0.01;
+/// Natural frequency of rapier's static contact softness, Hz (rapier's default 60). Project
+/// choice: with a 10 g foot, 60 Hz let it sink 4.8 mm; 120 Hz keeps it under 1.2 mm.
+const CONTACT_NATURAL_FREQUENCY: f32 = 120.0;
 
 pub(crate) fn v32(v: &Vector3<f64>) -> Vector {
     Vector::new(v.x as f32, v.y as f32, v.z as f32)
@@ -53,6 +72,8 @@ fn q32(r: &UnitQuaternion<f64>) -> Rotation {
 
 struct Handles {
     body: RigidBodyHandle,
+    lower_links: [RigidBodyHandle; NUM_LEGS],
+    foot_bodies: [RigidBodyHandle; NUM_LEGS],
     joints: [MultibodyJointHandle; NUM_JOINTS],
     feet: [ColliderHandle; NUM_LEGS],
     sensors: Vec<ColliderHandle>,
@@ -83,7 +104,9 @@ impl Simulation {
             ip.dt = options.physics_dt as f32;
             ip.num_solver_iterations = options.solver_iterations;
             ip.friction_in_bias_pass = true;
-            ip.num_internal_stabilization_iterations = 0;
+            ip.num_internal_stabilization_iterations = 1;
+            ip.contact_recycling = false;
+            ip.static_contact_softness.natural_frequency = CONTACT_NATURAL_FREQUENCY;
         }
         let ground_body = world
             .bodies
@@ -131,6 +154,8 @@ impl Simulation {
         )];
         let mut joints = Vec::with_capacity(NUM_JOINTS);
         let mut feet = Vec::with_capacity(NUM_LEGS);
+        let mut lower_links = Vec::with_capacity(NUM_LEGS);
+        let mut foot_bodies = Vec::with_capacity(NUM_LEGS);
         let mut kp = JointVector::zeros();
         let mut kd = JointVector::zeros();
         for leg in Leg::ALL {
@@ -142,7 +167,14 @@ impl Simulation {
                 root + v32(&(p.hip_position + p.roll_to_pitch)),
                 root + v32(&(p.hip_position + p.roll_to_pitch + p.pitch_to_knee)),
             ];
-            let links: Vec<RigidBodyHandle> = [p.hip, p.upper, p.lower]
+            // The lower leg without its foot: same total mass and COM.
+            let lower_mass = p.lower.mass - FOOT_MASS;
+            let lower = crate::model::Inertial {
+                mass: lower_mass,
+                com: (p.lower.com * p.lower.mass - p.knee_to_foot * FOOT_MASS) / lower_mass,
+                inertia: p.lower.inertia,
+            };
+            let links: Vec<RigidBodyHandle> = [p.hip, p.upper, lower]
                 .iter()
                 .zip(origins)
                 .map(|(i, o)| {
@@ -174,10 +206,20 @@ impl Simulation {
                 kp[leg.first_joint() + k] = kp_k;
                 kd[leg.first_joint() + k] = kd_k;
             }
+            let foot_inertia = (0.4 * FOOT_MASS * model.foot_radius * model.foot_radius) as f32;
+            let foot_body = world.bodies.insert(
+                RigidBodyBuilder::dynamic()
+                    .translation(origins[2] + v32(&p.knee_to_foot))
+                    .can_sleep(false)
+                    .additional_mass_properties(MassProperties::new(
+                        Vector::ZERO,
+                        FOOT_MASS as f32,
+                        Vector::splat(foot_inertia),
+                    )),
+            );
             feet.push(
                 world.colliders.insert_with_parent(
                     ColliderBuilder::ball(model.foot_radius as f32)
-                        .translation(v32(&p.knee_to_foot))
                         .density(0.0)
                         .friction(friction)
                         .collision_groups(InteractionGroups::new(
@@ -185,10 +227,20 @@ impl Simulation {
                             GROUND_GROUP,
                             InteractionTestMode::And,
                         )),
-                    links[2],
+                    foot_body,
                     &mut world.bodies,
                 ),
             );
+            world.impulse_joints.insert(
+                links[2],
+                foot_body,
+                FixedJointBuilder::new()
+                    .local_anchor1(v32(&p.knee_to_foot))
+                    .local_anchor2(Vector::ZERO),
+                true,
+            );
+            lower_links.push(links[2]);
+            foot_bodies.push(foot_body);
             sensors.push(world.colliders.insert_with_parent(
                 sensor(ColliderBuilder::ball(KNEE_SENSOR_RADIUS as f32)),
                 links[2],
@@ -197,6 +249,8 @@ impl Simulation {
         }
         let handles = Handles {
             body,
+            lower_links: lower_links.try_into().expect("4 lower legs"),
+            foot_bodies: foot_bodies.try_into().expect("4 feet"),
             joints: joints.try_into().expect("12 joints"),
             feet: feet.try_into().expect("4 feet"),
             sensors,
@@ -276,6 +330,15 @@ impl Simulation {
         mb.generalized_velocity_mut().fill(0.0);
         mb.forward_kinematics(&w.bodies, true);
         mb.update_rigid_bodies(&mut w.bodies, true);
+        for leg in Leg::ALL {
+            let i = leg.index();
+            let lower = *w.bodies[self.handles.lower_links[i]].position();
+            let foot = lower * Pose::from_translation(v32(&self.model.leg(leg).knee_to_foot));
+            let b = &mut w.bodies[self.handles.foot_bodies[i]];
+            b.set_position(foot, true);
+            b.set_linvel(Vector::ZERO, true);
+            b.set_angvel(Vector::ZERO, true);
+        }
         // A zero-length step applies the new poses and runs collision detection.
         let dt = w.integration_parameters.dt;
         w.integration_parameters.dt = 0.0;
@@ -336,7 +399,7 @@ impl Simulation {
         Ok(())
     }
 
-    fn read_state(&mut self, time: f64, forces: [Vector3<f64>; NUM_LEGS], _substeps: usize) {
+    fn read_state(&mut self, time: f64, forces: [Vector3<f64>; NUM_LEGS], substeps: usize) {
         let w = &self.world;
         let b = &w.bodies[self.handles.body];
         let mut q = JointVector::zeros();
@@ -345,7 +408,10 @@ impl Simulation {
             let (mb, id) = w.multibody_joints.get(*h).expect("joint handle");
             let link = mb.link(id).expect("link");
             q[j] = link.joint.coords()[3] as f64;
-            qdot[j] = mb.joint_velocity(link)[0] as f64;
+        }
+        if substeps > 0 {
+            let elapsed = substeps as f64 * self.options.physics_dt;
+            qdot = (q - self.state.q) / elapsed;
         }
         let non_foot_contact = self
             .handles
