@@ -44,7 +44,9 @@ demo: build
 	mkdir -p $(OUT)
 	./target/release/littledog urdf --out $(OUT)/littledog.urdf
 	./target/release/littledog step --controller hybrid --com-velocity 0.05,0,0
-	@echo "Outputs: $(OUT)/littledog.urdf"
+	./target/release/littledog cases --out $(OUT)/cases
+	$(PY) -m littledog.cases --plot $(OUT)/cases
+	@echo "Outputs: $(OUT)/littledog.urdf, $(OUT)/cases/cases.csv, $(OUT)/cases/*.png"
 
 clean:
 	rm -rf $(VENV) $(OUT) target

@@ -124,8 +124,10 @@ def plot_zmp(directory: Path):
         if not s:
             continue
         m = s["measuring"] > 0.5
+        title = TITLES[controller]
         if not m.any():
             m = np.ones_like(s["t"], dtype=bool)
+            title += "\n(fell before the measured window: whole run)"
         k = int(np.argmax(m))
         tri = np.array([[s[f"{leg}_x"][k], s[f"{leg}_y"][k]] for leg in ("FL", "HL", "HR")])
         tri = np.vstack([tri, tri[:1]]) * 100
@@ -133,7 +135,7 @@ def plot_zmp(directory: Path):
         ax.plot(tri[:, 0], tri[:, 1], color="0.5", lw=1)
         ax.plot(s["zmp_x"][m] * 100, s["zmp_y"][m] * 100, color="tab:red", lw=0.8, label="ZMP")
         ax.plot(s["com_x"][m] * 100, s["com_y"][m] * 100, color="tab:blue", lw=1.2, label="COM")
-        ax.set_title(TITLES[controller], fontsize=10)
+        ax.set_title(title, fontsize=10)
         ax.set_xlabel("x (cm)")
         pad = 3.0
         ax.set_xlim(tri[:, 0].min() - pad, tri[:, 0].max() + pad)
