@@ -5,6 +5,7 @@
 
 mod controller;
 mod convert;
+mod env;
 mod robot;
 
 use pyo3::prelude::*;
@@ -14,6 +15,8 @@ use pyo3::prelude::*;
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<robot::Robot>()?;
     m.add_class::<controller::PyController>()?;
+    m.add_class::<env::PyCrawlEnv>()?;
+    m.add_class::<env::PyCrawlBatch>()?;
     m.add_function(wrap_pyfunction!(robot::whole_body_jacobians, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

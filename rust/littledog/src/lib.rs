@@ -14,12 +14,14 @@
 pub mod cases;
 pub mod com;
 pub mod controller;
+pub mod env;
 pub mod error;
 pub mod kinematics;
 pub mod leg;
 pub mod leg_ik;
 pub mod model;
 pub mod pinv;
+pub mod render;
 pub mod sim;
 pub mod stance;
 pub mod support;

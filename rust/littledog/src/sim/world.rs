@@ -96,6 +96,25 @@ impl Simulation {
     pub fn new(model: &Model, options: SimOptions) -> Result<Simulation, Error> {
         model.validate()?;
         options.validate()?;
+        let (world, handles, kp, kd) = Self::build(model, &options)?;
+        let mut sim = Simulation {
+            world,
+            handles,
+            model: model.clone(),
+            options,
+            kp,
+            kd,
+            state: SimState::default(),
+        };
+        sim.reset(&model.home_pose(), 0.0, 0.0, 0.0)?;
+        Ok(sim)
+    }
+
+    /// A fresh world with the robot at its zero configuration.
+    fn build(
+        model: &Model,
+        options: &SimOptions,
+    ) -> Result<(PhysicsWorld, Handles, JointVector, JointVector), Error> {
         let friction = options.friction.unwrap_or(model.friction) as f32;
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -model.gravity as f32);
@@ -256,17 +275,7 @@ impl Simulation {
             sensors,
             ground,
         };
-        let mut sim = Simulation {
-            world,
-            handles,
-            model: model.clone(),
-            options,
-            kp,
-            kd,
-            state: SimState::default(),
-        };
-        sim.reset(&model.home_pose(), 0.0, 0.0, 0.0)?;
-        Ok(sim)
+        Ok((world, handles, kp, kd))
     }
 
     /// The options in use.
@@ -286,6 +295,8 @@ impl Simulation {
 
     /// Places the robot at rest with joint angles `q`, its body level at yaw `yaw` over
     /// (`x`, `y`), and its lowest foot just above the ground; servo targets are set to `q`.
+    /// The world is rebuilt from scratch (rapier keeps warm-start impulses and contact caches
+    /// across steps), so what follows a reset does not depend on what came before it.
     pub fn reset(&mut self, q: &JointVector, x: f64, y: f64, yaw: f64) -> Result<(), Error> {
         crate::error::ensure_finite("q", q.iter())?;
         crate::error::ensure_finite("reset position", [x, y, yaw].iter())?;
@@ -295,6 +306,9 @@ impl Simulation {
                 "joint angles outside the position limits",
             ));
         }
+        let (world, handles, _, _) = Self::build(&self.model, &self.options)?;
+        self.world = world;
+        self.handles = handles;
         let kin = Kinematics::new(&self.model, q);
         let lowest = kin.feet.iter().map(|f| f.z).fold(f64::INFINITY, f64::min);
         let z = -lowest + self.model.foot_radius + PLACEMENT_GAP;

@@ -1,0 +1,415 @@
+//! `littledog._core.CrawlEnv` and `littledog._core.CrawlBatch`: the Rust crawl environments
+//! for the Python wrappers in `littledog.envs` and `littledog.sb3`. Conversions and errors only;
+//! batched steps release the GIL.
+
+use littledog::controller::ControllerKind;
+use littledog::env::{
+    ActionMode, AutoReset, CrawlBatch, CrawlEnv, EnvOptions, RewardTerms, OBS_DIM,
+};
+use littledog::render::{RenderOptions, Renderer};
+use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::convert::{real_array, to_py};
+
+/// Options shared by the single and batched environments, from keyword arguments.
+#[allow(clippy::too_many_arguments)]
+fn env_options(
+    mode: &str,
+    physics_dt: f64,
+    control_dt: f64,
+    solver_iterations: usize,
+    friction: f64,
+    reset_noise: f64,
+    reward: (f64, f64, f64, f64, f64),
+) -> PyResult<EnvOptions> {
+    let mode = if mode == "joint" {
+        ActionMode::Joint
+    } else {
+        ActionMode::Task(ControllerKind::from_name(mode).map_err(to_py)?)
+    };
+    let mut o = EnvOptions {
+        mode,
+        reset_noise,
+        ..EnvOptions::default()
+    };
+    o.sim.physics_dt = physics_dt;
+    o.sim.control_dt = control_dt;
+    o.sim.solver_iterations = solver_iterations;
+    o.sim.friction = Some(friction);
+    (
+        o.reward.forward,
+        o.reward.alive,
+        o.reward.control,
+        o.reward.tilt,
+        o.reward.stability,
+    ) = reward;
+    o.validate().map_err(to_py)?;
+    Ok(o)
+}
+
+fn terms_dict<'py>(py: Python<'py>, t: &RewardTerms) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("reward_forward", t.forward)?;
+    d.set_item("reward_alive", t.alive)?;
+    d.set_item("reward_control", t.control)?;
+    d.set_item("reward_tilt", t.tilt)?;
+    d.set_item("reward_stability", t.stability)?;
+    Ok(d)
+}
+
+/// The constructor's positional arguments (mode, physics_dt, control_dt, solver_iterations,
+/// friction, reset_noise, reward weights).
+type CtorArgs = (String, f64, f64, usize, f64, f64, (f64, f64, f64, f64, f64));
+/// What `step` returns: (observation, reward, terminated, info).
+type StepReturn<'py> = (Bound<'py, PyArray1<f32>>, f64, bool, Bound<'py, PyDict>);
+
+/// One crawl environment (see `littledog.envs.CrawlEnv` for the documented wrapper).
+#[pyclass(module = "littledog._core", name = "CrawlEnv")]
+pub struct PyCrawlEnv {
+    inner: CrawlEnv,
+    args: EnvArgs,
+    renderer: Option<Renderer>,
+}
+
+/// The constructor arguments, kept for pickling.
+#[derive(Clone, Debug)]
+struct EnvArgs {
+    mode: String,
+    physics_dt: f64,
+    control_dt: f64,
+    solver_iterations: usize,
+    friction: f64,
+    reset_noise: f64,
+    reward: (f64, f64, f64, f64, f64),
+}
+
+#[pymethods]
+impl PyCrawlEnv {
+    #[new]
+    #[pyo3(signature = (mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward))]
+    fn new(
+        mode: String,
+        physics_dt: f64,
+        control_dt: f64,
+        solver_iterations: usize,
+        friction: f64,
+        reset_noise: f64,
+        reward: (f64, f64, f64, f64, f64),
+    ) -> PyResult<Self> {
+        let args = EnvArgs {
+            mode,
+            physics_dt,
+            control_dt,
+            solver_iterations,
+            friction,
+            reset_noise,
+            reward,
+        };
+        let o = env_options(
+            &args.mode,
+            physics_dt,
+            control_dt,
+            solver_iterations,
+            friction,
+            reset_noise,
+            reward,
+        )?;
+        Ok(PyCrawlEnv {
+            inner: CrawlEnv::new(o).map_err(to_py)?,
+            args,
+            renderer: None,
+        })
+    }
+
+    /// Action dimension.
+    #[getter]
+    fn action_dim(&self) -> usize {
+        self.inner.action_dim()
+    }
+
+    /// Observation dimension.
+    #[getter]
+    fn obs_dim(&self) -> usize {
+        OBS_DIM
+    }
+
+    /// Starts an episode; returns the first observation (float32, fresh array).
+    #[pyo3(signature = (seed=None))]
+    fn reset<'py>(
+        &mut self,
+        py: Python<'py>,
+        seed: Option<u64>,
+    ) -> PyResult<Bound<'py, PyArray1<f32>>> {
+        self.inner.reset(seed).map_err(to_py)?;
+        Ok(self.observation(py))
+    }
+
+    /// The current observation (float32, fresh array).
+    fn observation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
+        let mut obs = vec![0.0f32; OBS_DIM];
+        self.inner.observe(&mut obs);
+        PyArray1::from_vec(py, obs)
+    }
+
+    /// One step with a float64 action of length `action_dim` (clipped to [-1, 1]); returns
+    /// (observation, reward, terminated, info). Raises ValueError and changes nothing on a
+    /// wrong length, NaN or infinite values, or after the episode ended.
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        action: &Bound<'py, PyAny>,
+    ) -> PyResult<StepReturn<'py>> {
+        let a = real_array(action, "action", &[self.inner.action_dim()])?;
+        let out = self.inner.step(&a).map_err(to_py)?;
+        let info = terms_dict(py, &out.terms)?;
+        info.set_item("diverged", out.diverged)?;
+        info.set_item("limit_activations", out.limit_activations)?;
+        self.fill_info(&info)?;
+        Ok((
+            self.observation(py),
+            out.terms.total(),
+            out.terminated,
+            info,
+        ))
+    }
+
+    /// Gait and body facts for `info` (also used after reset).
+    fn info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        self.fill_info(&d)?;
+        Ok(d)
+    }
+
+    /// A fresh (height, width, 3) uint8 frame of the current state (camera follows the body).
+    fn render<'py>(
+        &mut self,
+        py: Python<'py>,
+        width: u32,
+        height: u32,
+    ) -> PyResult<Bound<'py, PyArray3<u8>>> {
+        let stale = self
+            .renderer
+            .as_ref()
+            .is_none_or(|r| r.options().width != width || r.options().height != height);
+        if stale {
+            let options = RenderOptions {
+                width,
+                height,
+                ..RenderOptions::default()
+            };
+            self.renderer = Some(Renderer::new(options).map_err(to_py)?);
+        }
+        let renderer = self.renderer.as_mut().expect("renderer just built");
+        let frame = renderer.render(self.inner.model(), self.inner.state());
+        PyArray1::from_vec(py, frame).reshape([height as usize, width as usize, 3])
+    }
+
+    /// Seed of the current episode and the actions since its reset (flattened float64).
+    fn episode<'py>(&self, py: Python<'py>) -> (u64, Bound<'py, PyArray1<f64>>) {
+        let (seed, actions) = self.inner.episode();
+        (seed, PyArray1::from_slice(py, actions))
+    }
+
+    fn __getstate__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        let a = &self.args;
+        d.set_item(
+            "args",
+            (
+                a.mode.clone(),
+                a.physics_dt,
+                a.control_dt,
+                a.solver_iterations,
+                a.friction,
+                a.reset_noise,
+                a.reward,
+            ),
+        )?;
+        let (seed, actions) = self.inner.episode();
+        d.set_item("seed", seed)?;
+        d.set_item("actions", actions.to_vec())?;
+        d.set_item("done", self.inner.done())?;
+        Ok(d)
+    }
+
+    fn __setstate__(&mut self, state: &Bound<'_, PyDict>) -> PyResult<()> {
+        let get = |k: &str| {
+            state
+                .get_item(k)?
+                .ok_or_else(|| PyValueError::new_err(format!("pickled CrawlEnv lacks {k:?}")))
+        };
+        let (mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward): CtorArgs =
+            get("args")?.extract()?;
+        let mut fresh = PyCrawlEnv::new(
+            mode,
+            physics_dt,
+            control_dt,
+            solver_iterations,
+            friction,
+            reset_noise,
+            reward,
+        )?;
+        let seed: u64 = get("seed")?.extract()?;
+        let actions: Vec<f64> = get("actions")?.extract()?;
+        fresh.inner.replay(seed, &actions).map_err(to_py)?;
+        *self = fresh;
+        Ok(())
+    }
+
+    fn __getnewargs__(&self) -> CtorArgs {
+        let a = &self.args;
+        (
+            a.mode.clone(),
+            a.physics_dt,
+            a.control_dt,
+            a.solver_iterations,
+            a.friction,
+            a.reset_noise,
+            a.reward,
+        )
+    }
+}
+
+impl PyCrawlEnv {
+    fn fill_info(&self, d: &Bound<'_, PyDict>) -> PyResult<()> {
+        let s = self.inner.state();
+        let g = self.inner.gait();
+        d.set_item("swing_leg", g.leg().name())?;
+        d.set_item("swinging", g.swinging())?;
+        d.set_item("phase_progress", g.progress())?;
+        d.set_item("steps_taken", g.steps_taken())?;
+        d.set_item("stability_margin", self.inner.stability_margin())?;
+        d.set_item("com_position", s.com.as_slice().to_vec())?;
+        d.set_item("x_position", s.com.x)?;
+        d.set_item("contacts", s.contacts.to_vec())?;
+        d.set_item("time", s.time)?;
+        Ok(())
+    }
+
+    /// The wrapped Rust environment (for the renderer).
+    pub fn env(&self) -> &CrawlEnv {
+        &self.inner
+    }
+}
+
+/// Many crawl environments stepped in one call on threads the batch owns (GIL released).
+#[pyclass(module = "littledog._core", name = "CrawlBatch")]
+pub struct PyCrawlBatch {
+    inner: CrawlBatch,
+}
+
+fn flags<'py>(py: Python<'py>, v: &[bool]) -> Bound<'py, PyArray1<bool>> {
+    PyArray1::from_slice(py, v)
+}
+
+#[pymethods]
+impl PyCrawlBatch {
+    #[new]
+    #[pyo3(signature = (num_envs, mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward,
+        same_step_autoreset, max_episode_steps, threads))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        num_envs: usize,
+        mode: String,
+        physics_dt: f64,
+        control_dt: f64,
+        solver_iterations: usize,
+        friction: f64,
+        reset_noise: f64,
+        reward: (f64, f64, f64, f64, f64),
+        same_step_autoreset: bool,
+        max_episode_steps: Option<u64>,
+        threads: usize,
+    ) -> PyResult<Self> {
+        let o = env_options(
+            &mode,
+            physics_dt,
+            control_dt,
+            solver_iterations,
+            friction,
+            reset_noise,
+            reward,
+        )?;
+        let auto = if same_step_autoreset {
+            AutoReset::SameStep
+        } else {
+            AutoReset::NextStep
+        };
+        Ok(PyCrawlBatch {
+            inner: CrawlBatch::new(num_envs, o, auto, max_episode_steps, threads).map_err(to_py)?,
+        })
+    }
+
+    /// Number of environments.
+    #[getter]
+    fn num_envs(&self) -> usize {
+        self.inner.len()
+    }
+
+    /// Action dimension.
+    #[getter]
+    fn action_dim(&self) -> usize {
+        self.inner.action_dim()
+    }
+
+    /// Resets all; `seeds` a list of `num_envs` ints or Nones. Returns (num_envs, 60) float32.
+    fn reset<'py>(
+        &mut self,
+        py: Python<'py>,
+        seeds: Vec<Option<u64>>,
+    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+        let obs = self.inner.reset(&seeds).map_err(to_py)?;
+        let n = self.inner.len();
+        PyArray1::from_vec(py, obs).reshape([n, OBS_DIM])
+    }
+
+    /// One step of every environment with `actions` (num_envs, action_dim). Returns a dict of
+    /// fresh arrays: obs, rewards, terminated, truncated, diverged, reset, final_obs, and the
+    /// reward terms.
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        actions: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let n = self.inner.len();
+        let a = real_array(actions, "actions", &[n, self.inner.action_dim()])?;
+        let inner = &mut self.inner;
+        let out = py.detach(|| inner.step(&a)).map_err(|e| match e {
+            littledog::Error::Invalid { .. } => to_py(e),
+            other => PyRuntimeError::new_err(other.to_string()),
+        })?;
+        let d = PyDict::new(py);
+        d.set_item(
+            "obs",
+            PyArray1::from_vec(py, out.obs).reshape([n, OBS_DIM])?,
+        )?;
+        d.set_item("rewards", PyArray1::from_vec(py, out.rewards))?;
+        d.set_item("terminated", flags(py, &out.terminated))?;
+        d.set_item("truncated", flags(py, &out.truncated))?;
+        d.set_item("diverged", flags(py, &out.diverged))?;
+        d.set_item("reset", flags(py, &out.reset))?;
+        d.set_item(
+            "final_obs",
+            PyArray1::from_vec(py, out.final_obs).reshape([n, OBS_DIM])?,
+        )?;
+        for (name, f) in [
+            (
+                "reward_forward",
+                (|t: &RewardTerms| t.forward) as fn(&RewardTerms) -> f64,
+            ),
+            ("reward_alive", |t| t.alive),
+            ("reward_control", |t| t.control),
+            ("reward_tilt", |t| t.tilt),
+            ("reward_stability", |t| t.stability),
+        ] {
+            d.set_item(
+                name,
+                PyArray1::from_vec(py, out.terms.iter().map(f).collect()),
+            )?;
+        }
+        Ok(d)
+    }
+}

@@ -1,0 +1,233 @@
+//! The crawl gait scheduler: which foot swings, when a swing starts and when it ends.
+//!
+//! A crawl moves one foot at a time, in the lateral-sequence order HR → FR → HL → FL, each
+//! swing preceded by a four-foot support phase in which the COM moves (over the coming support
+//! triangle, if the policy is any good). Phases:
+//!
+//! - **Shift** (four feet down): lasts `shift_s`; then the next foot lifts.
+//! - **Swing** (three feet down): ends at touch-down — the swing foot touches the ground after
+//!   having left it and after at least `min_swing_s` — or at the timeout `max_swing_s`,
+//!   whichever comes first; then the next shift starts.
+//!
+//! The progress of a phase is its elapsed time over its nominal length (`shift_s`, or
+//! `max_swing_s` for a swing), in [0, 1].
+
+use crate::error::Error;
+use crate::model::Leg;
+use crate::stance::StanceSet;
+
+/// The crawl order (lateral sequence).
+pub const CRAWL_ORDER: [Leg; 4] = [Leg::HR, Leg::FR, Leg::HL, Leg::FL];
+
+/// Phase durations, s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GaitOptions {
+    /// Four-foot support phase. Default 0.4 s (project choice: the COM moves 2–3 cm at the
+    /// crawl's COM speeds of 5–8 cm/s).
+    pub shift_s: f64,
+    /// Earliest touch-down. Default 0.1 s.
+    pub min_swing_s: f64,
+    /// Swing timeout. Default 0.8 s (a real LittleDog crawl step takes 0.3–0.6 s).
+    pub max_swing_s: f64,
+}
+
+impl Default for GaitOptions {
+    fn default() -> Self {
+        GaitOptions {
+            shift_s: 0.4,
+            min_swing_s: 0.1,
+            max_swing_s: 0.8,
+        }
+    }
+}
+
+impl GaitOptions {
+    /// Fails unless 0 < min_swing ≤ max_swing and shift > 0, all finite and at most 10 s.
+    pub fn validate(&self) -> Result<(), Error> {
+        let ok = |x: f64| x.is_finite() && x > 0.0 && x <= 10.0;
+        if !ok(self.shift_s) {
+            return Err(Error::invalid("gait.shift_s", "must be in (0, 10] s"));
+        }
+        if !ok(self.min_swing_s) || !ok(self.max_swing_s) || self.min_swing_s > self.max_swing_s {
+            return Err(Error::invalid(
+                "gait.min_swing_s/max_swing_s",
+                "need 0 < min_swing_s <= max_swing_s <= 10 s",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The current phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Four feet down; `next` lifts when it ends.
+    Shift {
+        /// The foot that swings next.
+        next: Leg,
+    },
+    /// `leg` is in the air.
+    Swing {
+        /// The swing foot.
+        leg: Leg,
+    },
+}
+
+/// What ended a swing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SwingEnd {
+    /// The foot touched down.
+    TouchDown,
+    /// The swing timed out.
+    Timeout,
+}
+
+/// The scheduler's state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GaitScheduler {
+    options: GaitOptions,
+    order_index: usize,
+    phase: Phase,
+    elapsed: f64,
+    airborne: bool,
+    steps_taken: u64,
+}
+
+impl GaitScheduler {
+    /// Starts in a shift phase before the first foot of [`CRAWL_ORDER`].
+    pub fn new(options: GaitOptions) -> Result<GaitScheduler, Error> {
+        options.validate()?;
+        Ok(GaitScheduler {
+            options,
+            order_index: 0,
+            phase: Phase::Shift {
+                next: CRAWL_ORDER[0],
+            },
+            elapsed: 0.0,
+            airborne: false,
+            steps_taken: 0,
+        })
+    }
+
+    /// The current phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The feet that should bear weight now.
+    pub fn stance(&self) -> StanceSet {
+        match self.phase {
+            Phase::Shift { .. } => StanceSet::ALL,
+            Phase::Swing { leg } => StanceSet::without(leg),
+        }
+    }
+
+    /// The swinging foot, or during a shift the one that swings next.
+    pub fn leg(&self) -> Leg {
+        match self.phase {
+            Phase::Shift { next } => next,
+            Phase::Swing { leg } => leg,
+        }
+    }
+
+    /// Whether a foot is swinging.
+    pub fn swinging(&self) -> bool {
+        matches!(self.phase, Phase::Swing { .. })
+    }
+
+    /// Elapsed time over the phase's nominal length, in [0, 1].
+    pub fn progress(&self) -> f64 {
+        let nominal = match self.phase {
+            Phase::Shift { .. } => self.options.shift_s,
+            Phase::Swing { .. } => self.options.max_swing_s,
+        };
+        (self.elapsed / nominal).clamp(0.0, 1.0)
+    }
+
+    /// Completed swings since the start.
+    pub fn steps_taken(&self) -> u64 {
+        self.steps_taken
+    }
+
+    /// Advances by `dt` given the feet's contacts after the step; returns how a swing ended,
+    /// if one did.
+    pub fn update(&mut self, dt: f64, contacts: [bool; 4]) -> Option<SwingEnd> {
+        self.elapsed += dt;
+        match self.phase {
+            Phase::Shift { next } => {
+                if self.elapsed >= self.options.shift_s - 1e-9 {
+                    self.phase = Phase::Swing { leg: next };
+                    self.elapsed = 0.0;
+                    self.airborne = false;
+                }
+                None
+            }
+            Phase::Swing { leg } => {
+                let down = contacts[leg.index()];
+                if !down {
+                    self.airborne = true;
+                }
+                let end =
+                    if self.airborne && down && self.elapsed >= self.options.min_swing_s - 1e-9 {
+                        Some(SwingEnd::TouchDown)
+                    } else if self.elapsed >= self.options.max_swing_s - 1e-9 {
+                        Some(SwingEnd::Timeout)
+                    } else {
+                        None
+                    };
+                if end.is_some() {
+                    self.order_index = (self.order_index + 1) % CRAWL_ORDER.len();
+                    self.phase = Phase::Shift {
+                        next: CRAWL_ORDER[self.order_index],
+                    };
+                    self.elapsed = 0.0;
+                    self.steps_taken += 1;
+                }
+                end
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crawl_cycles_through_the_legs_with_touch_down_and_timeout() {
+        let mut g = GaitScheduler::new(GaitOptions::default()).unwrap();
+        let dt = 0.01;
+        let mut order = Vec::new();
+        for _ in 0..40 {
+            assert_eq!(g.update(dt, [true; 4]), None);
+        }
+        assert_eq!(g.phase(), Phase::Swing { leg: Leg::HR });
+        assert_eq!(g.stance(), StanceSet::without(Leg::HR));
+        order.push(g.leg());
+        // Lift off for 0.2 s, then touch down.
+        let mut air = [true; 4];
+        air[Leg::HR.index()] = false;
+        for _ in 0..20 {
+            assert_eq!(g.update(dt, air), None);
+        }
+        assert_eq!(g.update(dt, [true; 4]), Some(SwingEnd::TouchDown));
+        assert_eq!(g.phase(), Phase::Shift { next: Leg::FR });
+        // Next swing never leaves the ground: it times out after 0.8 s.
+        for _ in 0..40 {
+            g.update(dt, [true; 4]);
+        }
+        order.push(g.leg());
+        let mut ended = None;
+        for _ in 0..80 {
+            ended = ended.or(g.update(dt, [true; 4]));
+        }
+        assert_eq!(ended, Some(SwingEnd::Timeout));
+        assert_eq!(order, vec![Leg::HR, Leg::FR]);
+        assert_eq!(g.steps_taken(), 2);
+        assert!(GaitScheduler::new(GaitOptions {
+            min_swing_s: 2.0,
+            ..Default::default()
+        })
+        .is_err());
+    }
+}

@@ -1,0 +1,15 @@
+//! The crawl environments in plain Rust: [`CrawlEnv`] (one robot), [`CrawlBatch`] (many, stepped
+//! together on threads the batch owns), the gait scheduler, the observation layout and the
+//! options. The Python package wraps these as `littledog/Crawl-v0` and `littledog/JointCrawl-v0`.
+
+pub mod batch;
+pub mod crawl;
+pub mod gait;
+pub mod observation;
+pub mod options;
+
+pub use batch::{AutoReset, BatchStep, CrawlBatch};
+pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
+pub use gait::{GaitOptions, GaitScheduler, Phase, SwingEnd};
+pub use observation::OBS_DIM;
+pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};

@@ -1,0 +1,174 @@
+//! Options of the crawl environments, each with its documented default; `validate` rejects any
+//! value out of its domain with an error naming it.
+
+use super::gait::GaitOptions;
+use crate::cases::FallCriteria;
+use crate::controller::{ControllerKind, ControllerOptions};
+use crate::error::Error;
+use crate::sim::SimOptions;
+
+/// How actions drive the robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ActionMode {
+    /// `Crawl-v0`: 6-D (COM velocity, swing-foot velocity) mapped to the joints by one of the
+    /// paper's controllers.
+    Task(ControllerKind),
+    /// `JointCrawl-v0`: 12-D joint position targets around the home pose.
+    Joint,
+}
+
+impl ActionMode {
+    /// Action dimension: 6 or 12.
+    pub fn dim(self) -> usize {
+        match self {
+            ActionMode::Task(_) => 6,
+            ActionMode::Joint => 12,
+        }
+    }
+}
+
+/// Scales from the [-1, 1] action box to physical commands.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ActionScale {
+    /// COM velocity at |a| = 1 along (forward, left, up) of the body's heading, m/s. Default
+    /// (0.15, 0.10, 0.05): above the real robot's best crawl average (11.2 cm/s).
+    pub com_velocity: [f64; 3],
+    /// Swing-foot velocity at |a| = 1 along (forward, left, up), m/s. Default (0.6, 0.3, 0.4):
+    /// a 6 cm step in 0.1–0.2 s.
+    pub swing_velocity: [f64; 3],
+    /// Joint-target offset from the home pose at |a| = 1 (`JointCrawl-v0`), rad. Default 0.6.
+    pub joint_offset: f64,
+    /// How far the integrated COM and swing targets may run ahead of the measured positions,
+    /// m. Default 0.02 (keeps the task feedback from winding up while the robot lags).
+    pub target_lead: f64,
+}
+
+impl Default for ActionScale {
+    fn default() -> Self {
+        ActionScale {
+            com_velocity: [0.15, 0.10, 0.05],
+            swing_velocity: [0.6, 0.3, 0.4],
+            joint_offset: 0.6,
+            target_lead: 0.02,
+        }
+    }
+}
+
+/// Weights of the reward terms; the reward is their sum (see `RewardTerms`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RewardWeights {
+    /// Per m/s of COM velocity along the world +x, per step. Default 10 (so walking at
+    /// 10 cm/s earns 1 per step, ten times the alive bonus).
+    pub forward: f64,
+    /// Per control step alive (not terminated). Default 0.1.
+    pub alive: f64,
+    /// Per unit mean squared action. Default 0.02.
+    pub control: f64,
+    /// Per rad² of body tilt. Default 2.
+    pub tilt: f64,
+    /// Per metre of static stability margin, clipped to ±5 cm. Default 2.
+    pub stability: f64,
+}
+
+impl Default for RewardWeights {
+    fn default() -> Self {
+        RewardWeights {
+            forward: 10.0,
+            alive: 0.1,
+            control: 0.02,
+            tilt: 2.0,
+            stability: 2.0,
+        }
+    }
+}
+
+/// Everything that configures a crawl environment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvOptions {
+    /// Action mode (and, for `Task`, the controller). Default the hybrid controller.
+    pub mode: ActionMode,
+    /// Physics. Default [`SimOptions::default`] (1 ms physics, 100 Hz control).
+    pub sim: SimOptions,
+    /// Controller gains and limits. Default [`ControllerOptions::default`].
+    pub controller: ControllerOptions,
+    /// Gait phase durations.
+    pub gait: GaitOptions,
+    /// Action scaling.
+    pub scale: ActionScale,
+    /// Reward weights.
+    pub reward: RewardWeights,
+    /// Fall definition (the case table's).
+    pub fall: FallCriteria,
+    /// Uniform noise added to every home-pose joint angle at reset, rad. Default 0.02.
+    pub reset_noise: f64,
+}
+
+impl Default for EnvOptions {
+    fn default() -> Self {
+        EnvOptions {
+            mode: ActionMode::Task(ControllerKind::Hybrid),
+            sim: SimOptions::default(),
+            controller: ControllerOptions::default(),
+            gait: GaitOptions::default(),
+            scale: ActionScale::default(),
+            reward: RewardWeights::default(),
+            fall: FallCriteria::default(),
+            reset_noise: 0.02,
+        }
+    }
+}
+
+impl EnvOptions {
+    /// Fails on any value out of its domain.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.sim.validate()?;
+        self.controller.validate()?;
+        self.gait.validate()?;
+        let s = &self.scale;
+        for (name, v) in [
+            ("scale.com_velocity", &s.com_velocity),
+            ("scale.swing_velocity", &s.swing_velocity),
+        ] {
+            if v.iter()
+                .any(|x| !(x.is_finite() && *x >= 0.0 && *x <= 10.0))
+            {
+                return Err(Error::invalid(name, "entries must be in [0, 10] m/s"));
+            }
+        }
+        if !(s.joint_offset.is_finite() && s.joint_offset > 0.0 && s.joint_offset <= 3.5) {
+            return Err(Error::invalid(
+                "scale.joint_offset",
+                "must be in (0, 3.5] rad",
+            ));
+        }
+        if !(s.target_lead.is_finite() && s.target_lead > 0.0 && s.target_lead <= 1.0) {
+            return Err(Error::invalid("scale.target_lead", "must be in (0, 1] m"));
+        }
+        let w = &self.reward;
+        for (name, x) in [
+            ("reward.forward", w.forward),
+            ("reward.alive", w.alive),
+            ("reward.control", w.control),
+            ("reward.tilt", w.tilt),
+            ("reward.stability", w.stability),
+        ] {
+            if !x.is_finite() || x.abs() > 1e6 {
+                return Err(Error::invalid(
+                    name,
+                    format!("must be finite (|w| <= 1e6), got {x}"),
+                ));
+            }
+        }
+        let f = &self.fall;
+        if !(f.max_tilt.is_finite() && f.max_tilt > 0.0 && f.max_tilt <= std::f64::consts::PI) {
+            return Err(Error::invalid("fall.max_tilt", "must be in (0, π] rad"));
+        }
+        if !(f.min_height.is_finite() && (0.0..0.2).contains(&f.min_height)) {
+            return Err(Error::invalid("fall.min_height", "must be in [0, 0.2) m"));
+        }
+        if !(self.reset_noise.is_finite() && (0.0..=0.2).contains(&self.reset_noise)) {
+            return Err(Error::invalid("reset_noise", "must be in [0, 0.2] rad"));
+        }
+        Ok(())
+    }
+}

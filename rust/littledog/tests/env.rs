@@ -1,0 +1,144 @@
+//! The crawl environments: determinism, batched = single, bad actions change nothing, random
+//! policies stay finite, and the reward is the sum of its terms.
+
+use littledog::controller::ControllerKind;
+use littledog::env::{ActionMode, AutoReset, CrawlBatch, CrawlEnv, EnvOptions, OBS_DIM};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+fn actions(seed: u64, n: usize, dim: usize) -> Vec<Vec<f64>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..n)
+        .map(|_| (0..dim).map(|_| rng.random_range(-1.0..1.0)).collect())
+        .collect()
+}
+
+fn rollout(env: &mut CrawlEnv, seed: u64, acts: &[Vec<f64>]) -> Vec<u32> {
+    env.reset(Some(seed)).unwrap();
+    let mut trace = Vec::new();
+    let mut obs = vec![0.0f32; OBS_DIM];
+    for a in acts {
+        if env.done() {
+            env.reset(None).unwrap();
+        }
+        let out = env.step(a).unwrap();
+        env.observe(&mut obs);
+        trace.extend(obs.iter().map(|x| x.to_bits()));
+        trace.push((out.terms.total() as f32).to_bits());
+        trace.push(out.terminated as u32);
+    }
+    trace
+}
+
+#[test]
+fn same_seed_same_trajectory_and_reward_is_the_sum() {
+    for mode in [ActionMode::Task(ControllerKind::Hybrid), ActionMode::Joint] {
+        let opts = EnvOptions {
+            mode,
+            ..EnvOptions::default()
+        };
+        let acts = actions(1, 200, mode.dim());
+        let mut a = CrawlEnv::new(opts).unwrap();
+        let mut b = CrawlEnv::new(opts).unwrap();
+        assert_eq!(rollout(&mut a, 7, &acts), rollout(&mut b, 7, &acts));
+        assert_ne!(rollout(&mut a, 7, &acts), rollout(&mut b, 8, &acts));
+        let out = a.last_outcome().unwrap();
+        let t = out.terms;
+        assert_eq!(
+            t.total(),
+            t.forward + t.alive + t.control + t.tilt + t.stability
+        );
+    }
+}
+
+#[test]
+fn bad_actions_are_errors_and_change_nothing() {
+    let mut env = CrawlEnv::new(EnvOptions::default()).unwrap();
+    let acts = actions(2, 30, 6);
+    let reference = rollout(&mut env, 3, &acts);
+    env.reset(Some(3)).unwrap();
+    let mut trace = Vec::new();
+    let mut obs = vec![0.0f32; OBS_DIM];
+    for a in &acts {
+        assert!(env.step(&[0.0; 5]).is_err());
+        assert!(env.step(&[f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0]).is_err());
+        assert!(env.step(&[f64::INFINITY, 0.0, 0.0, 0.0, 0.0, 0.0]).is_err());
+        let out = env.step(a).unwrap();
+        env.observe(&mut obs);
+        trace.extend(obs.iter().map(|x| x.to_bits()));
+        trace.push((out.terms.total() as f32).to_bits());
+        trace.push(out.terminated as u32);
+    }
+    assert_eq!(trace, reference);
+}
+
+#[test]
+fn batch_equals_single_environments_for_any_thread_count() {
+    let opts = EnvOptions::default();
+    let n = 3;
+    let steps = 150;
+    let acts: Vec<Vec<Vec<f64>>> = (0..n).map(|i| actions(10 + i as u64, steps, 6)).collect();
+    let mut singles: Vec<Vec<f32>> = Vec::new();
+    for i in 0..n {
+        let mut env = CrawlEnv::new(opts).unwrap();
+        env.reset(Some(100 + i as u64)).unwrap();
+        let mut obs = vec![0.0f32; OBS_DIM];
+        let mut trace = Vec::new();
+        for a in &acts[i] {
+            if env.done() {
+                break;
+            }
+            env.step(a).unwrap();
+            env.observe(&mut obs);
+            trace.extend_from_slice(&obs);
+        }
+        singles.push(trace);
+    }
+    for threads in [1, 2, 3] {
+        let mut batch = CrawlBatch::new(n, opts, AutoReset::NextStep, None, threads).unwrap();
+        let seeds: Vec<Option<u64>> = (0..n).map(|i| Some(100 + i as u64)).collect();
+        batch.reset(&seeds).unwrap();
+        let mut traces = vec![Vec::new(); n];
+        let mut alive = vec![true; n];
+        for k in 0..steps {
+            let flat: Vec<f64> = (0..n).flat_map(|i| acts[i][k].clone()).collect();
+            let out = batch.step(&flat).unwrap();
+            for i in 0..n {
+                if alive[i] {
+                    traces[i].extend_from_slice(&out.obs[i * OBS_DIM..(i + 1) * OBS_DIM]);
+                    alive[i] = !(out.terminated[i] || out.truncated[i]);
+                }
+            }
+        }
+        for i in 0..n {
+            let bits = |v: &Vec<f32>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&traces[i]),
+                bits(&singles[i]),
+                "env {i}, {threads} threads"
+            );
+        }
+    }
+}
+
+#[test]
+fn random_policy_stays_finite_and_episodes_restart() {
+    let mut batch =
+        CrawlBatch::new(2, EnvOptions::default(), AutoReset::SameStep, Some(300), 2).unwrap();
+    batch.reset(&[Some(1), Some(2)]).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut ends = 0;
+    for _ in 0..1500 {
+        let a: Vec<f64> = (0..12).map(|_| rng.random_range(-1.0..1.0)).collect();
+        let out = batch.step(&a).unwrap();
+        assert!(out.obs.iter().all(|x| x.is_finite()));
+        assert!(out.rewards.iter().all(|x| x.is_finite()));
+        ends += out
+            .terminated
+            .iter()
+            .chain(&out.truncated)
+            .filter(|&&b| b)
+            .count();
+    }
+    assert!(ends >= 2, "episodes ended {ends} times");
+}

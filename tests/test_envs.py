@@ -1,0 +1,274 @@
+"""The Gymnasium environments: checkers, determinism, vector = singles, bad input, pickling,
+rendering, and long random runs."""
+
+import pickle
+import warnings
+
+import cloudpickle
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from gymnasium.vector import AutoresetMode
+
+import littledog  # noqa: F401  (registers the environments)
+from littledog.envs import CrawlEnv, CrawlVectorEnv, JointCrawlEnv
+
+IDS = ["littledog/Crawl-v0", "littledog/JointCrawl-v0"]
+
+
+def random_actions(env, n, seed=0):
+    rng = np.random.default_rng(seed)
+    return rng.uniform(-1, 1, (n, env.action_space.shape[-1]))
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_gymnasium_check_env_passes_without_warnings(env_id):
+    env = gym.make(env_id, render_mode="rgb_array", width=64, height=48).unwrapped
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env, skip_render_check=False)
+
+
+@pytest.mark.parametrize("cls", [CrawlEnv, JointCrawlEnv])
+def test_sb3_check_env_passes_without_warnings(cls):
+    from stable_baselines3.common.env_checker import check_env as sb3_check
+
+    env = cls()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sb3_check(env, warn=True)
+
+
+def test_make_from_a_fresh_interpreter_string():
+    env = gym.make("littledog:littledog/Crawl-v0")
+    assert env.spec.max_episode_steps == 2000
+    obs, info = env.reset(seed=1)
+    assert obs.shape == (60,) and obs.dtype == np.float32
+    assert {"swing_leg", "stability_margin", "x_position"} <= set(info)
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_same_seed_same_actions_same_run(env_id):
+    a, b = gym.make(env_id), gym.make(env_id)
+    actions = random_actions(a, 1000, seed=3)
+    runs = []
+    for env in (a, b):
+        obs, _ = env.reset(seed=42)
+        trace = [obs]
+        for act in actions:
+            obs, r, term, trunc, info = env.step(act)
+            trace.append((obs, r, term, trunc))
+            if term or trunc:
+                obs, _ = env.reset()
+                trace.append(obs)
+        runs.append(trace)
+    assert len(runs[0]) == len(runs[1])
+    for x, y in zip(runs[0], runs[1], strict=True):
+        if isinstance(x, tuple):
+            np.testing.assert_array_equal(x[0], y[0])
+            assert x[1:] == y[1:]
+        else:
+            np.testing.assert_array_equal(x, y)
+
+
+def test_reward_terms_add_up_exactly():
+    env = gym.make("littledog/Crawl-v0")
+    env.reset(seed=0)
+    for act in random_actions(env, 50):
+        _, r, term, trunc, info = env.step(act)
+        terms = [
+            "reward_forward",
+            "reward_alive",
+            "reward_control",
+            "reward_tilt",
+            "reward_stability",
+        ]
+        total = 0.0
+        for k in terms:
+            total += info[k]
+        assert r == total
+        if term:
+            break
+
+
+def test_vector_env_equals_single_envs():
+    n, steps, s = 3, 400, 10
+    venv = gym.make_vec("littledog/Crawl-v0", num_envs=n)
+    assert isinstance(venv, CrawlVectorEnv)
+    assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
+    actions = np.stack([random_actions(venv, steps, seed=i) for i in range(n)], axis=1)
+    vobs, _ = venv.reset(seed=s)
+    vtrace = [vobs]
+    for t in range(steps):
+        obs, rew, term, trunc, _ = venv.step(actions[t])
+        vtrace.append((obs, rew, term, trunc))
+    for i in range(n):
+        env = gym.make("littledog/Crawl-v0")
+        obs, _ = env.reset(seed=s + i)
+        np.testing.assert_array_equal(obs, vtrace[0][i])
+        ended = False
+        for t in range(steps):
+            if ended:
+                obs, _ = env.reset()
+                r, term, trunc = 0.0, False, False
+            else:
+                obs, r, term, trunc, _ = env.step(actions[t, i])
+            ended = term or trunc
+            vo, vr, vt, vu = vtrace[t + 1]
+            np.testing.assert_array_equal(obs, vo[i], err_msg=f"env {i} step {t}")
+            assert (r, term, trunc) == (vr[i], vt[i], vu[i])
+
+
+def test_same_step_autoreset_reports_final_observation():
+    venv = CrawlVectorEnv(num_envs=2, autoreset_mode="same_step", max_episode_steps=30)
+    venv.reset(seed=0)
+    for _ in range(30):
+        obs, _, term, trunc, infos = venv.step(np.zeros((2, 6)))
+    assert trunc.all() and not term.any()
+    assert infos["_final_obs"].all()
+    assert not np.array_equal(infos["final_obs"][0], obs[0])
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_bad_actions_raise_and_change_nothing(env_id):
+    env, ref = gym.make(env_id), gym.make(env_id)
+    env.reset(seed=5)
+    ref.reset(seed=5)
+    dim = env.action_space.shape[0]
+    for act in random_actions(env, 20, seed=9):
+        for bad in (
+            np.zeros(dim + 1),
+            np.zeros((1, dim)),
+            [np.nan] * dim,
+            [np.inf] + [0] * (dim - 1),
+        ):
+            with pytest.raises(ValueError):
+                env.step(bad)
+        with pytest.raises((TypeError, ValueError)):
+            env.step(["a"] * dim)
+        with pytest.raises((TypeError, ValueError)):
+            env.step(None)
+        out = env.step(list(act))  # a list of Python floats is accepted
+        expected = ref.step(act)
+        np.testing.assert_array_equal(out[0], expected[0])
+        assert out[1:4] == expected[1:4]
+        if out[2]:
+            break
+
+
+def test_out_of_range_actions_are_clipped():
+    a, b = gym.make("littledog/Crawl-v0"), gym.make("littledog/Crawl-v0")
+    a.reset(seed=1)
+    b.reset(seed=1)
+    big = np.array([5.0, -7.0, 0.3, 100.0, -2.0, 0.0])
+    oa = a.step(big)
+    ob = b.step(np.clip(big, -1, 1))
+    np.testing.assert_array_equal(oa[0], ob[0])
+    assert oa[1] == ob[1]
+
+
+def test_step_before_reset_and_after_close():
+    env = CrawlEnv()
+    with pytest.raises(ValueError, match="reset"):
+        env.step(np.zeros(6))
+    env.reset(seed=0)
+    env.close()
+    with pytest.raises(RuntimeError, match="closed"):
+        env.step(np.zeros(6))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"controller": "centering"}, "controller"),
+        ({"control_hz": 0.0}, "control_hz"),
+        ({"control_hz": 300.0}, "control_hz"),
+        ({"physics_dt": float("nan")}, "physics_dt"),
+        ({"friction": -1.0}, "friction"),
+        ({"reset_noise": 1.0}, "reset_noise"),
+        ({"forward_reward_weight": "big"}, "forward_reward_weight"),
+        ({"solver_iterations": 0}, "solver_iterations"),
+        ({"render_mode": "human"}, "render_mode"),
+        ({"width": 3}, "width"),
+    ],
+)
+def test_invalid_arguments_name_the_argument(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        CrawlEnv(**kwargs)
+
+
+def test_reset_options_and_vector_arguments():
+    env = CrawlEnv()
+    with pytest.raises(ValueError, match="options"):
+        env.reset(seed=0, options={"noise": 1})
+    with pytest.raises(ValueError, match="num_envs"):
+        CrawlVectorEnv(num_envs=0)
+    with pytest.raises(ValueError, match="autoreset_mode"):
+        CrawlVectorEnv(num_envs=2, autoreset_mode="sometimes")
+    with pytest.raises(ValueError, match="unknown arguments"):
+        CrawlVectorEnv(num_envs=2, bogus=1)
+    venv = CrawlVectorEnv(num_envs=2)
+    venv.reset(seed=0)
+    with pytest.raises(ValueError, match="shape"):
+        venv.step(np.zeros((3, 6)))
+    with pytest.raises(ValueError, match="NaN"):
+        venv.step(np.full((2, 6), np.nan))
+
+
+def test_cloudpickle_round_trip_mid_episode():
+    env = gym.make("littledog/Crawl-v0")
+    env.reset(seed=3)
+    acts = random_actions(env, 60, seed=4)
+    for a in acts[:50]:
+        env.step(a)
+    clone = cloudpickle.loads(cloudpickle.dumps(env))
+    for a in acts[50:]:
+        x, y = env.step(a), clone.step(a)
+        np.testing.assert_array_equal(x[0], y[0])
+        assert x[1:4] == y[1:4]
+    core = pickle.loads(pickle.dumps(env.unwrapped._env))
+    np.testing.assert_array_equal(core.observation(), env.unwrapped._env.observation())
+
+
+def test_async_vector_env_with_default_context():
+    venv = gym.vector.AsyncVectorEnv([lambda: gym.make("littledog/Crawl-v0")] * 2)
+    try:
+        obs, _ = venv.reset(seed=0)
+        assert obs.shape == (2, 60)
+        for _ in range(5):
+            obs, *_ = venv.step(np.zeros((2, 6)))
+        assert np.isfinite(obs).all()
+    finally:
+        venv.close()
+
+
+def test_render_returns_fresh_frames():
+    env = gym.make("littledog/Crawl-v0", render_mode="rgb_array", width=160, height=120)
+    env.reset(seed=0)
+    a = env.render()
+    env.step(np.zeros(6))
+    b = env.render()
+    assert a.shape == (120, 160, 3) and a.dtype == np.uint8
+    assert not np.shares_memory(a, b)
+    assert a.std() > 5
+    assert env.metadata["render_fps"] == 100
+
+
+def test_random_policy_long_run_stays_finite():
+    # 100,000 steps of a random policy; the fast physics settings keep this under a minute.
+    venv = CrawlVectorEnv(num_envs=4, physics_dt=0.005, solver_iterations=2, max_episode_steps=500)
+    obs, _ = venv.reset(seed=0)
+    rng = np.random.default_rng(0)
+    ends = 0
+    for _ in range(25_000):
+        obs, rew, term, trunc, _ = venv.step(rng.uniform(-1, 1, (4, 6)))
+        assert np.isfinite(obs).all() and np.isfinite(rew).all()
+        ends += int(term.sum() + trunc.sum())
+    assert ends > 10
+    # And a shorter run at the default settings.
+    venv = CrawlVectorEnv(num_envs=2)
+    venv.reset(seed=1)
+    for _ in range(2000):
+        obs, rew, *_ = venv.step(rng.uniform(-1, 1, (2, 6)))
+        assert np.isfinite(obs).all() and np.isfinite(rew).all()
