@@ -272,3 +272,29 @@ def test_random_policy_long_run_stays_finite():
     for _ in range(2000):
         obs, rew, *_ = venv.step(rng.uniform(-1, 1, (2, 6)))
         assert np.isfinite(obs).all() and np.isfinite(rew).all()
+
+
+def test_registration_from_a_fresh_interpreter():
+    import subprocess
+    import sys
+
+    code = (
+        "import gymnasium as gym; env = gym.make('littledog:littledog/Crawl-v0'); "
+        "obs, _ = env.reset(seed=0); print(obs.shape, env.spec.max_episode_steps)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "(60,) 2000"
+
+
+def test_forked_workers_after_the_parent_used_a_batch():
+    # The batch's threads live only inside each call, so a fork after use cannot hang.
+    parent = CrawlVectorEnv(num_envs=2, threads=2)
+    parent.reset(seed=0)
+    parent.step(np.zeros((2, 6)))
+    venv = gym.vector.AsyncVectorEnv([lambda: gym.make("littledog/Crawl-v0")] * 2)
+    try:
+        venv.reset(seed=1)
+        obs, *_ = venv.step(np.zeros((2, 6)))
+        assert np.isfinite(obs).all()
+    finally:
+        venv.close()

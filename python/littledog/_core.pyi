@@ -70,3 +70,51 @@ class Controller:
         swing_velocity: ArrayLike | None = None,
         body_yaw: float = 0.0,
     ) -> dict[str, object]: ...
+
+class CrawlEnv:
+    """One Rust crawl environment (wrapped by littledog.envs.CrawlEnv)."""
+
+    def __init__(
+        self,
+        mode: str,
+        physics_dt: float,
+        control_dt: float,
+        solver_iterations: int,
+        friction: float,
+        reset_noise: float,
+        reward: tuple[float, float, float, float, float],
+    ) -> None: ...
+    @property
+    def action_dim(self) -> int: ...
+    @property
+    def obs_dim(self) -> int: ...
+    def reset(self, seed: int | None = None) -> NDArray[np.float32]: ...
+    def observation(self) -> NDArray[np.float32]: ...
+    def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], float, bool, dict]: ...
+    def info(self) -> dict: ...
+    def render(self, width: int, height: int) -> NDArray[np.uint8]: ...
+    def episode(self) -> tuple[int, NDArray[np.float64]]: ...
+
+class CrawlBatch:
+    """Many Rust crawl environments stepped in one call (wrapped by littledog.envs)."""
+
+    def __init__(
+        self,
+        num_envs: int,
+        mode: str,
+        physics_dt: float,
+        control_dt: float,
+        solver_iterations: int,
+        friction: float,
+        reset_noise: float,
+        reward: tuple[float, float, float, float, float],
+        same_step_autoreset: bool,
+        max_episode_steps: int | None,
+        threads: int,
+    ) -> None: ...
+    @property
+    def num_envs(self) -> int: ...
+    @property
+    def action_dim(self) -> int: ...
+    def reset(self, seeds: list[int | None]) -> NDArray[np.float32]: ...
+    def step(self, actions: ArrayLike) -> dict[str, NDArray]: ...
