@@ -87,6 +87,7 @@ def test_array_likes_are_accepted_and_results_are_fresh(robot):
         ({"q": np.zeros((12, 1))}, r"q must have shape \[12\]"),
         ({"q": [math.nan] + [0.0] * 11}, "q contains NaN"),
         ({"q": ["a"] * 12}, "q must be a real-valued array"),
+        ({"q": np.zeros(12, complex)}, "q must be real-valued"),
         ({"base_position": [0, 0]}, "base_position must have shape"),
         ({"base_position": [0, math.inf, 0]}, "base_position contains NaN or infinite"),
         ({"base_quaternion_wxyz": [1, 0, 0]}, "base_quaternion_wxyz must have shape"),

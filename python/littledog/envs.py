@@ -119,6 +119,8 @@ def _renamed(err: ValueError) -> ValueError:
 
 def _action(action: Any, dim: int, name: str = "action") -> np.ndarray:
     """Any real array-like of shape (dim,) as float64 clipped to [-1, 1]; else ValueError."""
+    if np.iscomplexobj(action):
+        raise ValueError(f"{name} must be real-valued, got complex values")
     try:
         a = np.asarray(action, dtype=np.float64)
     except (TypeError, ValueError) as e:
@@ -299,6 +301,12 @@ class CrawlEnv(gym.Env):
         obs, reward, terminated, info = self._env.step(a)
         return obs, float(reward), bool(terminated), False, info
 
+    def push(self, impulse) -> None:
+        """Pushes the body with a linear impulse (3,) in N·s, world frame, before the next
+        step (a disturbance for robustness tests; not replayed when pickling)."""
+        self._check_open()
+        self._env.push(np.asarray(impulse, dtype=np.float64))
+
     def render(self):
         if self.render_mode != "rgb_array":
             return None
@@ -454,6 +462,8 @@ class CrawlVectorEnv(VectorEnv):
     def step(self, actions):
         if self._closed:
             raise RuntimeError("the environment is closed")
+        if np.iscomplexobj(actions):
+            raise ValueError("actions must be real-valued, got complex values")
         try:
             a = np.asarray(actions, dtype=np.float64)
         except (TypeError, ValueError) as e:
@@ -485,6 +495,16 @@ class CrawlVectorEnv(VectorEnv):
                 infos["final_obs"] = final
                 infos["_final_obs"] = ended.copy()
         return out["obs"], out["rewards"], out["terminated"], out["truncated"], infos
+
+    def push(self, index: int, impulse) -> None:
+        """Pushes environment ``index`` with a linear impulse (3,) in N·s, world frame."""
+        if self._closed:
+            raise RuntimeError("the environment is closed")
+        if isinstance(index, bool) or not isinstance(index, int | np.integer):
+            raise ValueError(f"index must be an int, got {index!r}")
+        if not 0 <= int(index) < self.num_envs:
+            raise ValueError(f"index must be in [0, {self.num_envs}), got {index!r}")
+        self._batch.push(int(index), np.asarray(impulse, dtype=np.float64))
 
     def close_extras(self, **kwargs):
         self._closed = True

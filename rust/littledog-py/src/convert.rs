@@ -22,6 +22,11 @@ pub fn to_py(e: Error) -> PyErr {
 /// `obj` as a flat float64 vector of `shape`, or a `ValueError` naming `name`.
 pub fn real_array(obj: &Bound<'_, PyAny>, name: &str, shape: &[usize]) -> PyResult<Vec<f64>> {
     let np = obj.py().import("numpy")?;
+    if np.call_method1("iscomplexobj", (obj,))?.is_truthy()? {
+        return Err(PyValueError::new_err(format!(
+            "{name} must be real-valued, got complex values"
+        )));
+    }
     let converted = np
         .call_method1("asarray", (obj, "float64"))
         .map_err(|e| PyValueError::new_err(format!("{name} must be a real-valued array: {e}")))?;

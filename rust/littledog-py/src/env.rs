@@ -207,6 +207,12 @@ impl PyCrawlEnv {
         PyArray1::from_vec(py, frame).reshape([height as usize, width as usize, 3])
     }
 
+    /// Pushes the body with a linear impulse (3,) in N·s, world frame, before the next step.
+    fn push(&mut self, impulse: &Bound<'_, PyAny>) -> PyResult<()> {
+        let v = crate::convert::vector3(impulse, "impulse")?;
+        self.inner.push(&v).map_err(to_py)
+    }
+
     /// Seed of the current episode and the actions since its reset (flattened float64).
     fn episode<'py>(&self, py: Python<'py>) -> (u64, Bound<'py, PyArray1<f64>>) {
         let (seed, actions) = self.inner.episode();
@@ -353,6 +359,12 @@ impl PyCrawlBatch {
     #[getter]
     fn action_dim(&self) -> usize {
         self.inner.action_dim()
+    }
+
+    /// Pushes environment `index` with a linear impulse (3,) in N·s, world frame.
+    fn push(&mut self, index: usize, impulse: &Bound<'_, PyAny>) -> PyResult<()> {
+        let v = crate::convert::vector3(impulse, "impulse")?;
+        self.inner.push(index, &v).map_err(to_py)
     }
 
     /// Resets all; `seeds` a list of `num_envs` ints or Nones. Returns (num_envs, 60) float32.

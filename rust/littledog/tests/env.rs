@@ -142,3 +142,39 @@ fn random_policy_stays_finite_and_episodes_restart() {
     }
     assert!(ends >= 2, "episodes ended {ends} times");
 }
+
+#[test]
+fn a_blow_up_ends_the_episode_as_diverged_and_spares_the_other_envs() {
+    let opts = EnvOptions::default();
+    let acts = actions(20, 40, 12);
+    let run = |push: bool| {
+        let mut batch = CrawlBatch::new(2, opts, AutoReset::NextStep, None, 2).unwrap();
+        batch.reset(&[Some(1), Some(2)]).unwrap();
+        let mut outs = Vec::new();
+        for (k, a) in acts.iter().enumerate() {
+            if push && k == 20 {
+                batch
+                    .push(0, &nalgebra::Vector3::new(1e4, 0.0, 3e4))
+                    .unwrap();
+            }
+            outs.push(batch.step(a).unwrap());
+        }
+        outs
+    };
+    let quiet = run(false);
+    let pushed = run(true);
+    let hit = &pushed[20];
+    assert!(
+        hit.diverged[0] && hit.terminated[0],
+        "the pushed env diverged"
+    );
+    assert!(hit.obs.iter().all(|x| x.is_finite()));
+    assert_eq!(hit.rewards[0], 0.0);
+    // Environment 1 never noticed; environment 0 restarted on the next step.
+    for (q, p) in quiet.iter().zip(&pushed) {
+        assert_eq!(q.obs[OBS_DIM..], p.obs[OBS_DIM..]);
+        assert_eq!(q.rewards[1], p.rewards[1]);
+    }
+    assert!(pushed[21].reset[0]);
+    assert!(pushed.iter().all(|o| o.obs.iter().all(|x| x.is_finite())));
+}

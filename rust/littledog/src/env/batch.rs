@@ -115,6 +115,15 @@ impl CrawlBatch {
         &self.envs
     }
 
+    /// Pushes environment `index`'s body with a linear impulse (N·s, world frame).
+    pub fn push(&mut self, index: usize, impulse: &nalgebra::Vector3<f64>) -> Result<(), Error> {
+        let n = self.envs.len();
+        self.envs
+            .get_mut(index)
+            .ok_or_else(|| Error::invalid("index", format!("must be in 0..{n}, got {index}")))?
+            .push(impulse)
+    }
+
     /// Resets every environment; `seeds[i]` seeds environment i (None: continue its stream).
     /// Returns the observations, `n × OBS_DIM`.
     pub fn reset(&mut self, seeds: &[Option<u64>]) -> Result<Vec<f32>, Error> {

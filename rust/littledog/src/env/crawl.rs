@@ -54,7 +54,8 @@ pub struct StepOutcome {
     pub terms: RewardTerms,
     /// The robot fell (or the simulation diverged): the episode ends.
     pub terminated: bool,
-    /// The simulation or the IK blew up (non-finite or absurd values); implies `terminated`.
+    /// The simulation or the IK blew up (non-finite or absurd values, or an IK step that could
+    /// not be solved); implies `terminated`.
     pub diverged: bool,
     /// A swing ended this step, and how.
     pub swing_end: Option<SwingEnd>,
@@ -340,7 +341,9 @@ impl CrawlEnv {
             }
         }
         let after = self.sim.state().clone();
-        if !state_is_sane(&after) {
+        // A blow-up: non-finite or absurd state, or IK that could not be solved (degenerate
+        // stance or singular Jacobians).
+        if after.diverged || !state_is_sane(&after) || ik_failed {
             diverged = true;
         }
         let prev_leg = self.gait.leg();
@@ -377,6 +380,18 @@ impl CrawlEnv {
         };
         self.last_outcome = Some(outcome);
         Ok(outcome)
+    }
+
+    /// Pushes the body with a linear impulse (N·s, world frame) before the next step; see
+    /// [`Simulation::push`]. Pushes are not recorded for pickling.
+    pub fn push(&mut self, impulse: &Vector3<f64>) -> Result<(), Error> {
+        if self.done {
+            return Err(Error::invalid(
+                "push",
+                "the episode has ended: call reset() first",
+            ));
+        }
+        self.sim.push(impulse)
     }
 
     /// This episode's seed and the actions taken since its reset (flattened, as given): with

@@ -45,6 +45,9 @@ pub struct SimState {
     pub zmp: Option<Vector2<f64>>,
     /// Whether the body box or a knee touches the ground.
     pub non_foot_contact: bool,
+    /// The physics blew up (non-finite state, or the engine failed): the readout is the last
+    /// finite one and stepping does nothing until the next reset.
+    pub diverged: bool,
 }
 
 impl Default for SimState {
@@ -66,6 +69,7 @@ impl Default for SimState {
             com: Vector3::zeros(),
             zmp: None,
             non_foot_contact: false,
+            diverged: false,
         }
     }
 }

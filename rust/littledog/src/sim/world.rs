@@ -89,6 +89,9 @@ pub struct Simulation {
     kp: JointVector,
     kd: JointVector,
     state: SimState,
+    /// Impulse to apply during the next physics step (as force × dt: rapier's multibody
+    /// dynamics reads link forces, not impulses).
+    pending_push: Vector3<f64>,
 }
 
 impl Simulation {
@@ -105,6 +108,7 @@ impl Simulation {
             kp,
             kd,
             state: SimState::default(),
+            pending_push: Vector3::zeros(),
         };
         sim.reset(&model.home_pose(), 0.0, 0.0, 0.0)?;
         Ok(sim)
@@ -293,6 +297,15 @@ impl Simulation {
         &self.state
     }
 
+    /// Adds a linear impulse (N·s, world frame) to the body at its centre: an external push,
+    /// felt at the next physics step. The impulse must be finite; an absurd one (used by the
+    /// tests to provoke a blow-up) is applied as given.
+    pub fn push(&mut self, impulse: &Vector3<f64>) -> Result<(), Error> {
+        crate::error::ensure_finite("impulse", impulse.iter())?;
+        self.pending_push += impulse;
+        Ok(())
+    }
+
     /// Places the robot at rest with joint angles `q`, its body level at yaw `yaw` over
     /// (`x`, `y`), and its lowest foot just above the ground; servo targets are set to `q`.
     /// The world is rebuilt from scratch (rapier keeps warm-start impulses and contact caches
@@ -309,6 +322,7 @@ impl Simulation {
         let (world, handles, _, _) = Self::build(&self.model, &self.options)?;
         self.world = world;
         self.handles = handles;
+        self.pending_push = Vector3::zeros();
         let kin = Kinematics::new(&self.model, q);
         let lowest = kin.feet.iter().map(|f| f.z).fold(f64::INFINITY, f64::min);
         let z = -lowest + self.model.foot_radius + PLACEMENT_GAP;
@@ -392,18 +406,45 @@ impl Simulation {
         let n = self.options.substeps();
         let mut force_sum = [Vector3::zeros(); NUM_LEGS];
         let inv_dt = 1.0 / self.world.integration_parameters.dt as f64;
-        for _ in 0..n {
-            self.world.step();
-            for (i, foot) in self.handles.feet.iter().enumerate() {
-                if let Some(pair) = self
-                    .world
-                    .narrow_phase
-                    .contact_pair(*foot, self.handles.ground)
-                {
-                    let sign = if pair.collider2 == *foot { 1.0 } else { -1.0 };
-                    force_sum[i] += v64(pair.total_impulse()) * (sign * inv_dt);
+        if !self.state.diverged {
+            for k in 0..n {
+                let pushing = k == 0 && self.pending_push != Vector3::zeros();
+                if pushing {
+                    let force = self.pending_push / self.options.physics_dt;
+                    self.world.bodies[self.handles.body].add_force(v32(&force), true);
+                }
+                // rapier panics (e.g. clamping with NaN bounds in its motor constraints) once
+                // its state is no longer finite: treat that as the blow-up it is.
+                let stepped =
+                    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.world.step()));
+                if pushing {
+                    self.world.bodies[self.handles.body].reset_forces(true);
+                    self.pending_push = Vector3::zeros();
+                }
+                let body = &self.world.bodies[self.handles.body];
+                let finite = body.translation().is_finite()
+                    && body.linvel().is_finite()
+                    && body.angvel().is_finite();
+                if stepped.is_err() || !finite {
+                    self.state.diverged = true;
+                    break;
+                }
+                for (i, foot) in self.handles.feet.iter().enumerate() {
+                    if let Some(pair) = self
+                        .world
+                        .narrow_phase
+                        .contact_pair(*foot, self.handles.ground)
+                    {
+                        let sign = if pair.collider2 == *foot { 1.0 } else { -1.0 };
+                        force_sum[i] += v64(pair.total_impulse()) * (sign * inv_dt);
+                    }
                 }
             }
+        }
+        if self.state.diverged {
+            // Keep the last finite readout; only the time advances.
+            self.state.time += n as f64 * self.options.physics_dt;
+            return Ok(());
         }
         let time = self.state.time + n as f64 * self.options.physics_dt;
         let mean = force_sum.map(|f| f / n as f64);

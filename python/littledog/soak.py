@@ -1,0 +1,73 @@
+"""Soak run: many random-policy steps across a batch, with resident memory sampled.
+
+Usage::
+
+    python -m littledog.soak --steps 1000000 --num-envs 4 [--physics-dt 0.005 --solver-iterations 2]
+
+Prints the resident set size (from /proc/self/statm) every ``--every`` batched steps and the
+growth between the first sample after warm-up and the last; checks every observation and reward
+for non-finite values. Exits non-zero on a non-finite value or when memory grew by more than
+``--max-growth-mib``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import time
+
+import numpy as np
+
+from littledog.envs import CrawlVectorEnv
+
+
+def rss_mib() -> float:
+    """Resident set size of this process, MiB (Linux)."""
+    with open("/proc/self/statm") as f:
+        pages = int(f.read().split()[1])
+    return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m littledog.soak", description=__doc__)
+    p.add_argument("--steps", type=int, default=1_000_000, help="environment steps in all")
+    p.add_argument("--num-envs", type=int, default=4)
+    p.add_argument("--physics-dt", type=float, default=0.001)
+    p.add_argument("--solver-iterations", type=int, default=4)
+    p.add_argument("--every", type=int, default=2_000, help="batched steps between samples")
+    p.add_argument("--max-growth-mib", type=float, default=8.0)
+    p.add_argument("--seed", type=int, default=0)
+    args = p.parse_args(argv)
+    venv = CrawlVectorEnv(
+        num_envs=args.num_envs,
+        physics_dt=args.physics_dt,
+        solver_iterations=args.solver_iterations,
+    )
+    venv.reset(seed=args.seed)
+    rng = np.random.default_rng(args.seed)
+    batched = args.steps // args.num_envs
+    samples: list[tuple[int, float]] = []
+    episodes = 0
+    start = time.perf_counter()
+    for k in range(1, batched + 1):
+        obs, rewards, term, trunc, _ = venv.step(rng.uniform(-1, 1, (args.num_envs, 6)))
+        if not (np.isfinite(obs).all() and np.isfinite(rewards).all()):
+            print(f"non-finite value at batched step {k}")
+            return 1
+        episodes += int(term.sum() + trunc.sum())
+        if k % args.every == 0 or k == batched:
+            samples.append((k * args.num_envs, rss_mib()))
+            print(f"steps {samples[-1][0]:>9}  rss {samples[-1][1]:8.1f} MiB  episodes {episodes}")
+    wall = time.perf_counter() - start
+    warm = samples[min(1, len(samples) - 1)][1]
+    growth = samples[-1][1] - warm
+    total = batched * args.num_envs
+    print(
+        f"{total} steps in {wall:.0f} s ({total / wall:.0f}/s), "
+        f"{episodes} episodes ended, RSS growth after warm-up {growth:+.1f} MiB"
+    )
+    return 0 if growth <= args.max_growth_mib else 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
