@@ -8,7 +8,7 @@
 //! foot centre (offset `knee_to_foot`). Rotations are right-handed: R_x(q_roll), then
 //! R_y(q_pitch), then R_y(q_knee).
 
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 use crate::model::LegParams;
 
@@ -35,11 +35,13 @@ pub struct LegChain {
 }
 
 fn rot_x(a: f64) -> Matrix3<f64> {
-    *Rotation3::from_axis_angle(&Vector3::x_axis(), a).matrix()
+    let (s, c) = a.sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
 fn rot_y(a: f64) -> Matrix3<f64> {
-    *Rotation3::from_axis_angle(&Vector3::y_axis(), a).matrix()
+    let (s, c) = a.sin_cos();
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
 impl LegChain {
@@ -134,6 +136,15 @@ mod tests {
             let sy = if leg.is_left() { 1.0 } else { -1.0 };
             let expected = Vector3::new(sx * 0.0667, sy * 0.0735, -0.1354);
             assert!((f - expected).amax() < 6e-4, "{leg:?}: {f:?}");
+        }
+    }
+
+    #[test]
+    fn rotations_match_nalgebra() {
+        for a in [-2.0, -0.3, 0.0, 0.7, 3.0] {
+            let rx = *nalgebra::Rotation3::from_axis_angle(&Vector3::x_axis(), a).matrix();
+            let ry = *nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), a).matrix();
+            assert!((rot_x(a) - rx).amax() < 1e-15 && (rot_y(a) - ry).amax() < 1e-15);
         }
     }
 

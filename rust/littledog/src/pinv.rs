@@ -47,14 +47,31 @@ pub fn min_eigenvalue_sym3(g: &Matrix3<f64>) -> f64 {
     q + 2.0 * p * (phi + 2.0 * std::f64::consts::PI / 3.0).cos()
 }
 
+/// Whether the symmetric 3×3 matrix `g − t·I` is positive definite (Sylvester's criterion on
+/// its leading minors), i.e. whether every eigenvalue of `g` exceeds `t`. No square roots or
+/// trigonometry: the common case of [`damped_pinv`] needs only this test.
+fn exceeds(g: &Matrix3<f64>, t: f64) -> bool {
+    let a = g[(0, 0)] - t;
+    let b = g[(1, 1)] - t;
+    let c = g[(2, 2)] - t;
+    let (d, e, f) = (g[(0, 1)], g[(0, 2)], g[(1, 2)]);
+    a > 0.0
+        && a * b - d * d > 0.0
+        && a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e) > 0.0
+}
+
 /// Damped right pseudo-inverse of a 3×N matrix, and the damping λ² it used.
 pub fn damped_pinv<const N: usize>(
     j: &SMatrix<f64, 3, N>,
     opts: &PinvOptions,
 ) -> (SMatrix<f64, N, 3>, f64) {
     let g = j * j.transpose();
-    let sigma_min_sq = min_eigenvalue_sym3(&g).max(0.0);
     let eps_sq = opts.threshold * opts.threshold;
+    let sigma_min_sq = if exceeds(&g, eps_sq) {
+        eps_sq
+    } else {
+        min_eigenvalue_sym3(&g).max(0.0)
+    };
     let lambda_sq = if sigma_min_sq >= eps_sq {
         0.0
     } else {
@@ -94,6 +111,26 @@ mod tests {
         // Moore–Penrose: P A is symmetric.
         let pa = p * a;
         assert!((pa - pa.transpose()).amax() < 1e-12);
+    }
+
+    #[test]
+    fn definiteness_test_agrees_with_the_smallest_eigenvalue() {
+        let mut x: u64 = 7;
+        let mut r = || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((x >> 11) as f64) / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..20000 {
+            let a = Matrix3x4::from_fn(|_, _| r() * 0.1);
+            let g = a * a.transpose();
+            let t = r().abs() * 1e-3;
+            let lmin = SymmetricEigen::new(g).eigenvalues.min();
+            if (lmin - t).abs() > 1e-12 {
+                assert_eq!(super::exceeds(&g, t), lmin > t, "{g} {t} {lmin}");
+            }
+        }
     }
 
     #[test]

@@ -42,6 +42,23 @@ enum Command {
         )]
         com_velocity: Vec<f64>,
     },
+    /// Environment step speed: steps per second, simulated seconds per wall-clock second, and
+    /// the share of time in physics, IK and the rest, for each physics time step.
+    Bench {
+        /// Environment steps per setting.
+        #[arg(long, default_value_t = 3000)]
+        steps: u64,
+        /// Physics time steps to measure, s (comma-separated; the first is the default 1 ms).
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "0.001,0.0005,0.002,0.005"
+        )]
+        dt: Vec<f64>,
+        /// rapier solver iterations (default: the simulation's, 4).
+        #[arg(long)]
+        solver_iterations: Option<usize>,
+    },
     /// Run the paper's four test cases with its three controllers in the simulation: print
     /// the table and write DIR/cases.csv and DIR/series/*.csv.
     Cases {
@@ -202,6 +219,61 @@ fn cases(args: CasesArgs) -> Result<(), String> {
     Ok(())
 }
 
+fn bench(steps: u64, dts: &[f64], iterations: Option<usize>) -> Result<(), String> {
+    use littledog::env::{CrawlEnv, EnvOptions};
+    println!(
+        "{:>8} {:>6} {:>12} {:>10} {:>9} {:>7} {:>7}",
+        "dt_ms", "iters", "steps/s", "sim_s/s", "physics", "ik", "rest"
+    );
+    for &dt in dts {
+        let mut opts = EnvOptions::default();
+        opts.sim.physics_dt = dt;
+        if let Some(n) = iterations {
+            opts.sim.solver_iterations = n;
+        }
+        let mut env = CrawlEnv::new(opts).map_err(|e| e.to_string())?;
+        env.reset(Some(0)).map_err(|e| e.to_string())?;
+        // A running gait: a forward COM push and a forward-up swing, not the home pose.
+        let action = |k: u64| {
+            let p = (k as f64 * 0.05).sin();
+            [0.4, 0.1 * p, 0.0, 0.5, 0.0, 0.3 * p]
+        };
+        for k in 0..100 {
+            if env.done() {
+                env.reset(None).map_err(|e| e.to_string())?;
+            }
+            env.step(&action(k)).map_err(|e| e.to_string())?;
+        }
+        env.reset_timings();
+        let started = std::time::Instant::now();
+        let mut resets = 0.0;
+        for k in 0..steps {
+            if env.done() {
+                let t = std::time::Instant::now();
+                env.reset(None).map_err(|e| e.to_string())?;
+                resets += t.elapsed().as_secs_f64();
+            }
+            env.step(&action(k)).map_err(|e| e.to_string())?;
+        }
+        let wall = started.elapsed().as_secs_f64();
+        let t = env.timings();
+        let rest = wall - t.physics - t.controller;
+        let _ = resets;
+        println!(
+            "{:>8} {:>6} {:>12.0} {:>10.2} {:>8.1}% {:>6.1}% {:>6.1}%",
+            dt * 1e3,
+            opts.sim.solver_iterations,
+            steps as f64 / wall,
+            steps as f64 * opts.sim.control_dt / wall,
+            100.0 * t.physics / wall,
+            100.0 * t.controller / wall,
+            100.0 * rest / wall
+        );
+    }
+    println!("(one hybrid Crawl-v0 environment on one thread; 'rest' includes resets, gait, reward, readout)");
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -221,6 +293,11 @@ fn main() -> ExitCode {
             controller,
             com_velocity,
         } => step(&controller, &com_velocity),
+        Command::Bench {
+            steps,
+            dt,
+            solver_iterations,
+        } => bench(steps, &dt, solver_iterations),
         Command::Cases {
             out,
             dt,

@@ -9,6 +9,8 @@
 //! velocity are built the same way from a[3..6], during four-foot phases that part of the action
 //! is ignored. The controller turns the command into q̇, integrated into the servo targets.
 
+use std::time::Instant;
+
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -63,6 +65,20 @@ pub struct StepOutcome {
     pub limit_activations: usize,
 }
 
+/// Wall time spent in each part of [`CrawlEnv::step`], accumulated since the last reset of
+/// the timings (for `littledog bench`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepTimings {
+    /// Steps timed.
+    pub steps: u64,
+    /// In the physics engine (`Simulation::step`), s.
+    pub physics: f64,
+    /// In the controller (kinematics, whole-body Jacobians, pseudo-inverses), s.
+    pub controller: f64,
+    /// The whole step, s.
+    pub total: f64,
+}
+
 /// One LittleDog crawl environment.
 pub struct CrawlEnv {
     options: EnvOptions,
@@ -82,6 +98,7 @@ pub struct CrawlEnv {
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
     history: Vec<f64>,
+    timings: StepTimings,
 }
 
 impl CrawlEnv {
@@ -112,6 +129,7 @@ impl CrawlEnv {
             last_outcome: None,
             episode_seed: 0,
             history: Vec::new(),
+            timings: StepTimings::default(),
         };
         env.reset(Some(0))?;
         env.done = true;
@@ -258,6 +276,9 @@ impl CrawlEnv {
             ));
         }
         crate::error::ensure_finite("action", action.iter())?;
+        let started = Instant::now();
+        let mut physics = 0.0;
+        let mut control = 0.0;
         let a: Vec<f64> = action.iter().map(|x| x.clamp(-1.0, 1.0)).collect();
         let dt = self.options.sim.control_dt;
         let before = self.sim.state().clone();
@@ -272,7 +293,9 @@ impl CrawlEnv {
                 let target =
                     JointVector::from_fn(|j, _| (home[j] + a[j] * scale).clamp(lo[j], hi[j]));
                 self.q_cmd = target;
+                let t = Instant::now();
                 self.sim.step(&target, &JointVector::zeros())?;
+                physics += t.elapsed().as_secs_f64();
             }
             ActionMode::Task(_) => {
                 let sc = self.options.scale;
@@ -322,7 +345,11 @@ impl CrawlEnv {
                     .controller
                     .as_ref()
                     .expect("task mode has a controller");
-                match controller.solve(&cmd, &measured) {
+                let t = Instant::now();
+                let solved = controller.solve(&cmd, &measured);
+                control += t.elapsed().as_secs_f64();
+                let t = Instant::now();
+                match solved {
                     Ok(sol) => {
                         limit_activations = sol.limit_activations();
                         let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
@@ -338,6 +365,7 @@ impl CrawlEnv {
                         self.sim.step(&self.q_cmd, &JointVector::zeros())?;
                     }
                 }
+                physics += t.elapsed().as_secs_f64();
             }
         }
         let after = self.sim.state().clone();
@@ -379,7 +407,21 @@ impl CrawlEnv {
             limit_activations,
         };
         self.last_outcome = Some(outcome);
+        self.timings.steps += 1;
+        self.timings.physics += physics;
+        self.timings.controller += control;
+        self.timings.total += started.elapsed().as_secs_f64();
         Ok(outcome)
+    }
+
+    /// Time spent in each part of `step` since the last [`CrawlEnv::reset_timings`].
+    pub fn timings(&self) -> StepTimings {
+        self.timings
+    }
+
+    /// Zeroes the step timings.
+    pub fn reset_timings(&mut self) {
+        self.timings = StepTimings::default();
     }
 
     /// Pushes the body with a linear impulse (N·s, world frame) before the next step; see

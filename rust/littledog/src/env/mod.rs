@@ -9,7 +9,7 @@ pub mod observation;
 pub mod options;
 
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
-pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
+pub use crawl::{CrawlEnv, RewardTerms, StepOutcome, StepTimings};
 pub use gait::{GaitOptions, GaitScheduler, Phase, SwingEnd};
 pub use observation::OBS_DIM;
 pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};
