@@ -1,0 +1,130 @@
+"""Step speed from Python, side by side in one process.
+
+Usage::
+
+    python -m littledog.bench [--steps 3000] [--num-envs 4]
+
+Measures (medians of ``--repeats`` runs, one process, same machine):
+
+- the Rust core alone (``littledog._core.CrawlEnv.step``) and the single Gymnasium environment
+  through ``gymnasium.make``: steps/s and the Python overhead per step (their difference);
+- the vector environment (``gymnasium.make_vec``) on 1 thread and on all threads: steps/s and
+  the ratio;
+- the SB3 adapter (``littledog.sb3.CrawlVecEnv``): steps/s;
+- when ``gymnasium[mujoco]`` is installed, Ant-v5 through ``gymnasium.make`` and ``make_vec``
+  in the same process, and the ratios (littledog / Ant) in steps/s and simulated s/s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+import gymnasium as gym
+import numpy as np
+
+import littledog  # noqa: F401  (registers the environments)
+
+
+def _median_rate(fn, repeats: int) -> float:
+    return statistics.median(fn() for _ in range(repeats))
+
+
+def single_rate(env, steps: int, actions: np.ndarray) -> float:
+    env.reset(seed=0)
+    t = time.perf_counter()
+    for k in range(steps):
+        _, _, term, trunc, _ = env.step(actions[k % len(actions)])
+        if term or trunc:
+            env.reset()
+    return steps / (time.perf_counter() - t)
+
+
+def core_rate(steps: int, actions: np.ndarray) -> float:
+    env = gym.make("littledog/Crawl-v0").unwrapped._env
+    env.reset(0)
+    t = time.perf_counter()
+    for k in range(steps):
+        _, _, term, _ = env.step(actions[k % len(actions)])
+        if term:
+            env.reset(None)
+    return steps / (time.perf_counter() - t)
+
+
+def vector_rate(venv, steps: int, n: int, actions: np.ndarray) -> float:
+    venv.reset(seed=0)
+    batched = max(1, steps // n)
+    t = time.perf_counter()
+    for k in range(batched):
+        venv.step(np.broadcast_to(actions[k % len(actions)], (n, actions.shape[1])))
+    return batched * n / (time.perf_counter() - t)
+
+
+def sb3_rate(steps: int, n: int, actions: np.ndarray) -> float:
+    from littledog.sb3 import CrawlVecEnv
+
+    venv = CrawlVecEnv(num_envs=n, seed=0)
+    venv.reset()
+    batched = max(1, steps // n)
+    t = time.perf_counter()
+    for k in range(batched):
+        venv.step(np.broadcast_to(actions[k % len(actions)], (n, actions.shape[1])).copy())
+    return batched * n / (time.perf_counter() - t)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m littledog.bench", description=__doc__)
+    p.add_argument("--steps", type=int, default=3000)
+    p.add_argument("--num-envs", type=int, default=4)
+    p.add_argument("--repeats", type=int, default=3)
+    args = p.parse_args(argv)
+    rng = np.random.default_rng(0)
+    actions = rng.uniform(-0.5, 0.5, (256, 6))
+    cpus = os.cpu_count() or 1
+    dt = 0.01  # simulated seconds per littledog step (100 Hz)
+
+    core = _median_rate(lambda: core_rate(args.steps, actions), args.repeats)
+    env = gym.make("littledog/Crawl-v0")
+    single = _median_rate(lambda: single_rate(env, args.steps, actions), args.repeats)
+    overhead_us = (1 / single - 1 / core) * 1e6
+    n = args.num_envs
+    v1 = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=1)
+    vn = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=min(n, cpus))
+    r1 = _median_rate(lambda: vector_rate(v1, args.steps, n, actions), args.repeats)
+    rn = _median_rate(lambda: vector_rate(vn, args.steps, n, actions), args.repeats)
+    try:
+        sb3 = _median_rate(lambda: sb3_rate(args.steps, n, actions), args.repeats)
+    except ImportError:
+        sb3 = float("nan")
+    print(f"machine: {cpus} CPUs; medians of {args.repeats} runs of {args.steps} steps")
+    print(f"core CrawlEnv.step          {core:9.0f} steps/s  {core * dt:7.2f} sim s/s")
+    print(f"gymnasium.make Crawl-v0     {single:9.0f} steps/s", end="")
+    print(f"  (Python overhead {overhead_us:.1f} µs/step)")
+    print(f"make_vec x{n}, 1 thread      {r1:9.0f} steps/s")
+    print(
+        f"make_vec x{n}, {min(n, cpus)} threads     {rn:9.0f} steps/s  ({rn / r1:.2f}x one thread)"
+    )
+    print(f"SB3 CrawlVecEnv x{n}         {sb3:9.0f} steps/s")
+    try:
+        ant = gym.make("Ant-v5")
+    except Exception as e:  # noqa: BLE001 - mujoco missing or broken: say so and stop
+        print(f"Ant-v5 not measured ({type(e).__name__}: install gymnasium[mujoco] to compare)")
+        return 0
+    ant_actions = rng.uniform(-1, 1, (256, ant.action_space.shape[0]))
+    ant_rate = _median_rate(lambda: single_rate(ant, args.steps, ant_actions), args.repeats)
+    ant_dt = ant.unwrapped.dt
+    antv = gym.make_vec("Ant-v5", num_envs=n, vectorization_mode="sync")
+    antv_rate = _median_rate(lambda: vector_rate(antv, args.steps, n, ant_actions), args.repeats)
+    print(f"gymnasium.make Ant-v5       {ant_rate:9.0f} steps/s  {ant_rate * ant_dt:7.2f} sim s/s")
+    print(f"make_vec Ant-v5 x{n} (sync)  {antv_rate:9.0f} steps/s")
+    print(
+        f"ratios littledog/Ant: single {single / ant_rate:.3f} steps/s, "
+        f"{single * dt / (ant_rate * ant_dt):.3f} sim s/s; vector {rn / antv_rate:.3f} steps/s"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
