@@ -36,7 +36,7 @@ test-python: setup
 lint: setup
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
-	$(VENV)/bin/ruff check python tests
+	$(VENV)/bin/ruff check python tests training
 
 test: setup test-rust test-python
 

@@ -292,6 +292,17 @@ impl PyCrawlEnv {
         d.set_item("x_position", s.com.x)?;
         d.set_item("contacts", s.contacts.to_vec())?;
         d.set_item("time", s.time)?;
+        let power: f64 = s
+            .torques
+            .iter()
+            .zip(s.qdot.iter())
+            .map(|(t, w)| (t * w).abs())
+            .sum();
+        d.set_item("mechanical_power", power)?;
+        d.set_item(
+            "feet",
+            s.feet.iter().map(|f| [f.x, f.y, f.z]).collect::<Vec<_>>(),
+        )?;
         Ok(())
     }
 

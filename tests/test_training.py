@@ -1,0 +1,98 @@
+"""train.py → evaluate.py end to end on a tiny budget, and the same seed giving the same run."""
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "training"))
+import evaluate  # noqa: E402
+import train  # noqa: E402
+
+
+def _train(runs: Path, name: str) -> Path:
+    train.main(
+        [
+            "--env",
+            "littledog/Crawl-v0",
+            "--algo",
+            "ppo",
+            "--timesteps",
+            "1024",
+            "--n-envs",
+            "2",
+            "--seed",
+            "3",
+            "--name",
+            name,
+            "--runs-dir",
+            str(runs),
+            "--eval-freq",
+            "512",
+            "--checkpoint-freq",
+            "512",
+            "--max-episode-steps",
+            "200",
+            "--set",
+            "n_steps=256",
+            "--set",
+            "batch_size=128",
+            "--set",
+            "n_epochs=2",
+            "--no-progress",
+        ]
+    )
+    return runs / name
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("runs")
+    return root, _train(root, "a"), _train(root, "b")
+
+
+def test_run_folder_holds_model_statistics_and_configuration(runs):
+    _, run, _ = runs
+    for name in ("model.zip", "vecnormalize.pkl", "config.yml", "monitor.csv", "summary.json"):
+        assert (run / name).is_file(), name
+    assert any((run / "checkpoints").iterdir())
+    assert (run / "tb").is_dir()
+
+
+def test_evaluate_reports_metrics_plots_and_gif(runs, tmp_path):
+    _, run, _ = runs
+    out = tmp_path / "eval"
+    evaluate.main(
+        [str(run), "--episodes", "2", "--seed", "0", "--out", str(out), "--max-seconds", "1.5"]
+    )
+    m = json.loads((out / "metrics.json").read_text())
+    assert {"episodes", "falls", "mean_forward_speed_cm_s"} <= set(m)
+    assert m["episodes"] == 2
+    for name in ("com_path.png", "gait.png", "speed.png", "episode.gif"):
+        assert (out / name).stat().st_size > 1000, name
+
+
+def test_same_seed_same_run(runs, tmp_path):
+    _, a, b = runs
+    outs = []
+    for run in (a, b):
+        out = tmp_path / run.name
+        evaluate.main(
+            [
+                str(run),
+                "--episodes",
+                "1",
+                "--seed",
+                "1",
+                "--out",
+                str(out),
+                "--max-seconds",
+                "1",
+                "--no-gif",
+            ]
+        )
+        m = json.loads((out / "metrics.json").read_text())
+        m.pop("run")
+        outs.append(m)
+    assert outs[0] == outs[1]

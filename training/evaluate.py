@@ -1,0 +1,204 @@
+"""Evaluate a training run: gait metrics, plots and a GIF.
+
+Usage::
+
+    python training/evaluate.py runs/NAME --episodes 20 --seed 0 --out out/eval
+
+Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's environment for at
+most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls, mean forward
+speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor, stride
+frequency, mean and minimum stability margin, cost of transport (mechanical work
+Σ|τ·q̇| dt over m·g·distance), joint-limit activations. Draws ``OUT/com_path.png`` (top view of
+the COM with the footholds), ``OUT/gait.png`` (which foot is down over time) and
+``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import torch
+import yaml
+from stable_baselines3 import PPO, SAC
+from stable_baselines3.common.vec_env import VecNormalize
+
+import littledog
+from littledog.sb3 import CrawlVecEnv
+
+ALGOS = {"ppo": PPO, "sac": SAC}
+BODY_LENGTH_M = 0.30
+LEGS = ["FL", "FR", "HL", "HR"]
+
+
+def load_run(run: Path):
+    config = yaml.safe_load((run / "config.yml").read_text())
+    model = ALGOS[config["algo"]].load(run / "model.zip", device="cpu")
+    dummy = CrawlVecEnv(config["env_id"], num_envs=1, **config["env_kwargs"])
+    norm = VecNormalize.load(str(run / "vecnormalize.pkl"), dummy)
+    norm.training = False
+    norm.norm_reward = False
+    return config, model, norm
+
+
+def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
+    obs, info = env.reset(seed=seed)
+    dt = 1.0 / env.metadata["render_fps"]
+    rows, frames = [], []
+    x0 = info["x_position"]
+    fell = False
+    for k in range(max_steps):
+        action, _ = model.predict(norm.normalize_obs(obs[None, :]), deterministic=True)
+        obs, _, terminated, truncated, info = env.step(action[0])
+        rows.append(info)
+        if record and k % 4 == 0:
+            frames.append(env.render())
+        if terminated:
+            fell = True
+            break
+        if truncated:
+            break
+    return {"rows": rows, "frames": frames, "fell": fell, "x0": x0, "dt": dt}
+
+
+def metrics(episodes, mass_kg: float) -> dict:
+    speeds, distances, duty, strides, margins, min_margins, cots, limits = (
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+        [],
+    )
+    falls = 0
+    for ep in episodes:
+        rows, dt = ep["rows"], ep["dt"]
+        duration = len(rows) * dt
+        distance = rows[-1]["x_position"] - ep["x0"] if rows else 0.0
+        falls += int(ep["fell"])
+        speeds.append(distance / duration if duration > 0 else 0.0)
+        distances.append(distance)
+        contacts = np.array([r["contacts"] for r in rows], dtype=float)
+        duty.append(float(contacts.mean()) if len(rows) else 0.0)
+        steps_taken = rows[-1]["steps_taken"] if rows else 0
+        strides.append(steps_taken / 4 / duration if duration > 0 else 0.0)
+        m = np.array([r["stability_margin"] for r in rows])
+        margins.append(float(m.mean()) if len(m) else 0.0)
+        min_margins.append(float(m.min()) if len(m) else 0.0)
+        work = sum(r["mechanical_power"] for r in rows) * dt
+        cots.append(work / (mass_kg * 9.81 * distance) if distance > 1e-3 else float("inf"))
+        limits.append(sum(r["limit_activations"] for r in rows if "limit_activations" in r))
+    speed = float(np.mean(speeds))
+    return {
+        "episodes": len(episodes),
+        "falls": falls,
+        "mean_forward_speed_cm_s": 100 * speed,
+        "mean_forward_speed_body_lengths_s": speed / BODY_LENGTH_M,
+        "mean_distance_m": float(np.mean(distances)),
+        "duty_factor": float(np.mean(duty)),
+        "stride_frequency_hz": float(np.mean(strides)),
+        "mean_stability_margin_m": float(np.mean(margins)),
+        "min_stability_margin_m": float(np.min(min_margins)),
+        "cost_of_transport": float(np.median(cots)),
+        "joint_limit_activations": int(np.sum(limits)),
+    }
+
+
+def plots(ep, out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows, dt = ep["rows"], ep["dt"]
+    t = np.arange(len(rows)) * dt
+    com = np.array([r["com_position"] for r in rows])
+    contacts = np.array([r["contacts"] for r in rows], dtype=bool)
+    feet = np.array([r["feet"] for r in rows])
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    ax.plot(com[:, 0], com[:, 1], color="tab:blue", label="COM")
+    for i, leg in enumerate(LEGS):
+        down = contacts[1:, i] & ~contacts[:-1, i]
+        ax.scatter(feet[1:, i, 0][down], feet[1:, i, 1][down], s=12, label=f"{leg} footholds")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.legend(fontsize=7, ncol=5)
+    ax.set_title("COM path and footholds (top view)")
+    fig.tight_layout()
+    fig.savefig(out / "com_path.png", dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(8, 2.2))
+    for i in range(len(LEGS)):
+        ax.fill_between(t, i - 0.4, i + 0.4, where=contacts[:, i], step="post", color="0.3")
+    ax.set_yticks(range(4), LEGS)
+    ax.set_xlabel("time (s)")
+    ax.set_title("Gait diagram (dark: foot on the ground)")
+    fig.tight_layout()
+    fig.savefig(out / "gait.png", dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(8, 2.5))
+    if len(com) > 1:
+        v = np.gradient(com[:, 0], dt)
+        window = max(1, int(0.5 / dt))
+        ax.plot(t, 100 * np.convolve(v, np.ones(window) / window, mode="same"))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("forward speed (cm/s)")
+    ax.set_title("COM forward speed (0.5 s moving average)")
+    fig.tight_layout()
+    fig.savefig(out / "speed.png", dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("run", type=Path)
+    p.add_argument("--episodes", type=int, default=20)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", type=Path, default=None, help="default: RUN/eval-report")
+    p.add_argument("--max-seconds", type=float, default=20.0)
+    p.add_argument("--no-gif", dest="gif", action="store_false")
+    args = p.parse_args(argv)
+    torch.set_num_threads(1)
+    out = args.out or args.run / "eval-report"
+    out.mkdir(parents=True, exist_ok=True)
+    config, model, norm = load_run(args.run)
+    env = gym.make(
+        config["env_id"], render_mode="rgb_array", width=320, height=240, **config["env_kwargs"]
+    )
+    max_steps = int(round(args.max_seconds * env.metadata["render_fps"]))
+    episodes = [
+        run_episode(
+            env, model, norm, args.seed + i, record=(i == 0 and args.gif), max_steps=max_steps
+        )
+        for i in range(args.episodes)
+    ]
+    result = metrics(episodes, littledog.Robot().total_mass)
+    result.update({"run": str(args.run), "seed": args.seed, "max_seconds": args.max_seconds})
+    (out / "metrics.json").write_text(json.dumps(result, indent=2))
+    plots(episodes[0], out)
+    if args.gif and episodes[0]["frames"]:
+        import imageio.v3 as iio
+
+        fps = env.metadata["render_fps"] / 4
+        iio.imwrite(
+            out / "episode.gif", np.stack(episodes[0]["frames"]), duration=1000 / fps, loop=0
+        )
+    for k, v in result.items():
+        print(f"{k:36s} {v}")
+    print(
+        f"wrote {out}/metrics.json, com_path.png, gait.png, speed.png"
+        + (", episode.gif" if args.gif else "")
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

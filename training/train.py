@@ -1,0 +1,202 @@
+"""Train a littledog environment with stable-baselines3 on the native batch.
+
+Usage::
+
+    python training/train.py --env littledog/Crawl-v0 --algo ppo --controller hybrid \\
+        --timesteps 200000 --seed 0 --name crawl-hybrid
+
+Hyperparameters come from ``training/hyperparams/{algo}.yml`` (rl-baselines3-zoo's format);
+``--timesteps`` and ``--n-envs`` override theirs. The run folder ``runs/NAME/`` receives the
+final model (``model.zip``), the normalisation statistics (``vecnormalize.pkl``), the exact
+configuration (``config.yml``), the episode log (``monitor.csv``), TensorBoard logs (``tb/``),
+periodic evaluations (``eval/``) and checkpoints (``checkpoints/``). Same seed, same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import torch
+import yaml
+from stable_baselines3 import PPO, SAC
+from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
+from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+from littledog.sb3 import CrawlVecEnv
+
+ALGOS = {"ppo": PPO, "sac": SAC}
+HERE = Path(__file__).resolve().parent
+#: Keys of a zoo entry that are not constructor arguments of the algorithm.
+ZOO_ONLY = {"n_envs", "n_timesteps", "policy", "normalize"}
+
+
+def load_hyperparams(path: Path, env_id: str) -> dict[str, Any]:
+    """The zoo-format entry for ``env_id`` (strings such as policy_kwargs evaluated)."""
+    with path.open() as f:
+        table = yaml.safe_load(f)
+    if env_id not in table:
+        raise SystemExit(f"{path} has no entry for {env_id}")
+    return dict(table[env_id])
+
+
+def _evaluate(expr: str) -> Any:
+    """Evaluates a zoo-style string ("dict(net_arch=[64, 64])") with only safe names."""
+    return eval(expr, {"__builtins__": {}}, {"dict": dict, "nn": torch.nn})  # noqa: S307
+
+
+def env_kwargs(env_id: str, controller: str | None) -> dict[str, Any]:
+    if env_id == "littledog/Crawl-v0":
+        return {"controller": controller or "hybrid"}
+    if controller not in (None, "joint"):
+        raise SystemExit("--controller applies to littledog/Crawl-v0 only")
+    return {}
+
+
+def make_venv(env_id, n_envs, seed, kwargs, max_episode_steps):
+    return VecMonitor(
+        CrawlVecEnv(
+            env_id, num_envs=n_envs, seed=seed, max_episode_steps=max_episode_steps, **kwargs
+        )
+    )
+
+
+def train(args: argparse.Namespace) -> Path:
+    torch.set_num_threads(1)
+    hp_path = args.hyperparams or HERE / "hyperparams" / f"{args.algo}.yml"
+    hp = load_hyperparams(Path(hp_path), args.env)
+    n_envs = args.n_envs or int(hp.get("n_envs", 1))
+    timesteps = int(args.timesteps or hp.get("n_timesteps", 1e5))
+    normalize = _evaluate(hp.get("normalize", "{}")) if "normalize" in hp else {}
+    algo_kwargs = {k: v for k, v in hp.items() if k not in ZOO_ONLY}
+    if isinstance(algo_kwargs.get("policy_kwargs"), str):
+        algo_kwargs["policy_kwargs"] = _evaluate(algo_kwargs["policy_kwargs"])
+    for k, v in (args.set or {}).items():
+        algo_kwargs[k] = v
+    kwargs = env_kwargs(args.env, args.controller)
+
+    run = Path(args.runs_dir) / args.name
+    run.mkdir(parents=True, exist_ok=True)
+    config = {
+        "env_id": args.env,
+        "algo": args.algo,
+        "seed": args.seed,
+        "timesteps": timesteps,
+        "n_envs": n_envs,
+        "max_episode_steps": args.max_episode_steps,
+        "env_kwargs": kwargs,
+        "normalize": normalize,
+        "policy": hp.get("policy", "MlpPolicy"),
+        "algo_kwargs": {
+            k: (repr(v) if k == "policy_kwargs" else v) for k, v in algo_kwargs.items()
+        },
+        "command": " ".join([Path(sys.executable).name, *sys.argv]),
+    }
+    (run / "config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
+
+    venv = VecMonitor(
+        CrawlVecEnv(
+            args.env,
+            num_envs=n_envs,
+            seed=args.seed,
+            max_episode_steps=args.max_episode_steps,
+            **kwargs,
+        ),
+        filename=str(run / "monitor.csv"),
+    )
+    venv = VecNormalize(venv, **normalize)
+    eval_env = VecNormalize(
+        make_venv(args.env, 1, args.seed + 10_000, kwargs, args.max_episode_steps),
+        training=False,
+        norm_reward=False,
+        norm_obs=normalize.get("norm_obs", True),
+    )
+    model = ALGOS[args.algo](
+        hp.get("policy", "MlpPolicy"),
+        venv,
+        seed=args.seed,
+        device="cpu",
+        verbose=0,
+        tensorboard_log=str(run / "tb"),
+        **algo_kwargs,
+    )
+    callbacks = [
+        EvalCallback(
+            eval_env,
+            n_eval_episodes=args.eval_episodes,
+            eval_freq=max(1, args.eval_freq // n_envs),
+            log_path=str(run / "eval"),
+            best_model_save_path=str(run / "eval"),
+            deterministic=True,
+            verbose=0,
+        ),
+        CheckpointCallback(
+            save_freq=max(1, args.checkpoint_freq // n_envs),
+            save_path=str(run / "checkpoints"),
+            save_vecnormalize=True,
+        ),
+    ]
+    model.learn(total_timesteps=timesteps, callback=callbacks, progress_bar=args.progress)
+    model.save(run / "model.zip")
+    venv.save(str(run / "vecnormalize.pkl"))
+    summary = {"timesteps": int(model.num_timesteps), "run": str(run)}
+    (run / "summary.json").write_text(json.dumps(summary, indent=2))
+    print(f"trained {model.num_timesteps} steps; run folder {run}")
+    return run
+
+
+def _set_value(text: str) -> tuple[str, Any]:
+    key, _, value = text.partition("=")
+    if not key or not _:
+        raise argparse.ArgumentTypeError("--set takes KEY=VALUE")
+    return key, yaml.safe_load(value)
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(CrawlVecEnvIds()))
+    p.add_argument("--algo", default="ppo", choices=sorted(ALGOS))
+    p.add_argument("--controller", default=None, help="Crawl-v0 controller (default hybrid)")
+    p.add_argument("--timesteps", type=float, default=None, help="override n_timesteps")
+    p.add_argument("--n-envs", type=int, default=None, help="override n_envs")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--name", default=None, help="run folder name (default ENV-ALGO-SEED)")
+    p.add_argument("--runs-dir", default="runs")
+    p.add_argument("--hyperparams", default=None, help="zoo-format YAML")
+    p.add_argument("--max-episode-steps", type=int, default=2000)
+    p.add_argument("--eval-freq", type=int, default=20_000)
+    p.add_argument("--eval-episodes", type=int, default=2)
+    p.add_argument("--checkpoint-freq", type=int, default=100_000)
+    p.add_argument(
+        "--set",
+        type=_set_value,
+        action="append",
+        default=None,
+        help="override one algorithm argument, KEY=VALUE (YAML value)",
+    )
+    p.add_argument("--no-progress", dest="progress", action="store_false")
+    return p
+
+
+def CrawlVecEnvIds() -> list[str]:  # noqa: N802 - reads like the class it lists
+    from littledog.sb3 import ENVS
+
+    return list(ENVS)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    if args.set:
+        args.set = dict(args.set)
+    if args.name is None:
+        ctrl = f"-{args.controller}" if args.controller else ""
+        args.name = f"{args.env.split('/')[-1]}{ctrl}-{args.algo}-{args.seed}"
+    train(args)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
