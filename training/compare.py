@@ -1,0 +1,149 @@
+"""The comparison behind the project's claim: the same training budget and seeds for Crawl-v0
+with each of the paper's three controllers and for JointCrawl-v0.
+
+Usage::
+
+    python training/compare.py --timesteps 500000 --seeds 0 1 2 --out out/compare
+
+Trains every (configuration, seed) with ``train.py``'s settings into ``OUT/runs/``, evaluates
+each final policy over ``--episodes`` deterministic episodes, and writes ``OUT/table.csv``
+(one row per configuration: mean ± std over seeds of forward speed, falls and final episode
+return), ``OUT/table.md`` and ``OUT/learning_curves.png`` (episode return vs environment steps,
+mean and min–max band over seeds). Report what it shows, whatever it shows.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import evaluate  # noqa: E402
+import train  # noqa: E402
+
+CONFIGS = [
+    ("Crawl-v0 hybrid", "littledog/Crawl-v0", "hybrid"),
+    ("Crawl-v0 single_leg", "littledog/Crawl-v0", "single_leg"),
+    ("Crawl-v0 workspace_centering", "littledog/Crawl-v0", "workspace_centering"),
+    ("JointCrawl-v0", "littledog/JointCrawl-v0", None),
+]
+
+
+def learning_curve(monitor: Path, grid: np.ndarray) -> np.ndarray:
+    """Episode return interpolated on `grid` (environment steps) from a VecMonitor log."""
+    with monitor.open() as f:
+        next(f)  # the JSON header line
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return np.full_like(grid, np.nan, dtype=float)
+    lengths = np.cumsum([int(r["l"]) for r in rows])
+    returns = np.array([float(r["r"]) for r in rows])
+    return np.interp(grid, lengths, returns)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--timesteps", type=int, default=500_000)
+    p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    p.add_argument("--n-envs", type=int, default=None)
+    p.add_argument("--episodes", type=int, default=5)
+    p.add_argument("--out", type=Path, default=Path("out/compare"))
+    args = p.parse_args(argv)
+    runs_dir = args.out / "runs"
+    grid = np.linspace(0, args.timesteps, 50)
+    table, curves = [], {}
+    for label, env_id, controller in CONFIGS:
+        speeds, falls, finals, curve = [], [], [], []
+        for seed in args.seeds:
+            name = f"{env_id.split('/')[-1]}-{controller or 'joint'}-{seed}"
+            targs = [
+                "--env",
+                env_id,
+                "--timesteps",
+                str(args.timesteps),
+                "--seed",
+                str(seed),
+                "--name",
+                name,
+                "--runs-dir",
+                str(runs_dir),
+                "--no-progress",
+            ]
+            if controller:
+                targs += ["--controller", controller]
+            if args.n_envs:
+                targs += ["--n-envs", str(args.n_envs)]
+            train.main(targs)
+            run = runs_dir / name
+            out = run / "eval-report"
+            evaluate.main(
+                [
+                    str(run),
+                    "--episodes",
+                    str(args.episodes),
+                    "--seed",
+                    "1000",
+                    "--out",
+                    str(out),
+                    "--no-gif",
+                ]
+            )
+            m = json.loads((out / "metrics.json").read_text())
+            speeds.append(m["mean_forward_speed_cm_s"])
+            falls.append(m["falls"] / m["episodes"])
+            c = learning_curve(run / "monitor.csv", grid)
+            curve.append(c)
+            finals.append(float(c[-1]))
+        curves[label] = np.array(curve)
+        table.append(
+            {
+                "configuration": label,
+                "seeds": len(args.seeds),
+                "timesteps": args.timesteps,
+                "speed_cm_s_mean": float(np.mean(speeds)),
+                "speed_cm_s_std": float(np.std(speeds)),
+                "fall_rate_mean": float(np.mean(falls)),
+                "final_return_mean": float(np.mean(finals)),
+                "final_return_std": float(np.std(finals)),
+            }
+        )
+    args.out.mkdir(parents=True, exist_ok=True)
+    with (args.out / "table.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, list(table[0]))
+        w.writeheader()
+        w.writerows(table)
+    lines = ["| configuration | speed (cm/s) | fall rate | final return |", "|---|---|---|---|"]
+    for r in table:
+        lines.append(
+            f"| {r['configuration']} | {r['speed_cm_s_mean']:.2f} ± {r['speed_cm_s_std']:.2f} "
+            f"| {r['fall_rate_mean']:.2f} "
+            f"| {r['final_return_mean']:.1f} ± {r['final_return_std']:.1f} |"
+        )
+    (args.out / "table.md").write_text("\n".join(lines) + "\n")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for label, c in curves.items():
+        ax.plot(grid, np.nanmean(c, axis=0), label=label)
+        ax.fill_between(grid, np.nanmin(c, axis=0), np.nanmax(c, axis=0), alpha=0.2)
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("episode return")
+    ax.set_title(f"Learning curves: PPO, {len(args.seeds)} seeds (mean, min–max)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.out / "learning_curves.png", dpi=110)
+    print("\n".join(lines))
+    print(f"wrote {args.out}/table.csv, table.md, learning_curves.png")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
