@@ -7,7 +7,9 @@ Usage::
 Measures (medians of ``--repeats`` runs, one process, same machine):
 
 - the Rust core alone (``littledog._core.CrawlEnv.step``) and the single Gymnasium environment
-  through ``gymnasium.make``: steps/s and the Python overhead per step (their difference);
+  through ``gymnasium.make``: steps/s, and the Python overhead per step (the median of the
+  wall time of ``env.step`` minus the time the core spent inside its Rust step, measured on the
+  same steps);
 - the vector environment (``gymnasium.make_vec``) on 1 thread and on all threads: steps/s and
   the ratio;
 - the SB3 adapter (``littledog.sb3.CrawlVecEnv``): steps/s;
@@ -40,6 +42,24 @@ def single_rate(env, steps: int, actions: np.ndarray) -> float:
         if term or trunc:
             env.reset()
     return steps / (time.perf_counter() - t)
+
+
+def python_overhead_us(steps: int, actions: np.ndarray) -> float:
+    """Median per-step time of ``gymnasium.make(...).step`` minus the time spent inside the
+    Rust step itself (timed by the core over the same steps), in µs."""
+    env = gym.make("littledog/Crawl-v0")
+    core = env.unwrapped._env
+    env.reset(seed=0)
+    overheads = []
+    for k in range(steps):
+        core.reset_timings()
+        t = time.perf_counter()
+        _, _, term, trunc, _ = env.step(actions[k % len(actions)])
+        wall = time.perf_counter() - t
+        overheads.append(wall - core.timings()["total"])
+        if term or trunc:
+            env.reset()
+    return 1e6 * statistics.median(overheads)
 
 
 def core_rate(steps: int, actions: np.ndarray) -> float:
@@ -88,7 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     core = _median_rate(lambda: core_rate(args.steps, actions), args.repeats)
     env = gym.make("littledog/Crawl-v0")
     single = _median_rate(lambda: single_rate(env, args.steps, actions), args.repeats)
-    overhead_us = (1 / single - 1 / core) * 1e6
+    overhead_us = python_overhead_us(args.steps, actions)
     n = args.num_envs
     v1 = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=1)
     vn = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=min(n, cpus))

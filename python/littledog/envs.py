@@ -119,6 +119,11 @@ def _renamed(err: ValueError) -> ValueError:
 
 def _action(action: Any, dim: int, name: str = "action") -> np.ndarray:
     """Any real array-like of shape (dim,) as float64 clipped to [-1, 1]; else ValueError."""
+    if type(action) is np.ndarray and action.dtype == np.float64 and action.shape == (dim,):
+        # Fast path for what policies pass.
+        if not np.isfinite(action).all():
+            raise ValueError(f"{name} contains NaN or infinite values")
+        return np.minimum(np.maximum(action, -1.0), 1.0)
     if np.iscomplexobj(action):
         raise ValueError(f"{name} must be real-valued, got complex values")
     try:

@@ -21,6 +21,18 @@ pub fn to_py(e: Error) -> PyErr {
 
 /// `obj` as a flat float64 vector of `shape`, or a `ValueError` naming `name`.
 pub fn real_array(obj: &Bound<'_, PyAny>, name: &str, shape: &[usize]) -> PyResult<Vec<f64>> {
+    // Fast path: already a float64 numpy array (what the Python wrappers pass).
+    if let Ok(array) = obj.cast::<PyArrayDyn<f64>>() {
+        if array.shape() == shape {
+            let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
+            if values.iter().any(|x| !x.is_finite()) {
+                return Err(PyValueError::new_err(format!(
+                    "{name} contains NaN or infinite values"
+                )));
+            }
+            return Ok(values);
+        }
+    }
     let np = obj.py().import("numpy")?;
     if np.call_method1("iscomplexobj", (obj,))?.is_truthy()? {
         return Err(PyValueError::new_err(format!(

@@ -207,6 +207,23 @@ impl PyCrawlEnv {
         PyArray1::from_vec(py, frame).reshape([height as usize, width as usize, 3])
     }
 
+    /// Wall time inside the Rust step since the last `reset_timings()`: a dict with `steps`,
+    /// `physics`, `controller` and `total` (seconds).
+    fn timings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let t = self.inner.timings();
+        let d = PyDict::new(py);
+        d.set_item("steps", t.steps)?;
+        d.set_item("physics", t.physics)?;
+        d.set_item("controller", t.controller)?;
+        d.set_item("total", t.total)?;
+        Ok(d)
+    }
+
+    /// Zeroes the step timings.
+    fn reset_timings(&mut self) {
+        self.inner.reset_timings();
+    }
+
     /// Pushes the body with a linear impulse (3,) in N·s, world frame, before the next step.
     fn push(&mut self, impulse: &Bound<'_, PyAny>) -> PyResult<()> {
         let v = crate::convert::vector3(impulse, "impulse")?;
