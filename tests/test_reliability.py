@@ -162,12 +162,21 @@ def test_no_rust_panic_reaches_python(x):
         ),
         lambda: CrawlEnv(friction=x),
     ]
-    env = CrawlEnv()
+    env = CrawlEnv(render_mode="rgb_array", width=32, height=24)
     env.reset(seed=0)
     calls += [
         lambda: env.step(np.full(6, x)),
         lambda: env.push([x, -x, x]),
         lambda: env.step(np.zeros(6)),
+        lambda: env.render(),
+    ]
+    venv = CrawlVectorEnv(num_envs=2)
+    venv.reset(seed=0)
+    calls += [
+        lambda: venv.step(np.full((2, 6), x)),
+        lambda: venv.push(1, [x, x, -x]),
+        lambda: venv.step(np.zeros((2, 6))),
+        lambda: venv.push(x, [0, 0, 0]),
     ]
     for call in calls:
         try:
