@@ -246,19 +246,15 @@ fn bench(steps: u64, dts: &[f64], iterations: Option<usize>) -> Result<(), Strin
         }
         env.reset_timings();
         let started = std::time::Instant::now();
-        let mut resets = 0.0;
         for k in 0..steps {
             if env.done() {
-                let t = std::time::Instant::now();
                 env.reset(None).map_err(|e| e.to_string())?;
-                resets += t.elapsed().as_secs_f64();
             }
             env.step(&action(k)).map_err(|e| e.to_string())?;
         }
         let wall = started.elapsed().as_secs_f64();
         let t = env.timings();
         let rest = wall - t.physics - t.controller;
-        let _ = resets;
         println!(
             "{:>8} {:>6} {:>12.0} {:>10.2} {:>8.1}% {:>6.1}% {:>6.1}%",
             dt * 1e3,

@@ -462,13 +462,7 @@ impl CrawlEnv {
     /// Writes the observation (see [`super::observation`]) into `out` (length [`OBS_DIM`]).
     pub fn observe(&self, out: &mut [f32]) {
         assert_eq!(out.len(), OBS_DIM, "observation buffer length");
-        write_observation(
-            self.sim.state(),
-            &self.model,
-            &self.gait,
-            self.last_margin,
-            out,
-        );
+        write_observation(self.sim.state(), &self.gait, self.last_margin, out);
     }
 }
 

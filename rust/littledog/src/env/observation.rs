@@ -21,7 +21,7 @@
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 
 use super::gait::GaitScheduler;
-use crate::model::{Model, NUM_LEGS};
+use crate::model::NUM_LEGS;
 use crate::sim::SimState;
 
 /// Length of the observation vector.
@@ -34,14 +34,7 @@ pub const OBS_BOUND: f32 = 100.0;
 /// Writes the observation of `state` into `out` (length [`OBS_DIM`]); non-finite values are
 /// written as 0 and every value is clipped to ±[`OBS_BOUND`], so observations always stay in
 /// the observation space.
-pub fn write_observation(
-    state: &SimState,
-    model: &Model,
-    gait: &GaitScheduler,
-    margin: f64,
-    out: &mut [f32],
-) {
-    let _ = model;
+pub fn write_observation(state: &SimState, gait: &GaitScheduler, margin: f64, out: &mut [f32]) {
     let r = state.base_orientation;
     let yaw = r.euler_angles().2;
     let heading_inv = UnitQuaternion::from_euler_angles(0.0, 0.0, -yaw);
