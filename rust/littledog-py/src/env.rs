@@ -14,21 +14,14 @@ use pyo3::types::PyDict;
 
 use crate::convert::{real_array, to_py};
 
-/// Options shared by the single and batched environments, from keyword arguments.
-#[allow(clippy::too_many_arguments)]
-fn env_options(
-    mode: &str,
-    physics_dt: f64,
-    control_dt: f64,
-    solver_iterations: usize,
-    friction: f64,
-    reset_noise: f64,
-    reward: (f64, f64, f64, f64, f64),
-) -> PyResult<EnvOptions> {
+/// Options shared by the single and batched environments, from the constructor arguments.
+fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
+    let (mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward) =
+        args.clone();
     let mode = if mode == "joint" {
         ActionMode::Joint
     } else {
-        ActionMode::Task(ControllerKind::from_name(mode).map_err(to_py)?)
+        ActionMode::Task(ControllerKind::from_name(&mode).map_err(to_py)?)
     };
     let mut o = EnvOptions {
         mode,
@@ -70,20 +63,8 @@ type StepReturn<'py> = (Bound<'py, PyArray1<f32>>, f64, bool, Bound<'py, PyDict>
 #[pyclass(module = "littledog._core", name = "CrawlEnv")]
 pub struct PyCrawlEnv {
     inner: CrawlEnv,
-    args: EnvArgs,
+    args: CtorArgs,
     renderer: Option<Renderer>,
-}
-
-/// The constructor arguments, kept for pickling.
-#[derive(Clone, Debug)]
-struct EnvArgs {
-    mode: String,
-    physics_dt: f64,
-    control_dt: f64,
-    solver_iterations: usize,
-    friction: f64,
-    reset_noise: f64,
-    reward: (f64, f64, f64, f64, f64),
 }
 
 #[pymethods]
@@ -99,7 +80,7 @@ impl PyCrawlEnv {
         reset_noise: f64,
         reward: (f64, f64, f64, f64, f64),
     ) -> PyResult<Self> {
-        let args = EnvArgs {
+        PyCrawlEnv::from_args((
             mode,
             physics_dt,
             control_dt,
@@ -107,23 +88,8 @@ impl PyCrawlEnv {
             friction,
             reset_noise,
             reward,
-        };
-        let o = env_options(
-            &args.mode,
-            physics_dt,
-            control_dt,
-            solver_iterations,
-            friction,
-            reset_noise,
-            reward,
-        )?;
-        Ok(PyCrawlEnv {
-            inner: CrawlEnv::new(o).map_err(to_py)?,
-            args,
-            renderer: None,
-        })
+        ))
     }
-
     /// Action dimension.
     #[getter]
     fn action_dim(&self) -> usize {
@@ -238,19 +204,7 @@ impl PyCrawlEnv {
 
     fn __getstate__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        let a = &self.args;
-        d.set_item(
-            "args",
-            (
-                a.mode.clone(),
-                a.physics_dt,
-                a.control_dt,
-                a.solver_iterations,
-                a.friction,
-                a.reset_noise,
-                a.reward,
-            ),
-        )?;
+        d.set_item("args", self.args.clone())?;
         let (seed, actions) = self.inner.episode();
         d.set_item("seed", seed)?;
         d.set_item("actions", actions.to_vec())?;
@@ -264,17 +218,8 @@ impl PyCrawlEnv {
                 .get_item(k)?
                 .ok_or_else(|| PyValueError::new_err(format!("pickled CrawlEnv lacks {k:?}")))
         };
-        let (mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward): CtorArgs =
-            get("args")?.extract()?;
-        let mut fresh = PyCrawlEnv::new(
-            mode,
-            physics_dt,
-            control_dt,
-            solver_iterations,
-            friction,
-            reset_noise,
-            reward,
-        )?;
+        let args: CtorArgs = get("args")?.extract()?;
+        let mut fresh = PyCrawlEnv::from_args(args)?;
         let seed: u64 = get("seed")?.extract()?;
         let actions: Vec<f64> = get("actions")?.extract()?;
         fresh.inner.replay(seed, &actions).map_err(to_py)?;
@@ -283,20 +228,20 @@ impl PyCrawlEnv {
     }
 
     fn __getnewargs__(&self) -> CtorArgs {
-        let a = &self.args;
-        (
-            a.mode.clone(),
-            a.physics_dt,
-            a.control_dt,
-            a.solver_iterations,
-            a.friction,
-            a.reset_noise,
-            a.reward,
-        )
+        self.args.clone()
     }
 }
 
 impl PyCrawlEnv {
+    fn from_args(args: CtorArgs) -> PyResult<Self> {
+        let o = env_options(&args)?;
+        Ok(PyCrawlEnv {
+            inner: CrawlEnv::new(o).map_err(to_py)?,
+            args,
+            renderer: None,
+        })
+    }
+
     fn fill_info(&self, d: &Bound<'_, PyDict>) -> PyResult<()> {
         let s = self.inner.state();
         let g = self.inner.gait();
@@ -358,15 +303,15 @@ impl PyCrawlBatch {
         max_episode_steps: Option<u64>,
         threads: usize,
     ) -> PyResult<Self> {
-        let o = env_options(
-            &mode,
+        let o = env_options(&(
+            mode,
             physics_dt,
             control_dt,
             solver_iterations,
             friction,
             reset_noise,
             reward,
-        )?;
+        ))?;
         let auto = if same_step_autoreset {
             AutoReset::SameStep
         } else {
