@@ -77,6 +77,7 @@ def train(args: argparse.Namespace) -> Path:
     for k, v in (args.set or {}).items():
         algo_kwargs[k] = v
     kwargs = env_kwargs(args.env, args.controller)
+    kwargs.update(dict(args.env_kwarg or []))
 
     run = Path(args.runs_dir) / args.name
     run.mkdir(parents=True, exist_ok=True)
@@ -176,6 +177,13 @@ def parser() -> argparse.ArgumentParser:
         action="append",
         default=None,
         help="override one algorithm argument, KEY=VALUE (YAML value)",
+    )
+    p.add_argument(
+        "--env-kwarg",
+        type=_set_value,
+        action="append",
+        default=None,
+        help="an environment argument, KEY=VALUE (e.g. alive_reward=1.0)",
     )
     p.add_argument("--no-progress", dest="progress", action="store_false")
     return p
