@@ -62,18 +62,19 @@ def _real(name: str, value: Any, low: float | None = None, high: float | None = 
 
 def _core_args(
     mode: str,
-    control_hz: float = 100.0,
-    physics_dt: float = 0.001,
-    solver_iterations: int = 4,
-    friction: float = 1.0,
-    reset_noise: float = 0.02,
-    forward_reward_weight: float = 10.0,
-    alive_reward: float = 0.1,
-    ctrl_cost_weight: float = 0.02,
-    tilt_cost_weight: float = 2.0,
-    stability_reward_weight: float = 2.0,
+    control_hz: float,
+    physics_dt: float,
+    solver_iterations: int,
+    friction: float,
+    reset_noise: float,
+    forward_reward_weight: float,
+    alive_reward: float,
+    ctrl_cost_weight: float,
+    tilt_cost_weight: float,
+    stability_reward_weight: float,
 ) -> tuple:
-    """Checks the arguments and returns the positional arguments of the Rust constructors."""
+    """Checks the arguments and returns the positional arguments of the Rust constructors.
+    The defaults live in one place, :class:`CrawlEnv`'s signature (see ``_env_defaults``)."""
     control_hz = _real("control_hz", control_hz, 1.0, 1000.0)
     physics_dt = _real("physics_dt", physics_dt, 1e-5, 0.02)
     if isinstance(solver_iterations, bool) or not isinstance(solver_iterations, int | np.integer):
@@ -358,6 +359,13 @@ class JointCrawlEnv(CrawlEnv):
         return "joint"
 
 
+def _env_defaults() -> dict[str, Any]:
+    """The simulation and reward arguments of :class:`CrawlEnv` with their defaults."""
+    params = inspect.signature(CrawlEnv.__init__).parameters
+    core = list(inspect.signature(_core_args).parameters)[1:]
+    return {name: params[name].default for name in core}
+
+
 def _autoreset_mode(mode: Any) -> AutoresetMode:
     if isinstance(mode, AutoresetMode):
         return mode
@@ -415,14 +423,13 @@ class CrawlVectorEnv(VectorEnv):
             raise ValueError(
                 f"max_episode_steps must be a positive int or None, got {max_episode_steps!r}"
             )
-        allowed = set(inspect.signature(_core_args).parameters) - {"mode"}
-        unknown = set(kwargs) - allowed - {"width", "height"}
+        defaults = _env_defaults()
+        unknown = set(kwargs) - set(defaults) - {"width", "height"}
         if unknown:
             raise ValueError(f"unknown arguments: {sorted(unknown)}")
-        kwargs.pop("width", None)
-        kwargs.pop("height", None)
-        control_hz = kwargs.get("control_hz", 100.0)
-        args = _core_args(mode, **kwargs)
+        settings = {**defaults, **{k: v for k, v in kwargs.items() if k in defaults}}
+        control_hz = settings["control_hz"]
+        args = _core_args(mode, **settings)
         try:
             self._batch = _core.CrawlBatch(
                 int(num_envs),

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use littledog::controller::{ControllerKind, ControllerOptions, MeasuredState, TaskCommand};
 use littledog::{Kinematics, Model, StanceSet};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -61,34 +61,7 @@ enum Command {
     },
     /// Run the paper's four test cases with its three controllers in the simulation: print
     /// the table and write DIR/cases.csv and DIR/series/*.csv.
-    Cases {
-        /// Output folder.
-        #[arg(long, default_value = "out/cases")]
-        out: PathBuf,
-        /// Physics time step, s (default: the simulation's, 0.001).
-        #[arg(long)]
-        dt: Option<f64>,
-        /// Also run the table at each of these physics time steps (comma-separated, s) and
-        /// write DIR/dt_sweep.csv.
-        #[arg(long, value_delimiter = ',')]
-        sweep: Vec<f64>,
-        /// Worker threads.
-        #[arg(long, default_value_t = 2)]
-        threads: usize,
-        /// COM feedback gain, 1/s (default: the controllers' default).
-        #[arg(long)]
-        com_gain: Option<f64>,
-        /// Swing-foot feedback gain, 1/s (default: the controllers' default).
-        #[arg(long)]
-        swing_gain: Option<f64>,
-        /// rapier solver iterations (default: the simulation's).
-        #[arg(long)]
-        solver_iterations: Option<usize>,
-        /// Multiply the servo gains kp and kd by this factor (default 1: LittleDog's hardware
-        /// gains), to study how servo stiffness changes the table.
-        #[arg(long, default_value_t = 1.0)]
-        servo_scale: f64,
-    },
+    Cases(CasesArgs),
 }
 
 fn step(controller: &str, vel: &[f64]) -> Result<(), String> {
@@ -146,14 +119,34 @@ fn step(controller: &str, vel: &[f64]) -> Result<(), String> {
     Ok(())
 }
 
+/// Arguments of `littledog cases`.
+#[derive(Args)]
 struct CasesArgs {
+    /// Output folder.
+    #[arg(long, default_value = "out/cases")]
     out: PathBuf,
+    /// Physics time step, s (default: the simulation's, 0.001).
+    #[arg(long)]
     dt: Option<f64>,
+    /// Also run the table at each of these physics time steps (comma-separated, s) and
+    /// write DIR/dt_sweep.csv.
+    #[arg(long, value_delimiter = ',')]
     sweep: Vec<f64>,
+    /// Worker threads.
+    #[arg(long, default_value_t = 2)]
     threads: usize,
+    /// COM feedback gain, 1/s (default: the controllers' default).
+    #[arg(long)]
     com_gain: Option<f64>,
+    /// Swing-foot feedback gain, 1/s (default: the controllers' default).
+    #[arg(long)]
     swing_gain: Option<f64>,
+    /// rapier solver iterations (default: the simulation's).
+    #[arg(long)]
     solver_iterations: Option<usize>,
+    /// Multiply the servo gains kp and kd by this factor (default 1: LittleDog's hardware
+    /// gains), to study how servo stiffness changes the table.
+    #[arg(long, default_value_t = 1.0)]
     servo_scale: f64,
 }
 
@@ -294,25 +287,7 @@ fn main() -> ExitCode {
             dt,
             solver_iterations,
         } => bench(steps, &dt, solver_iterations),
-        Command::Cases {
-            out,
-            dt,
-            sweep,
-            threads,
-            com_gain,
-            swing_gain,
-            solver_iterations,
-            servo_scale,
-        } => cases(CasesArgs {
-            out,
-            dt,
-            sweep,
-            threads,
-            com_gain,
-            swing_gain,
-            solver_iterations,
-            servo_scale,
-        }),
+        Command::Cases(args) => cases(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -3,10 +3,10 @@
 //!
 //! The paper gives no values; these are the project's choices, made once and used unchanged by
 //! all three controllers. The task gains were chosen from a sweep of the case table
-//! (`littledog cases --com-gain K --swing-gain K`, K = 1 … 10; README, "Choosing the gains"):
-//! the simulated robot stands on compliant position servos (kp = 7.5 N·m/rad), and from
-//! K ≈ 4 /s up the COM loop rocks the body in pitch at about 2.5 Hz until it tips over, for
-//! every controller; at 2 /s none of the tracking loops oscillates.
+//! (`littledog cases --com-gain K --swing-gain K`, K = 1, 2, 4, 10; README, "How this compares with the paper"):
+//! the simulated robot stands on compliant position servos (kp = 7.5 N·m/rad), and at
+//! K = 4 /s and above the three-foot cases rock the body until it tips over, for every
+//! controller; at 2 /s none of the tracking loops oscillates.
 
 use crate::error::Error;
 
