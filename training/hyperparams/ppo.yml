@@ -8,7 +8,7 @@ littledog/Crawl-v0:
   normalize: "{'norm_obs': True, 'norm_reward': True}"
   n_steps: 512
   batch_size: 256
-  gamma: 0.99
+  gamma: 0.995
   gae_lambda: 0.95
   n_epochs: 10
   learning_rate: !!float 3e-4
@@ -23,7 +23,7 @@ littledog/JointCrawl-v0:
   normalize: "{'norm_obs': True, 'norm_reward': True}"
   n_steps: 512
   batch_size: 256
-  gamma: 0.99
+  gamma: 0.995
   gae_lambda: 0.95
   n_epochs: 10
   learning_rate: !!float 3e-4

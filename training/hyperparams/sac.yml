@@ -10,7 +10,7 @@ littledog/Crawl-v0:
   learning_starts: 5000
   train_freq: 1
   gradient_steps: 1
-  gamma: 0.99
+  gamma: 0.995
   policy_kwargs: "dict(net_arch=[256, 256])"
 
 littledog/JointCrawl-v0:
@@ -24,5 +24,5 @@ littledog/JointCrawl-v0:
   learning_starts: 5000
   train_freq: 1
   gradient_steps: 1
-  gamma: 0.99
+  gamma: 0.995
   policy_kwargs: "dict(net_arch=[256, 256])"

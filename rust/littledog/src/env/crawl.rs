@@ -30,7 +30,7 @@ const DIVERGENCE_SPEED: f64 = 50.0;
 /// The reward of one step, term by term; `total()` is the reward.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RewardTerms {
-    /// Forward progress: w · Δx_COM / Δt.
+    /// Forward progress: w · min(Δx_COM / Δt, cap).
     pub forward: f64,
     /// Alive bonus (0 on the terminating step).
     pub alive: f64,
@@ -388,7 +388,7 @@ impl CrawlEnv {
             RewardTerms::default()
         } else {
             RewardTerms {
-                forward: w.forward * (after.com.x - before.com.x) / dt,
+                forward: w.forward * ((after.com.x - before.com.x) / dt).min(w.forward_cap),
                 alive: if terminated { 0.0 } else { w.alive },
                 control: -w.control * a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64,
                 tilt: -w.tilt * after.tilt().powi(2),

@@ -22,8 +22,11 @@ pub const CRAWL_ORDER: [Leg; 4] = [Leg::HR, Leg::FR, Leg::HL, Leg::FL];
 /// Phase durations, s.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaitOptions {
-    /// Four-foot support phase. Default 0.4 s (project choice: the COM moves 2–3 cm at the
-    /// crawl's COM speeds of 5–8 cm/s).
+    /// Four-foot support phase. Default 0.1 s. Project choice: a crawl cycle is four shifts
+    /// and four swings, so the shift bounds the speed. With 0.4 s shifts a cycle took at
+    /// least 2 s and the 7.2 cm/s target needed 15 cm steps, beyond LittleDog's reach (about
+    /// ±6 cm about the hip at standing height); with 0.1 s and 0.2 s swings a cycle is 1.2 s
+    /// and 9 cm steps make 7.5 cm/s. The COM still moves during swings.
     pub shift_s: f64,
     /// Earliest touch-down. Default 0.1 s.
     pub min_swing_s: f64,
@@ -34,7 +37,7 @@ pub struct GaitOptions {
 impl Default for GaitOptions {
     fn default() -> Self {
         GaitOptions {
-            shift_s: 0.4,
+            shift_s: 0.1,
             min_swing_s: 0.1,
             max_swing_s: 0.8,
         }
@@ -195,7 +198,11 @@ mod tests {
 
     #[test]
     fn crawl_cycles_through_the_legs_with_touch_down_and_timeout() {
-        let mut g = GaitScheduler::new(GaitOptions::default()).unwrap();
+        let mut g = GaitScheduler::new(GaitOptions {
+            shift_s: 0.4,
+            ..GaitOptions::default()
+        })
+        .unwrap();
         let dt = 0.01;
         let mut order = Vec::new();
         for _ in 0..40 {

@@ -33,8 +33,8 @@ pub struct ActionScale {
     /// COM velocity at |a| = 1 along (forward, left, up) of the body's heading, m/s. Default
     /// (0.15, 0.10, 0.05): above the real robot's best crawl average (11.2 cm/s).
     pub com_velocity: [f64; 3],
-    /// Swing-foot velocity at |a| = 1 along (forward, left, up), m/s. Default (0.6, 0.3, 0.4):
-    /// a 6 cm step in 0.1–0.2 s.
+    /// Swing-foot velocity at |a| = 1 along (forward, left, up), m/s. Default (1.0, 0.3, 0.5):
+    /// a 9 cm step in about 0.2 s, within the hip speed limit (7 rad/s × 0.15 m ≈ 1 m/s).
     pub swing_velocity: [f64; 3],
     /// Joint-target offset from the home pose at |a| = 1 (`JointCrawl-v0`), rad. Default 0.6.
     pub joint_offset: f64,
@@ -47,7 +47,7 @@ impl Default for ActionScale {
     fn default() -> Self {
         ActionScale {
             com_velocity: [0.15, 0.10, 0.05],
-            swing_velocity: [0.6, 0.3, 0.4],
+            swing_velocity: [1.0, 0.3, 0.5],
             joint_offset: 0.6,
             target_lead: 0.02,
         }
@@ -55,18 +55,27 @@ impl Default for ActionScale {
 }
 
 /// Weights of the reward terms; the reward is their sum (see `RewardTerms`).
+///
+/// Project choices (the paper trains nothing). The first weights (forward 10 uncapped, alive
+/// 0.1, stability 2) taught PPO to dive forward: falling earned more forward reward in its
+/// few steps than standing earned in an episode. Capping the rewarded speed, a larger alive
+/// bonus and a larger stability term make a steady crawl the best return (README, training).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RewardWeights {
     /// Per m/s of COM velocity along the world +x, per step. Default 10 (so walking at
-    /// 10 cm/s earns 1 per step, ten times the alive bonus).
+    /// 10 cm/s earns 1 per step, twice the alive bonus).
     pub forward: f64,
-    /// Per control step alive (not terminated). Default 0.1.
+    /// The forward velocity rewarded is at most this, m/s. Default 0.15: above the real
+    /// robot's best crawl average (11.2 cm/s), below the speed of a body falling forward.
+    pub forward_cap: f64,
+    /// Per control step alive (not terminated). Default 0.5.
     pub alive: f64,
     /// Per unit mean squared action. Default 0.02.
     pub control: f64,
     /// Per rad² of body tilt. Default 2.
     pub tilt: f64,
-    /// Per metre of static stability margin, clipped to ±5 cm. Default 2.
+    /// Per metre of static stability margin, clipped to ±5 cm. Default 5 (at most 0.25 per
+    /// step: shifting the COM into the coming support triangle pays before it is needed).
     pub stability: f64,
 }
 
@@ -74,10 +83,11 @@ impl Default for RewardWeights {
     fn default() -> Self {
         RewardWeights {
             forward: 10.0,
-            alive: 0.1,
+            forward_cap: 0.15,
+            alive: 0.5,
             control: 0.02,
             tilt: 2.0,
-            stability: 2.0,
+            stability: 5.0,
         }
     }
 }
@@ -151,6 +161,7 @@ impl EnvOptions {
             ("reward.control", w.control),
             ("reward.tilt", w.tilt),
             ("reward.stability", w.stability),
+            ("reward.forward_cap", w.forward_cap),
         ] {
             if !x.is_finite() || x.abs() > 1e6 {
                 return Err(Error::invalid(
@@ -158,6 +169,12 @@ impl EnvOptions {
                     format!("must be finite (|w| <= 1e6), got {x}"),
                 ));
             }
+        }
+        if w.forward_cap <= 0.0 {
+            return Err(Error::invalid(
+                "reward.forward_cap",
+                format!("must be positive, got {}", w.forward_cap),
+            ));
         }
         let f = &self.fall;
         if !(f.max_tilt.is_finite() && f.max_tilt > 0.0 && f.max_tilt <= std::f64::consts::PI) {
