@@ -92,6 +92,26 @@ def test_reward_terms_add_up_exactly():
             break
 
 
+def test_forward_reward_is_the_com_velocity_capped():
+    """The forward term recomputed from the COM positions in ``info`` (an independent
+    computation): w · min(Δx/Δt, cap); a forward push makes the cap bind."""
+    w, cap, dt = 10.0, 0.15, 0.01
+    env = CrawlEnv(forward_reward_weight=w, forward_speed_cap=cap)
+    _, info = env.reset(seed=0)
+    x, capped = info["x_position"], 0
+    for k in range(80):
+        if k == 10:
+            env.push([1.0, 0.0, 0.0])  # N·s: about 0.36 m/s for the 2.75 kg robot
+        _, _, term, _, info = env.step(np.zeros(6))
+        v = (info["x_position"] - x) / dt
+        assert info["reward_forward"] == pytest.approx(w * min(v, cap), rel=1e-9, abs=1e-12)
+        capped += v > cap
+        x = info["x_position"]
+        if term:
+            break
+    assert capped > 0
+
+
 def test_vector_env_equals_single_envs():
     n, steps, s = 3, 400, 10
     venv = gym.make_vec("littledog/Crawl-v0", num_envs=n)
@@ -188,6 +208,7 @@ def test_step_before_reset_and_after_close():
         ({"friction": -1.0}, "friction"),
         ({"reset_noise": 1.0}, "reset_noise"),
         ({"forward_reward_weight": "big"}, "forward_reward_weight"),
+        ({"forward_speed_cap": 0.0}, "forward_speed_cap"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"render_mode": "human"}, "render_mode"),
         ({"width": 3}, "width"),

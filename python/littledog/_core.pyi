@@ -82,7 +82,7 @@ class CrawlEnv:
         solver_iterations: int,
         friction: float,
         reset_noise: float,
-        reward: tuple[float, float, float, float, float],
+        reward: tuple[float, float, float, float, float, float],
     ) -> None: ...
     @property
     def action_dim(self) -> int: ...
@@ -110,7 +110,7 @@ class CrawlBatch:
         solver_iterations: int,
         friction: float,
         reset_noise: float,
-        reward: tuple[float, float, float, float, float],
+        reward: tuple[float, float, float, float, float, float],
         same_step_autoreset: bool,
         max_episode_steps: int | None,
         threads: int,

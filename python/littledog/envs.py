@@ -38,6 +38,7 @@ _ARG_NAMES = {
     "friction": "friction",
     "reset_noise": "reset_noise",
     "reward.forward": "forward_reward_weight",
+    "reward.forward_cap": "forward_speed_cap",
     "reward.alive": "alive_reward",
     "reward.control": "ctrl_cost_weight",
     "reward.tilt": "tilt_cost_weight",
@@ -68,6 +69,7 @@ def _core_args(
     friction: float,
     reset_noise: float,
     forward_reward_weight: float,
+    forward_speed_cap: float,
     alive_reward: float,
     ctrl_cost_weight: float,
     tilt_cost_weight: float,
@@ -92,6 +94,7 @@ def _core_args(
         _real(n, v, -1e6, 1e6)
         for n, v in [
             ("forward_reward_weight", forward_reward_weight),
+            ("forward_speed_cap", forward_speed_cap),
             ("alive_reward", alive_reward),
             ("ctrl_cost_weight", ctrl_cost_weight),
             ("tilt_cost_weight", tilt_cost_weight),
@@ -148,7 +151,7 @@ class CrawlEnv(gym.Env):
     Dynamic Redundancy Resolution* (the hybrid one by default) maps that 6-D command to the 12
     joints, whose position servos are simulated with rapier3d. A crawl gait scheduler
     decides which foot swings (order HR, FR, HL, FL, one at a time): a four-foot support
-    phase of 0.4 s in which only the COM moves, then a swing that ends when the foot touches
+    phase of 0.1 s in which only the COM moves, then a swing that ends when the foot touches
     down (after at least 0.1 s) or after 0.8 s. The goal is to walk forward (+x) without
     falling.
 
@@ -161,9 +164,9 @@ class CrawlEnv(gym.Env):
     | 0 | COM velocity forward (body heading frame) | 0.15 | m/s |
     | 1 | COM velocity left | 0.10 | m/s |
     | 2 | COM velocity up | 0.05 | m/s |
-    | 3 | swing-foot velocity forward (ignored during four-foot phases) | 0.6 | m/s |
+    | 3 | swing-foot velocity forward (ignored during four-foot phases) | 1.0 | m/s |
     | 4 | swing-foot velocity left (ignored during four-foot phases) | 0.3 | m/s |
-    | 5 | swing-foot velocity up (ignored during four-foot phases) | 0.4 | m/s |
+    | 5 | swing-foot velocity up (ignored during four-foot phases) | 0.5 | m/s |
 
     The desired COM and swing-foot positions integrate these velocities and may lead the
     measured ones by at most 2 cm.
@@ -193,7 +196,8 @@ class CrawlEnv(gym.Env):
     ``reward = forward + alive + control + tilt + stability``, each in ``info``
     (``reward_forward`` …) and adding up to the reward exactly:
 
-    - ``forward``: ``forward_reward_weight`` × COM velocity along world +x (m/s);
+    - ``forward``: ``forward_reward_weight`` × COM velocity along world +x (m/s), at most
+      ``forward_speed_cap`` (a fall forward earns no more than walking at that speed);
     - ``alive``: ``alive_reward`` per step that does not terminate;
     - ``control``: −``ctrl_cost_weight`` × mean squared action;
     - ``tilt``: −``tilt_cost_weight`` × tilt² (rad², angle between body and world z);
@@ -219,10 +223,11 @@ class CrawlEnv(gym.Env):
     | ``friction`` | 1.0 | foot-ground friction coefficient |
     | ``reset_noise`` | 0.02 | joint noise at reset, rad |
     | ``forward_reward_weight`` | 10.0 | per m/s forward |
-    | ``alive_reward`` | 0.1 | per step |
+    | ``forward_speed_cap`` | 0.15 | largest rewarded forward speed, m/s (> 0) |
+    | ``alive_reward`` | 0.5 | per step |
     | ``ctrl_cost_weight`` | 0.02 | per mean squared action |
     | ``tilt_cost_weight`` | 2.0 | per rad² of tilt |
-    | ``stability_reward_weight`` | 2.0 | per m of margin |
+    | ``stability_reward_weight`` | 5.0 | per m of margin |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -231,7 +236,11 @@ class CrawlEnv(gym.Env):
     the environment's own seed sequence, so a run is reproducible from its first seed.
 
     ## Version History
-    - v0: initial version.
+    - v0: initial version. Before the first release its reward was revised (forward speed
+      capped at 0.15 m/s, alive bonus 0.1 → 0.5, stability weight 2 → 5) because the first
+      weights made falling forward the best return, and its gait sped up (four-foot phases
+      0.4 s → 0.1 s, swing-foot scale (0.6, 0.3, 0.4) → (1.0, 0.3, 0.5) m/s) because a
+      0.4 s phase capped a crawl below the 7.2 cm/s target.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -246,10 +255,11 @@ class CrawlEnv(gym.Env):
         friction: float = 1.0,
         reset_noise: float = 0.02,
         forward_reward_weight: float = 10.0,
-        alive_reward: float = 0.1,
+        forward_speed_cap: float = 0.15,
+        alive_reward: float = 0.5,
         ctrl_cost_weight: float = 0.02,
         tilt_cost_weight: float = 2.0,
-        stability_reward_weight: float = 2.0,
+        stability_reward_weight: float = 5.0,
         render_mode: str | None = None,
         width: int = 480,
         height: int = 360,
@@ -268,6 +278,7 @@ class CrawlEnv(gym.Env):
             friction,
             reset_noise,
             forward_reward_weight,
+            forward_speed_cap,
             alive_reward,
             ctrl_cost_weight,
             tilt_cost_weight,
@@ -278,6 +289,7 @@ class CrawlEnv(gym.Env):
         except ValueError as e:
             raise _renamed(e) from None
         self._dim = self._env.action_dim
+        self._shape = (self._dim,)
         self.action_space = spaces.Box(-1.0, 1.0, (self._dim,), np.float32)
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_DIM,), np.float32)
         self.render_mode = render_mode
@@ -303,8 +315,13 @@ class CrawlEnv(gym.Env):
 
     def step(self, action):
         self._check_open()
-        a = _action(action, self._dim)
-        obs, reward, terminated, info = self._env.step(a)
+        if not (
+            type(action) is np.ndarray and action.dtype.char in "fd" and action.shape == self._shape
+        ):
+            action = _action(action, self._dim)
+        # float32/float64 arrays of the right shape go straight to the core, which rejects
+        # NaN or infinite values (ValueError, nothing changes) and clips to [-1, 1].
+        obs, reward, terminated, info = self._env.step(action)
         return obs, float(reward), bool(terminated), False, info
 
     def push(self, impulse) -> None:
@@ -474,19 +491,22 @@ class CrawlVectorEnv(VectorEnv):
     def step(self, actions):
         if self._closed:
             raise RuntimeError("the environment is closed")
-        if np.iscomplexobj(actions):
-            raise ValueError("actions must be real-valued, got complex values")
-        try:
-            a = np.asarray(actions, dtype=np.float64)
-        except (TypeError, ValueError) as e:
-            raise ValueError(f"actions must be a real-valued array: {e}") from e
-        if a.shape != (self.num_envs, self._dim):
-            raise ValueError(
-                f"actions must have shape ({self.num_envs}, {self._dim}), got {a.shape}"
-            )
-        if not np.all(np.isfinite(a)):
-            raise ValueError("actions contain NaN or infinite values")
-        out = self._batch.step(np.clip(a, -1.0, 1.0))
+        a = actions
+        if not (
+            type(a) is np.ndarray and a.dtype.char in "fd" and a.shape == (self.num_envs, self._dim)
+        ):
+            if np.iscomplexobj(actions):
+                raise ValueError("actions must be real-valued, got complex values")
+            try:
+                a = np.asarray(actions, dtype=np.float64)
+            except (TypeError, ValueError) as e:
+                raise ValueError(f"actions must be a real-valued array: {e}") from e
+            if a.shape != (self.num_envs, self._dim):
+                raise ValueError(
+                    f"actions must have shape ({self.num_envs}, {self._dim}), got {a.shape}"
+                )
+        # The core rejects NaN or infinite values (ValueError, nothing changes) and clips.
+        out = self._batch.step(a)
         infos: dict[str, Any] = {}
         for key in (
             "reward_forward",

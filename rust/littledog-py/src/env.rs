@@ -9,6 +9,7 @@ use littledog::env::{
 use littledog::render::{RenderOptions, Renderer};
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -34,6 +35,7 @@ fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
     o.sim.friction = Some(friction);
     (
         o.reward.forward,
+        o.reward.forward_cap,
         o.reward.alive,
         o.reward.control,
         o.reward.tilt,
@@ -45,17 +47,25 @@ fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
 
 fn terms_dict<'py>(py: Python<'py>, t: &RewardTerms) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    d.set_item("reward_forward", t.forward)?;
-    d.set_item("reward_alive", t.alive)?;
-    d.set_item("reward_control", t.control)?;
-    d.set_item("reward_tilt", t.tilt)?;
-    d.set_item("reward_stability", t.stability)?;
+    d.set_item(intern!(py, "reward_forward"), t.forward)?;
+    d.set_item(intern!(py, "reward_alive"), t.alive)?;
+    d.set_item(intern!(py, "reward_control"), t.control)?;
+    d.set_item(intern!(py, "reward_tilt"), t.tilt)?;
+    d.set_item(intern!(py, "reward_stability"), t.stability)?;
     Ok(d)
 }
 
 /// The constructor's positional arguments (mode, physics_dt, control_dt, solver_iterations,
-/// friction, reset_noise, reward weights).
-type CtorArgs = (String, f64, f64, usize, f64, f64, (f64, f64, f64, f64, f64));
+/// friction, reset_noise, reward weights: forward, forward_cap, alive, control, tilt, stability).
+type CtorArgs = (
+    String,
+    f64,
+    f64,
+    usize,
+    f64,
+    f64,
+    (f64, f64, f64, f64, f64, f64),
+);
 /// What `step` returns: (observation, reward, terminated, info).
 type StepReturn<'py> = (Bound<'py, PyArray1<f32>>, f64, bool, Bound<'py, PyDict>);
 
@@ -78,7 +88,7 @@ impl PyCrawlEnv {
         solver_iterations: usize,
         friction: f64,
         reset_noise: f64,
-        reward: (f64, f64, f64, f64, f64),
+        reward: (f64, f64, f64, f64, f64, f64),
     ) -> PyResult<Self> {
         PyCrawlEnv::from_args((
             mode,
@@ -131,8 +141,8 @@ impl PyCrawlEnv {
         let a = real_array(action, "action", &[self.inner.action_dim()])?;
         let out = self.inner.step(&a).map_err(to_py)?;
         let info = terms_dict(py, &out.terms)?;
-        info.set_item("diverged", out.diverged)?;
-        info.set_item("limit_activations", out.limit_activations)?;
+        info.set_item(intern!(py, "diverged"), out.diverged)?;
+        info.set_item(intern!(py, "limit_activations"), out.limit_activations)?;
         self.fill_info(&info)?;
         Ok((
             self.observation(py),
@@ -243,24 +253,28 @@ impl PyCrawlEnv {
     }
 
     fn fill_info(&self, d: &Bound<'_, PyDict>) -> PyResult<()> {
+        let py = d.py();
         let s = self.inner.state();
         let g = self.inner.gait();
-        d.set_item("swing_leg", g.leg().name())?;
-        d.set_item("swinging", g.swinging())?;
-        d.set_item("phase_progress", g.progress())?;
-        d.set_item("steps_taken", g.steps_taken())?;
-        d.set_item("stability_margin", self.inner.stability_margin())?;
-        d.set_item("com_position", s.com.as_slice().to_vec())?;
-        d.set_item("x_position", s.com.x)?;
-        d.set_item("contacts", s.contacts.to_vec())?;
-        d.set_item("time", s.time)?;
+        d.set_item(intern!(py, "swing_leg"), g.leg().name())?;
+        d.set_item(intern!(py, "swinging"), g.swinging())?;
+        d.set_item(intern!(py, "phase_progress"), g.progress())?;
+        d.set_item(intern!(py, "steps_taken"), g.steps_taken())?;
+        d.set_item(
+            intern!(py, "stability_margin"),
+            self.inner.stability_margin(),
+        )?;
+        d.set_item(intern!(py, "com_position"), s.com.as_slice().to_vec())?;
+        d.set_item(intern!(py, "x_position"), s.com.x)?;
+        d.set_item(intern!(py, "contacts"), s.contacts.to_vec())?;
+        d.set_item(intern!(py, "time"), s.time)?;
         let power: f64 = s
             .torques
             .iter()
             .zip(s.qdot.iter())
             .map(|(t, w)| (t * w).abs())
             .sum();
-        d.set_item("mechanical_power", power)?;
+        d.set_item(intern!(py, "mechanical_power"), power)?;
         d.set_item(
             "feet",
             s.feet.iter().map(|f| [f.x, f.y, f.z]).collect::<Vec<_>>(),
@@ -298,7 +312,7 @@ impl PyCrawlBatch {
         solver_iterations: usize,
         friction: f64,
         reset_noise: f64,
-        reward: (f64, f64, f64, f64, f64),
+        reward: (f64, f64, f64, f64, f64, f64),
         same_step_autoreset: bool,
         max_episode_steps: Option<u64>,
         threads: usize,
