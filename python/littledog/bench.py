@@ -9,7 +9,8 @@ Measures (medians of ``--repeats`` runs, one process, same machine):
 - the Rust core alone (``littledog._core.CrawlEnv.step``) and the single Gymnasium environment
   through ``gymnasium.make``: steps/s, and the Python overhead per step (the median of the
   wall time of ``env.step`` minus the time the core spent inside its Rust step, measured on the
-  same steps);
+  same steps), at the default physics and with a short physics step (``SHORT_PHYSICS``): the
+  Python work after 3 ms of rapier runs with cold caches and costs several times more;
 - the vector environment (``gymnasium.make_vec``) on 1 thread and on all threads: steps/s and
   the ratio;
 - the SB3 adapter (``littledog.sb3.CrawlVecEnv``): steps/s;
@@ -44,10 +45,16 @@ def single_rate(env, steps: int, actions: np.ndarray) -> float:
     return steps / (time.perf_counter() - t)
 
 
-def python_overhead_us(steps: int, actions: np.ndarray) -> float:
+#: Physics settings for the overhead measured with a short physics step: one 10 ms step at one
+#: solver iteration (about 0.15 ms of rapier instead of 3 ms), so the caches stay warm.
+SHORT_PHYSICS = {"physics_dt": 0.01, "solver_iterations": 1}
+
+
+def python_overhead_us(steps: int, actions: np.ndarray, **kwargs) -> float:
     """Median per-step time of ``gymnasium.make(...).step`` minus the time spent inside the
-    Rust step itself (timed by the core over the same steps), in µs."""
-    env = gym.make("littledog/Crawl-v0")
+    Rust step itself (timed by the core over the same steps), in µs. ``kwargs`` go to
+    ``gymnasium.make`` (see ``SHORT_PHYSICS``)."""
+    env = gym.make("littledog/Crawl-v0", **kwargs)
     core = env.unwrapped._env
     env.reset(seed=0)
     overheads = []
@@ -60,6 +67,28 @@ def python_overhead_us(steps: int, actions: np.ndarray) -> float:
         if term or trunc:
             env.reset()
     return 1e6 * statistics.median(overheads)
+
+
+def cold_cache_probe_us(steps: int, actions: np.ndarray) -> tuple[float, float]:
+    """Median time to build a 17-entry dict (the size of a step's ``info``) right after a core
+    step and in a tight loop, in µs: the evidence that Python work after rapier's step runs
+    with cold caches."""
+    core = gym.make("littledog/Crawl-v0").unwrapped._env
+    core.reset(0)
+    pc = time.perf_counter
+    after, warm = [], []
+    for k in range(steps):
+        _, _, term, _ = core.step(actions[k % len(actions)])
+        t = pc()
+        {i: float(i) for i in range(17)}
+        after.append(pc() - t)
+        if term:
+            core.reset(None)
+    for _ in range(steps):
+        t = pc()
+        {i: float(i) for i in range(17)}
+        warm.append(pc() - t)
+    return 1e6 * statistics.median(after), 1e6 * statistics.median(warm)
 
 
 def core_rate(steps: int, actions: np.ndarray) -> float:
@@ -109,6 +138,8 @@ def main(argv: list[str] | None = None) -> int:
     env = gym.make("littledog/Crawl-v0")
     single = _median_rate(lambda: single_rate(env, args.steps, actions), args.repeats)
     overhead_us = python_overhead_us(args.steps, actions)
+    overhead_short_us = python_overhead_us(args.steps, actions, **SHORT_PHYSICS)
+    dict_after_us, dict_warm_us = cold_cache_probe_us(min(args.steps, 500), actions)
     n = args.num_envs
     v1 = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=1)
     vn = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=min(n, cpus))
@@ -122,6 +153,14 @@ def main(argv: list[str] | None = None) -> int:
     print(f"core CrawlEnv.step          {core:9.0f} steps/s  {core * dt:7.2f} sim s/s")
     print(f"gymnasium.make Crawl-v0     {single:9.0f} steps/s", end="")
     print(f"  (Python overhead {overhead_us:.1f} µs/step)")
+    print(
+        f"Python overhead with a short physics step {SHORT_PHYSICS}: {overhead_short_us:.1f} "
+        "µs/step (the same Python work with warm caches)"
+    )
+    print(
+        f"a 17-entry dict: {dict_after_us:.1f} µs right after a core step, "
+        f"{dict_warm_us:.1f} µs in a tight loop"
+    )
     print(f"make_vec x{n}, 1 thread      {r1:9.0f} steps/s")
     print(
         f"make_vec x{n}, {min(n, cpus)} threads     {rn:9.0f} steps/s  ({rn / r1:.2f}x one thread)"

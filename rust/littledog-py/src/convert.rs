@@ -21,17 +21,28 @@ pub fn to_py(e: Error) -> PyErr {
 
 /// `obj` as a flat float64 vector of `shape`, or a `ValueError` naming `name`.
 pub fn real_array(obj: &Bound<'_, PyAny>, name: &str, shape: &[usize]) -> PyResult<Vec<f64>> {
-    // Fast path: already a float64 numpy array (what the Python wrappers pass).
-    if let Ok(array) = obj.cast::<PyArrayDyn<f64>>() {
-        if array.shape() == shape {
-            let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
-            if values.iter().any(|x| !x.is_finite()) {
-                return Err(PyValueError::new_err(format!(
-                    "{name} contains NaN or infinite values"
-                )));
-            }
-            return Ok(values);
+    // Fast paths: a float64 or float32 numpy array of the right shape (what policies pass).
+    let fast: Option<Vec<f64>> = if let Ok(array) = obj.cast::<PyArrayDyn<f64>>() {
+        (array.shape() == shape).then(|| array.readonly().as_array().iter().copied().collect())
+    } else if let Ok(array) = obj.cast::<PyArrayDyn<f32>>() {
+        (array.shape() == shape).then(|| {
+            array
+                .readonly()
+                .as_array()
+                .iter()
+                .map(|&x| x as f64)
+                .collect()
+        })
+    } else {
+        None
+    };
+    if let Some(values) = fast {
+        if values.iter().any(|x| !x.is_finite()) {
+            return Err(PyValueError::new_err(format!(
+                "{name} contains NaN or infinite values"
+            )));
         }
+        return Ok(values);
     }
     let np = obj.py().import("numpy")?;
     if np.call_method1("iscomplexobj", (obj,))?.is_truthy()? {
