@@ -3,13 +3,16 @@ with each of the paper's three controllers and for JointCrawl-v0.
 
 Usage::
 
-    python training/compare.py --timesteps 500000 --seeds 0 1 2 --out out/compare
+    python training/compare.py --timesteps 500000 --seeds 0 1 2 --out out/compare \\
+        [--env-kwarg solver_iterations=2]
 
 Trains every (configuration, seed) with ``train.py``'s settings into ``OUT/runs/``, evaluates
 each final policy over ``--episodes`` deterministic episodes, and writes ``OUT/table.csv``
 (one row per configuration: mean ± std over seeds of forward speed, falls and final episode
 return), ``OUT/table.md`` and ``OUT/learning_curves.png`` (episode return vs environment steps,
-mean and min–max band over seeds). Report what it shows, whatever it shows.
+a running mean over ``SMOOTH_EPISODES`` episodes, then mean and min–max band over seeds).
+``--env-kwarg KEY=VALUE`` goes to every run (the same for all configurations). Report what it
+shows, whatever it shows.
 """
 
 from __future__ import annotations
@@ -34,8 +37,13 @@ CONFIGS = [
 ]
 
 
+#: Episodes in the running mean of a learning curve (episode returns are noisy).
+SMOOTH_EPISODES = 20
+
+
 def learning_curve(monitor: Path, grid: np.ndarray) -> np.ndarray:
-    """Episode return interpolated on `grid` (environment steps) from a VecMonitor log."""
+    """Running mean (over ``SMOOTH_EPISODES`` episodes) of the episode return, interpolated on
+    `grid` (environment steps) from a VecMonitor log."""
     with monitor.open() as f:
         next(f)  # the JSON header line
         rows = list(csv.DictReader(f))
@@ -43,7 +51,11 @@ def learning_curve(monitor: Path, grid: np.ndarray) -> np.ndarray:
         return np.full_like(grid, np.nan, dtype=float)
     lengths = np.cumsum([int(r["l"]) for r in rows])
     returns = np.array([float(r["r"]) for r in rows])
-    return np.interp(grid, lengths, returns)
+    csum = np.concatenate([[0.0], np.cumsum(returns)])
+    k = np.arange(1, len(returns) + 1)
+    lo = np.maximum(0, k - SMOOTH_EPISODES)
+    smooth = (csum[k] - csum[lo]) / (k - lo)
+    return np.interp(grid, lengths, smooth)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -53,6 +65,19 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--n-envs", type=int, default=None)
     p.add_argument("--episodes", type=int, default=5)
     p.add_argument("--out", type=Path, default=Path("out/compare"))
+    p.add_argument(
+        "--env-kwarg",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an environment argument for every run (repeatable)",
+    )
+    p.add_argument(
+        "--eval-freq",
+        type=int,
+        default=10**9,
+        help="train.py's periodic evaluation (default: none; each run is evaluated at its end)",
+    )
     args = p.parse_args(argv)
     runs_dir = args.out / "runs"
     grid = np.linspace(0, args.timesteps, 50)
@@ -72,8 +97,14 @@ def main(argv: list[str] | None = None) -> int:
                 name,
                 "--runs-dir",
                 str(runs_dir),
+                "--eval-freq",
+                str(args.eval_freq),
+                "--checkpoint-freq",
+                str(10**9),
                 "--no-progress",
             ]
+            for kv in args.env_kwarg:
+                targs += ["--env-kwarg", kv]
             if controller:
                 targs += ["--controller", controller]
             if args.n_envs:

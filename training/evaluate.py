@@ -11,6 +11,10 @@ frequency, mean and minimum stability margin, cost of transport (mechanical work
 Σ|τ·q̇| dt over m·g·distance), joint-limit activations. Draws ``OUT/com_path.png`` (top view of
 the COM with the footholds), ``OUT/gait.png`` (which foot is down over time) and
 ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
+
+``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
+example ``solver_iterations=4`` to evaluate at the default physics a policy trained with
+cheaper physics); the overrides are recorded in ``metrics.json``.
 """
 
 from __future__ import annotations
@@ -34,8 +38,9 @@ BODY_LENGTH_M = 0.30
 LEGS = ["FL", "FR", "HL", "HR"]
 
 
-def load_run(run: Path):
+def load_run(run: Path, overrides: dict | None = None):
     config = yaml.safe_load((run / "config.yml").read_text())
+    config["env_kwargs"] = {**config["env_kwargs"], **(overrides or {})}
     model = ALGOS[config["algo"]].load(run / "model.zip", device="cpu")
     dummy = CrawlVecEnv(config["env_id"], num_envs=1, **config["env_kwargs"])
     norm = VecNormalize.load(str(run / "vecnormalize.pkl"), dummy)
@@ -157,6 +162,13 @@ def plots(ep, out: Path) -> None:
     plt.close(fig)
 
 
+def _kwarg(text: str) -> tuple[str, object]:
+    key, sep, value = text.partition("=")
+    if not key or not sep:
+        raise argparse.ArgumentTypeError("--env-kwarg takes KEY=VALUE")
+    return key, yaml.safe_load(value)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("run", type=Path)
@@ -165,11 +177,19 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--out", type=Path, default=None, help="default: RUN/eval-report")
     p.add_argument("--max-seconds", type=float, default=20.0)
     p.add_argument("--no-gif", dest="gif", action="store_false")
+    p.add_argument(
+        "--env-kwarg",
+        action="append",
+        type=_kwarg,
+        metavar="KEY=VALUE",
+        help="override an environment argument of the run (repeatable)",
+    )
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     out = args.out or args.run / "eval-report"
     out.mkdir(parents=True, exist_ok=True)
-    config, model, norm = load_run(args.run)
+    overrides = dict(args.env_kwarg or [])
+    config, model, norm = load_run(args.run, overrides)
     env = gym.make(
         config["env_id"], render_mode="rgb_array", width=320, height=240, **config["env_kwargs"]
     )
@@ -181,7 +201,15 @@ def main(argv: list[str] | None = None) -> int:
         for i in range(args.episodes)
     ]
     result = metrics(episodes, littledog.Robot().total_mass)
-    result.update({"run": str(args.run), "seed": args.seed, "max_seconds": args.max_seconds})
+    result.update(
+        {
+            "run": str(args.run),
+            "seed": args.seed,
+            "max_seconds": args.max_seconds,
+            "env_kwargs": config["env_kwargs"],
+            "env_overrides": overrides,
+        }
+    )
     (out / "metrics.json").write_text(json.dumps(result, indent=2))
     plots(episodes[0], out)
     if args.gif and episodes[0]["frames"]:
