@@ -1,14 +1,62 @@
 //! The simulated robot standing still at the home pose: height, slip, force balance, ZMP.
 
+mod common;
+
 use littledog::model::Model;
-use littledog::sim::{SimOptions, Simulation};
+use littledog::sim::{JointKind, SimOptions, Simulation};
 
 const SETTLE_S: f64 = 0.5;
 
+/// Reset places every body where the kinematics of the requested angles put it, and the
+/// readout gives those angles back, in both joint models.
+#[test]
+fn reset_places_the_links_at_the_requested_angles() {
+    let model = Model::littledog();
+    let mut rng = common::rng(7);
+    for joints in [JointKind::Multibody, JointKind::Impulse] {
+        let opts = SimOptions {
+            joints,
+            ..SimOptions::default()
+        };
+        let mut sim = Simulation::new(&model, opts).unwrap();
+        for _ in 0..5 {
+            let q = common::random_pose(&model, &mut rng, 0.3);
+            sim.reset(&q, 0.1, -0.2, 0.4).unwrap();
+            let s = sim.state();
+            let err = (s.q - q).amax();
+            assert!(err < 1e-5, "{joints:?}: q readout off by {err}");
+            let bodies = sim.foot_body_positions();
+            for i in 0..4 {
+                let d = (bodies[i] - s.feet[i]).norm();
+                assert!(
+                    d < 1e-5,
+                    "{joints:?}: foot {i} body {d} m from the kinematics"
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn standing_still_for_ten_seconds() {
+    standing(JointKind::Multibody);
+}
+
+/// Impulse joints at the default 1 ms / 4 iterations sag: height error 10.5 mm, slip 0.94 mm
+/// (multibody: 3.3 mm, 0.001 mm).
+#[test]
+#[ignore = "impulse joints sag about 10 mm standing (JointKind::Impulse is an experiment)"]
+fn standing_still_for_ten_seconds_impulse_joints() {
+    standing(JointKind::Impulse);
+}
+
+fn standing(joints: JointKind) {
     let model = Model::littledog();
-    let mut sim = Simulation::new(&model, SimOptions::default()).unwrap();
+    let opts = SimOptions {
+        joints,
+        ..SimOptions::default()
+    };
+    let mut sim = Simulation::new(&model, opts).unwrap();
     let q = model.home_pose();
     let zero = littledog::JointVector::zeros();
     let weight = model.total_mass() * model.gravity;
@@ -33,7 +81,7 @@ fn standing_still_for_ten_seconds() {
         worst_zmp = worst_zmp.max((s.zmp.unwrap() - s.com.xy()).norm());
     }
     eprintln!(
-        "standing 10 s: height error {:.2} mm, slip {:.3} mm, force error {:.3} %, ZMP-COM {:.3} mm",
+        "{joints:?} standing 10 s: height error {:.2} mm, slip {:.3} mm, force error {:.3} %, ZMP-COM {:.3} mm",
         worst_height * 1e3,
         worst_slip * 1e3,
         worst_force * 100.0,

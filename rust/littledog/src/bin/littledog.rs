@@ -5,6 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 use littledog::controller::{ControllerKind, ControllerOptions, MeasuredState, TaskCommand};
+use littledog::sim::JointKind;
 use littledog::{Kinematics, Model, StanceSet};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -58,6 +59,9 @@ enum Command {
         /// rapier solver iterations (default: the simulation's, 4).
         #[arg(long)]
         solver_iterations: Option<usize>,
+        /// Leg joint model: multibody (default) or impulse.
+        #[arg(long, default_value = "multibody")]
+        joints: String,
     },
     /// Run the paper's four test cases with its three controllers in the simulation: print
     /// the table and write DIR/cases.csv and DIR/series/*.csv.
@@ -148,6 +152,9 @@ struct CasesArgs {
     /// gains), to study how servo stiffness changes the table.
     #[arg(long, default_value_t = 1.0)]
     servo_scale: f64,
+    /// Leg joint model: multibody (default) or impulse.
+    #[arg(long, default_value = "multibody")]
+    joints: String,
 }
 
 fn cases(args: CasesArgs) -> Result<(), String> {
@@ -172,13 +179,16 @@ fn cases(args: CasesArgs) -> Result<(), String> {
     if let Some(n) = args.solver_iterations {
         opts.sim.solver_iterations = n;
     }
+    opts.sim.joints = JointKind::from_name(&args.joints).map_err(|e| e.to_string())?;
     opts.sim.validate().map_err(|e| e.to_string())?;
     opts.controller.validate().map_err(|e| e.to_string())?;
     let started = std::time::Instant::now();
     let results = table::run_all(&model, &opts, threads).map_err(|e| e.to_string())?;
     println!(
-        "The paper's four cases, physics dt {} ms, control {} Hz ({:.1} s wall):",
+        "The paper's four cases, {} joints, physics dt {} ms, {} solver iterations, control {} Hz ({:.1} s wall):",
+        opts.sim.joints.name(),
         opts.sim.physics_dt * 1e3,
+        opts.sim.solver_iterations,
         1.0 / opts.sim.control_dt,
         started.elapsed().as_secs_f64()
     );
@@ -212,8 +222,10 @@ fn cases(args: CasesArgs) -> Result<(), String> {
     Ok(())
 }
 
-fn bench(steps: u64, dts: &[f64], iterations: Option<usize>) -> Result<(), String> {
+fn bench(steps: u64, dts: &[f64], iterations: Option<usize>, joints: &str) -> Result<(), String> {
     use littledog::env::{CrawlEnv, EnvOptions};
+    let joints = JointKind::from_name(joints).map_err(|e| e.to_string())?;
+    println!("{} joints", joints.name());
     println!(
         "{:>8} {:>6} {:>12} {:>10} {:>9} {:>7} {:>7}",
         "dt_ms", "iters", "steps/s", "sim_s/s", "physics", "ik", "rest"
@@ -221,6 +233,7 @@ fn bench(steps: u64, dts: &[f64], iterations: Option<usize>) -> Result<(), Strin
     for &dt in dts {
         let mut opts = EnvOptions::default();
         opts.sim.physics_dt = dt;
+        opts.sim.joints = joints;
         if let Some(n) = iterations {
             opts.sim.solver_iterations = n;
         }
@@ -286,7 +299,8 @@ fn main() -> ExitCode {
             steps,
             dt,
             solver_iterations,
-        } => bench(steps, &dt, solver_iterations),
+            joints,
+        } => bench(steps, &dt, solver_iterations, &joints),
         Command::Cases(args) => cases(args),
     };
     match result {

@@ -2,6 +2,44 @@
 
 use crate::error::Error;
 
+/// How the 12 leg joints are modelled in rapier3d.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum JointKind {
+    /// A reduced-coordinate multibody rooted at the body (exact joints; rapier rebuilds the
+    /// multibody's mass matrix at every substep). The default.
+    #[default]
+    Multibody,
+    /// Maximal coordinates: every link is a free rigid body held to its parent by an impulse
+    /// revolute joint (cheaper per substep; the joints are constraints solved iteratively, so
+    /// they can drift or give under load). An experiment, not a replacement: about 5x the
+    /// steps/s of the multibody at 1 ms / 4 iterations, but with the light hip-roll links and
+    /// feet the iterative solve is too soft (standing sags about 10 mm) and every controller
+    /// falls in every case of `littledog cases`, even at 16 solver iterations.
+    Impulse,
+}
+
+impl JointKind {
+    /// Parses `multibody` or `impulse`.
+    pub fn from_name(name: &str) -> Result<JointKind, Error> {
+        match name {
+            "multibody" => Ok(JointKind::Multibody),
+            "impulse" => Ok(JointKind::Impulse),
+            _ => Err(Error::invalid(
+                "joints",
+                format!("must be multibody or impulse, got {name:?}"),
+            )),
+        }
+    }
+
+    /// The name [`Self::from_name`] parses.
+    pub fn name(self) -> &'static str {
+        match self {
+            JointKind::Multibody => "multibody",
+            JointKind::Impulse => "impulse",
+        }
+    }
+}
+
 /// How the rapier3d world is stepped.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimOptions {
@@ -17,6 +55,8 @@ pub struct SimOptions {
     pub solver_iterations: usize,
     /// Foot-ground friction coefficient. Default: the model's (1.0).
     pub friction: Option<f64>,
+    /// How the leg joints are modelled. Default [`JointKind::Multibody`].
+    pub joints: JointKind,
 }
 
 impl Default for SimOptions {
@@ -26,6 +66,7 @@ impl Default for SimOptions {
             control_dt: 0.01,
             solver_iterations: 4,
             friction: None,
+            joints: JointKind::Multibody,
         }
     }
 }

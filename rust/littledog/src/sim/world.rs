@@ -26,7 +26,7 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
-use super::options::SimOptions;
+use super::options::{JointKind, SimOptions};
 use super::state::SimState;
 use crate::error::Error;
 use crate::kinematics::Kinematics;
@@ -70,11 +70,34 @@ fn q32(r: &UnitQuaternion<f64>) -> Rotation {
     Rotation::from_xyzw(r.i as f32, r.j as f32, r.k as f32, r.w as f32)
 }
 
+/// The 12 leg joints, in either of the [`JointKind`] models.
+enum Joints {
+    Multibody([MultibodyJointHandle; NUM_JOINTS]),
+    Impulse([ImpulseJointHandle; NUM_JOINTS]),
+}
+
+/// The joint's rotation axis in both link frames (hip roll about x, the others about y).
+fn joint_axis(k: usize) -> Vector {
+    if k == 0 {
+        Vector::X
+    } else {
+        Vector::Y
+    }
+}
+
+/// The joint's anchor in its parent link's frame (the child's anchor is its origin).
+fn joint_anchor(p: &crate::model::LegParams, k: usize) -> Vector3<f64> {
+    [p.hip_position, p.roll_to_pitch, p.pitch_to_knee][k]
+}
+
 struct Handles {
     body: RigidBodyHandle,
     lower_links: [RigidBodyHandle; NUM_LEGS],
     foot_bodies: [RigidBodyHandle; NUM_LEGS],
-    joints: [MultibodyJointHandle; NUM_JOINTS],
+    /// The child link of each joint (its parent is the body for a hip-roll joint, else the
+    /// previous joint's child).
+    links: [RigidBodyHandle; NUM_JOINTS],
+    joints: Joints,
     feet: [ColliderHandle; NUM_LEGS],
     sensors: Vec<ColliderHandle>,
     ground: ColliderHandle,
@@ -175,7 +198,9 @@ impl Simulation {
             body,
             &mut world.bodies,
         )];
-        let mut joints = Vec::with_capacity(NUM_JOINTS);
+        let mut mb_joints = Vec::with_capacity(NUM_JOINTS);
+        let mut imp_joints = Vec::with_capacity(NUM_JOINTS);
+        let mut all_links = Vec::with_capacity(NUM_JOINTS);
         let mut feet = Vec::with_capacity(NUM_LEGS);
         let mut lower_links = Vec::with_capacity(NUM_LEGS);
         let mut foot_bodies = Vec::with_capacity(NUM_LEGS);
@@ -210,22 +235,34 @@ impl Simulation {
                 })
                 .collect();
             let parents = [body, links[0], links[1]];
-            let anchors = [p.hip_position, p.roll_to_pitch, p.pitch_to_knee];
+            all_links.extend_from_slice(&links);
             for k in 0..JOINTS_PER_LEG {
-                let axis = if k == 0 { Vector::X } else { Vector::Y };
+                let axis = joint_axis(k);
                 let (kp_k, kd_k) = (model.servo.kp[k], model.servo.kd[k]);
                 let joint = RevoluteJointBuilder::new(axis)
-                    .local_anchor1(v32(&anchors[k]))
+                    .local_anchor1(v32(&joint_anchor(p, k)))
                     .local_anchor2(Vector::ZERO)
                     .limits([p.lower_limits[k] as f32, p.upper_limits[k] as f32])
                     .motor_model(MotorModel::ForceBased)
                     .motor_position(p.home[k] as f32, kp_k as f32, kd_k as f32)
                     .motor_max_force(model.servo.torque_limit as f32);
-                let handle = world
-                    .multibody_joints
-                    .insert(parents[k], links[k], joint, true)
-                    .ok_or_else(|| Error::invalid("model", "multibody joint would close a loop"))?;
-                joints.push(handle);
+                match options.joints {
+                    JointKind::Multibody => mb_joints.push(
+                        world
+                            .multibody_joints
+                            .insert(parents[k], links[k], joint, true)
+                            .ok_or_else(|| {
+                                Error::invalid("model", "multibody joint would close a loop")
+                            })?,
+                    ),
+                    JointKind::Impulse => {
+                        imp_joints.push(
+                            world
+                                .impulse_joints
+                                .insert(parents[k], links[k], joint, true),
+                        );
+                    }
+                }
                 kp[leg.first_joint() + k] = kp_k;
                 kd[leg.first_joint() + k] = kd_k;
             }
@@ -274,7 +311,11 @@ impl Simulation {
             body,
             lower_links: lower_links.try_into().expect("4 lower legs"),
             foot_bodies: foot_bodies.try_into().expect("4 feet"),
-            joints: joints.try_into().expect("12 joints"),
+            links: all_links.try_into().expect("12 links"),
+            joints: match options.joints {
+                JointKind::Multibody => Joints::Multibody(mb_joints.try_into().expect("12 joints")),
+                JointKind::Impulse => Joints::Impulse(imp_joints.try_into().expect("12 joints")),
+            },
             feet: feet.try_into().expect("4 feet"),
             sensors,
             ground,
@@ -295,6 +336,14 @@ impl Simulation {
     /// The latest readout.
     pub fn state(&self) -> &SimState {
         &self.state
+    }
+
+    /// Where rapier has the foot bodies' centres, m (the readout's `feet` come from the
+    /// kinematics of the measured joint angles instead): for checking the joint model.
+    pub fn foot_body_positions(&self) -> [Vector3<f64>; NUM_LEGS] {
+        self.handles
+            .foot_bodies
+            .map(|h| v64(self.world.bodies[h].translation()))
     }
 
     /// Adds a linear impulse (N·s, world frame) to the body at its centre: an external push,
@@ -337,27 +386,64 @@ impl Simulation {
             b.set_linvel(Vector::ZERO, true);
             b.set_angvel(Vector::ZERO, true);
         }
-        for (j, h) in self.handles.joints.iter().enumerate() {
-            let (mb, id) = w.multibody_joints.get_mut(*h).expect("joint handle");
-            let link = mb.link_mut(id).expect("link");
-            let current = link.joint.coords()[3];
-            link.joint.apply_displacement(&[q[j] as f32 - current]);
-            link.joint.data.set_motor(
-                JointAxis::AngX,
-                q[j] as f32,
-                0.0,
-                self.kp[j] as f32,
-                self.kd[j] as f32,
-            );
+        match &self.handles.joints {
+            Joints::Multibody(joints) => {
+                for (j, h) in joints.iter().enumerate() {
+                    let (mb, id) = w.multibody_joints.get_mut(*h).expect("joint handle");
+                    let link = mb.link_mut(id).expect("link");
+                    let current = link.joint.coords()[3];
+                    link.joint.apply_displacement(&[q[j] as f32 - current]);
+                    link.joint.data.set_motor(
+                        JointAxis::AngX,
+                        q[j] as f32,
+                        0.0,
+                        self.kp[j] as f32,
+                        self.kd[j] as f32,
+                    );
+                }
+                let (mb, _) = w.multibody_joints.get_mut(joints[0]).expect("joint handle");
+                mb.damping_mut().fill(0.0);
+                mb.generalized_velocity_mut().fill(0.0);
+                mb.forward_kinematics(&w.bodies, true);
+                mb.update_rigid_bodies(&mut w.bodies, true);
+            }
+            Joints::Impulse(joints) => {
+                // Forward kinematics by hand: child = parent · (anchor, rotation about the
+                // axis by q) (the child's anchor is its origin and both joint frames share
+                // the rotation taking x to the axis).
+                let root = *w.bodies[self.handles.body].position();
+                for leg in Leg::ALL {
+                    let p = self.model.leg(leg);
+                    let mut parent = root;
+                    for k in 0..JOINTS_PER_LEG {
+                        let j = leg.first_joint() + k;
+                        let pose = parent
+                            * Pose::from_parts(
+                                v32(&joint_anchor(p, k)),
+                                Rotation::from_axis_angle(joint_axis(k), q[j] as f32),
+                            );
+                        let b = &mut w.bodies[self.handles.links[j]];
+                        b.set_position(pose, true);
+                        b.set_linvel(Vector::ZERO, true);
+                        b.set_angvel(Vector::ZERO, true);
+                        parent = pose;
+                    }
+                }
+                for (j, h) in joints.iter().enumerate() {
+                    w.impulse_joints
+                        .get_mut(*h, true)
+                        .expect("joint handle")
+                        .data
+                        .set_motor(
+                            JointAxis::AngX,
+                            q[j] as f32,
+                            0.0,
+                            self.kp[j] as f32,
+                            self.kd[j] as f32,
+                        );
+                }
+            }
         }
-        let (mb, _) = w
-            .multibody_joints
-            .get_mut(self.handles.joints[0])
-            .expect("joint handle");
-        mb.damping_mut().fill(0.0);
-        mb.generalized_velocity_mut().fill(0.0);
-        mb.forward_kinematics(&w.bodies, true);
-        mb.update_rigid_bodies(&mut w.bodies, true);
         for leg in Leg::ALL {
             let i = leg.index();
             let lower = *w.bodies[self.handles.lower_links[i]].position();
@@ -387,15 +473,27 @@ impl Simulation {
         crate::error::ensure_finite("q_target", q_target.iter())?;
         crate::error::ensure_finite("qdot_target", qdot_target.iter())?;
         let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
-        for (j, h) in self.handles.joints.iter().enumerate() {
-            let (mb, id) = self
-                .world
-                .multibody_joints
-                .get_mut(*h)
-                .expect("joint handle");
-            let link = mb.link_mut(id).expect("link");
+        for j in 0..NUM_JOINTS {
+            let data = match &self.handles.joints {
+                Joints::Multibody(joints) => {
+                    let (mb, id) = self
+                        .world
+                        .multibody_joints
+                        .get_mut(joints[j])
+                        .expect("joint handle");
+                    &mut mb.link_mut(id).expect("link").joint.data
+                }
+                Joints::Impulse(joints) => {
+                    &mut self
+                        .world
+                        .impulse_joints
+                        .get_mut(joints[j], true)
+                        .expect("joint handle")
+                        .data
+                }
+            };
             let target = q_target[j].clamp(lo[j], hi[j]);
-            link.joint.data.set_motor(
+            data.set_motor(
                 JointAxis::AngX,
                 target as f32,
                 qdot_target[j] as f32,
@@ -459,10 +557,21 @@ impl Simulation {
         let b = &w.bodies[self.handles.body];
         let mut q = JointVector::zeros();
         let mut qdot = JointVector::zeros();
-        for (j, h) in self.handles.joints.iter().enumerate() {
-            let (mb, id) = w.multibody_joints.get(*h).expect("joint handle");
-            let link = mb.link(id).expect("link");
-            q[j] = link.joint.coords()[3] as f64;
+        for j in 0..NUM_JOINTS {
+            q[j] = match &self.handles.joints {
+                Joints::Multibody(joints) => {
+                    let (mb, id) = w.multibody_joints.get(joints[j]).expect("joint handle");
+                    mb.link(id).expect("link").joint.coords()[3] as f64
+                }
+                Joints::Impulse(joints) => {
+                    let joint = w.impulse_joints.get(joints[j]).expect("joint handle");
+                    let revolute = joint.data.as_revolute().expect("revolute joint");
+                    revolute.angle(
+                        w.bodies[joint.body1()].rotation(),
+                        w.bodies[joint.body2()].rotation(),
+                    ) as f64
+                }
+            };
         }
         if substeps > 0 {
             let elapsed = substeps as f64 * self.options.physics_dt;
