@@ -14,13 +14,17 @@ the COM with the footholds), ``OUT/gait.png`` (which foot is down over time) and
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
 example ``solver_iterations=4`` to evaluate at the default physics a policy trained with
-cheaper physics); the overrides are recorded in ``metrics.json``.
+cheaper physics); the overrides are recorded in ``metrics.json``. ``--workers N`` shares the
+episodes among N processes; every episode depends only on its seed, so the figures are the
+same for any N.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import gymnasium as gym
@@ -67,6 +71,22 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
         if truncated:
             break
     return {"rows": rows, "frames": frames, "fell": fell, "x0": x0, "dt": dt}
+
+
+def run_episodes(
+    run: Path, overrides: dict, seeds: list[int], record_first: bool, max_steps: int
+) -> list[dict]:
+    """Loads the run and plays one deterministic episode per seed (in a worker process when
+    ``--workers`` > 1: every episode depends only on its seed, so the split changes nothing)."""
+    torch.set_num_threads(1)
+    config, model, norm = load_run(run, overrides)
+    env = gym.make(
+        config["env_id"], render_mode="rgb_array", width=320, height=240, **config["env_kwargs"]
+    )
+    return [
+        run_episode(env, model, norm, s, record=record_first and i == 0, max_steps=max_steps)
+        for i, s in enumerate(seeds)
+    ]
 
 
 def metrics(episodes, mass_kg: float) -> dict:
@@ -178,6 +198,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--max-seconds", type=float, default=20.0)
     p.add_argument("--no-gif", dest="gif", action="store_false")
     p.add_argument(
+        "--workers",
+        type=int,
+        default=1,
+        help="processes sharing the episodes (same results for any number)",
+    )
+    p.add_argument(
         "--env-kwarg",
         action="append",
         type=_kwarg,
@@ -189,24 +215,34 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or args.run / "eval-report"
     out.mkdir(parents=True, exist_ok=True)
     overrides = dict(args.env_kwarg or [])
-    config, model, norm = load_run(args.run, overrides)
-    env = gym.make(
-        config["env_id"], render_mode="rgb_array", width=320, height=240, **config["env_kwargs"]
-    )
+    config = yaml.safe_load((args.run / "config.yml").read_text())
+    kwargs = {**config["env_kwargs"], **overrides}
+    env = gym.make(config["env_id"], render_mode="rgb_array", **kwargs)
     max_steps = int(round(args.max_seconds * env.metadata["render_fps"]))
-    episodes = [
-        run_episode(
-            env, model, norm, args.seed + i, record=(i == 0 and args.gif), max_steps=max_steps
-        )
-        for i in range(args.episodes)
-    ]
+    seeds = [args.seed + i for i in range(args.episodes)]
+    workers = max(1, min(args.workers, len(seeds)))
+    if workers == 1:
+        episodes = run_episodes(args.run, overrides, seeds, args.gif, max_steps)
+    else:
+        chunks = [[int(x) for x in c] for c in np.array_split(seeds, workers)]
+        ctx = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(workers, mp_context=ctx) as pool:
+            parts = pool.map(
+                run_episodes,
+                [args.run] * workers,
+                [overrides] * workers,
+                chunks,
+                [args.gif] + [False] * (workers - 1),
+                [max_steps] * workers,
+            )
+            episodes = [ep for part in parts for ep in part]
     result = metrics(episodes, littledog.Robot().total_mass)
     result.update(
         {
             "run": str(args.run),
             "seed": args.seed,
             "max_seconds": args.max_seconds,
-            "env_kwargs": config["env_kwargs"],
+            "env_kwargs": kwargs,
             "env_overrides": overrides,
         }
     )

@@ -10,6 +10,7 @@ Hyperparameters come from ``training/hyperparams/{algo}.yml`` (rl-baselines3-zoo
 final model (``model.zip``), the normalisation statistics (``vecnormalize.pkl``), the exact
 configuration (``config.yml``), the episode log (``monitor.csv``), TensorBoard logs (``tb/``),
 periodic evaluations (``eval/``) and checkpoints (``checkpoints/``). Same seed, same run.
+``--init-from RUN`` continues training from another run's final model and statistics.
 """
 
 from __future__ import annotations
@@ -94,6 +95,7 @@ def train(args: argparse.Namespace) -> Path:
         "algo_kwargs": {
             k: (repr(v) if k == "policy_kwargs" else v) for k, v in algo_kwargs.items()
         },
+        "init_from": str(args.init_from) if args.init_from else None,
         "command": " ".join([Path(sys.executable).name, *sys.argv]),
     }
     (run / "config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
@@ -108,7 +110,14 @@ def train(args: argparse.Namespace) -> Path:
         ),
         filename=str(run / "monitor.csv"),
     )
-    venv = VecNormalize(venv, **normalize)
+    init = init_files(args.init_from) if args.init_from else None
+    if init:
+        # Continue from another run: its policy, value function and normalisation statistics.
+        venv = VecNormalize.load(str(init[1]), venv)
+        venv.training = True
+        venv.norm_reward = normalize.get("norm_reward", True)
+    else:
+        venv = VecNormalize(venv, **normalize)
     eval_env = VecNormalize(
         make_venv(args.env, 1, args.seed + 10_000, kwargs, args.max_episode_steps),
         training=False,
@@ -124,6 +133,8 @@ def train(args: argparse.Namespace) -> Path:
         tensorboard_log=str(run / "tb"),
         **algo_kwargs,
     )
+    if init:
+        model.set_parameters(str(init[0]), device="cpu")
     callbacks = [
         EvalCallback(
             eval_env,
@@ -147,6 +158,24 @@ def train(args: argparse.Namespace) -> Path:
     (run / "summary.json").write_text(json.dumps(summary, indent=2))
     print(f"trained {model.num_timesteps} steps; run folder {run}")
     return run
+
+
+def init_files(source: str) -> tuple[Path, Path]:
+    """(model, normalisation statistics) of a run folder (``model.zip``, ``vecnormalize.pkl``)
+    or of a checkpoint (``checkpoints/rl_model_N_steps.zip`` and the
+    ``rl_model_vecnormalize_N_steps.pkl`` beside it)."""
+    path = Path(source)
+    if path.is_dir():
+        model, stats = path / "model.zip", path / "vecnormalize.pkl"
+    else:
+        model = path
+        stats = path.with_name(
+            path.name.replace("rl_model_", "rl_model_vecnormalize_", 1).replace(".zip", ".pkl")
+        )
+    for f in (model, stats):
+        if not f.is_file():
+            raise SystemExit(f"--init-from {source}: {f} not found")
+    return model, stats
 
 
 def _set_value(text: str) -> tuple[str, Any]:
@@ -184,6 +213,12 @@ def parser() -> argparse.ArgumentParser:
         action="append",
         default=None,
         help="an environment argument, KEY=VALUE (e.g. alive_reward=1.0)",
+    )
+    p.add_argument(
+        "--init-from",
+        default=None,
+        help="start from the model and normalisation statistics of a run folder or of a "
+        "checkpoint .zip (same algorithm and environment); the new run is its own folder",
     )
     p.add_argument("--no-progress", dest="progress", action="store_false")
     return p
