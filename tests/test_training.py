@@ -19,7 +19,7 @@ def _train(runs: Path, name: str) -> Path:
             "--algo",
             "ppo",
             "--timesteps",
-            "1024",
+            "2048",
             "--n-envs",
             "2",
             "--seed",
@@ -31,7 +31,7 @@ def _train(runs: Path, name: str) -> Path:
             "--eval-freq",
             "512",
             "--checkpoint-freq",
-            "512",
+            "1024",
             "--max-episode-steps",
             "200",
             "--set",
@@ -96,3 +96,43 @@ def test_same_seed_same_run(runs, tmp_path):
         m.pop("run")
         outs.append(m)
     assert outs[0] == outs[1]
+
+
+def test_evaluation_split_among_workers_gives_the_same_figures(runs, tmp_path):
+    _, run, _ = runs
+    figures = []
+    for workers in (1, 2):
+        out = tmp_path / f"w{workers}"
+        evaluate.main(
+            [str(run), "--episodes", "3", "--seed", "5", "--out", str(out), "--max-seconds", "1"]
+            + ["--no-gif", "--workers", str(workers)]
+        )
+        m = json.loads((out / "metrics.json").read_text())
+        figures.append(m)
+    assert figures[0] == figures[1]
+
+
+POLICY = Path(__file__).resolve().parents[1] / "policies" / "crawl-hybrid"
+
+
+def test_committed_policy_walks_without_falling(tmp_path):
+    """The committed hybrid policy at the default physics: 5 s from seed 0 without a fall, at
+    more than the 7.2 cm/s target (the full 20 × 20 s evaluation is in the README)."""
+    out = tmp_path / "policy"
+    evaluate.main(
+        [
+            str(POLICY),
+            "--episodes",
+            "1",
+            "--seed",
+            "0",
+            "--out",
+            str(out),
+            "--max-seconds",
+            "5",
+            "--no-gif",
+        ]
+    )
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["falls"] == 0
+    assert m["mean_forward_speed_cm_s"] > 7.2
