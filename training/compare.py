@@ -8,9 +8,10 @@ Usage::
 
 Trains every (configuration, seed) with ``train.py``'s settings into ``OUT/runs/``, evaluates
 each final policy over ``--episodes`` deterministic episodes, and writes ``OUT/table.csv``
-(one row per configuration: mean ± std over seeds of forward speed, falls and final episode
-return), ``OUT/table.md`` and ``OUT/learning_curves.png`` (episode return vs environment steps,
-a running mean over ``SMOOTH_EPISODES`` episodes, then mean and min–max band over seeds).
+(one row per configuration: mean ± std over seeds of forward speed, distance per episode,
+fall rate and final episode return), ``OUT/table.md`` and ``OUT/learning_curves.png``
+(episode return vs environment steps, a running mean over ``SMOOTH_EPISODES`` episodes, then
+mean and min–max band over seeds).
 ``--env-kwarg KEY=VALUE`` goes to every run (the same for all configurations). Report what it
 shows, whatever it shows.
 """
@@ -78,12 +79,18 @@ def main(argv: list[str] | None = None) -> int:
         default=10**9,
         help="train.py's periodic evaluation (default: none; each run is evaluated at its end)",
     )
+    p.add_argument(
+        "--reuse",
+        action="store_true",
+        help="keep runs (and evaluations) already in OUT/runs: resume an interrupted comparison "
+        "or redraw its table and curves",
+    )
     args = p.parse_args(argv)
     runs_dir = args.out / "runs"
     grid = np.linspace(0, args.timesteps, 50)
     table, curves = [], {}
     for label, env_id, controller in CONFIGS:
-        speeds, falls, finals, curve = [], [], [], []
+        speeds, falls, finals, curve, distances = [], [], [], [], []
         for seed in args.seeds:
             name = f"{env_id.split('/')[-1]}-{controller or 'joint'}-{seed}"
             targs = [
@@ -109,24 +116,27 @@ def main(argv: list[str] | None = None) -> int:
                 targs += ["--controller", controller]
             if args.n_envs:
                 targs += ["--n-envs", str(args.n_envs)]
-            train.main(targs)
             run = runs_dir / name
             out = run / "eval-report"
-            evaluate.main(
-                [
-                    str(run),
-                    "--episodes",
-                    str(args.episodes),
-                    "--seed",
-                    "1000",
-                    "--out",
-                    str(out),
-                    "--no-gif",
-                ]
-            )
+            if not (args.reuse and (run / "model.zip").is_file()):
+                train.main(targs)
+            if not (args.reuse and (out / "metrics.json").is_file()):
+                evaluate.main(
+                    [
+                        str(run),
+                        "--episodes",
+                        str(args.episodes),
+                        "--seed",
+                        "1000",
+                        "--out",
+                        str(out),
+                        "--no-gif",
+                    ]
+                )
             m = json.loads((out / "metrics.json").read_text())
             speeds.append(m["mean_forward_speed_cm_s"])
             falls.append(m["falls"] / m["episodes"])
+            distances.append(m["mean_distance_m"])
             c = learning_curve(run / "monitor.csv", grid)
             curve.append(c)
             finals.append(float(c[-1]))
@@ -139,6 +149,8 @@ def main(argv: list[str] | None = None) -> int:
                 "speed_cm_s_mean": float(np.mean(speeds)),
                 "speed_cm_s_std": float(np.std(speeds)),
                 "fall_rate_mean": float(np.mean(falls)),
+                "distance_m_mean": float(np.mean(distances)),
+                "distance_m_std": float(np.std(distances)),
                 "final_return_mean": float(np.mean(finals)),
                 "final_return_std": float(np.std(finals)),
             }
@@ -148,10 +160,14 @@ def main(argv: list[str] | None = None) -> int:
         w = csv.DictWriter(f, list(table[0]))
         w.writeheader()
         w.writerows(table)
-    lines = ["| configuration | speed (cm/s) | fall rate | final return |", "|---|---|---|---|"]
+    lines = [
+        "| configuration | speed (cm/s) | distance per episode (m) | fall rate | final return |",
+        "|---|---|---|---|---|",
+    ]
     for r in table:
         lines.append(
             f"| {r['configuration']} | {r['speed_cm_s_mean']:.2f} ± {r['speed_cm_s_std']:.2f} "
+            f"| {r['distance_m_mean']:.3f} ± {r['distance_m_std']:.3f} "
             f"| {r['fall_rate_mean']:.2f} "
             f"| {r['final_return_mean']:.1f} ± {r['final_return_std']:.1f} |"
         )
