@@ -37,8 +37,14 @@ lint: setup
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	$(VENV)/bin/ruff check python tests training
+	$(VENV)/bin/ruff format --check python tests training
 
 test: setup test-rust test-python
+
+# The demo's short training: PPO from scratch on the hybrid Crawl-v0 for DEMO_STEPS steps at
+# the training physics of the committed policy (1 ms, 2 solver iterations); about 6-8 minutes
+# on 2 cores.
+DEMO_STEPS ?= 100000
 
 demo: build
 	mkdir -p $(OUT)
@@ -46,7 +52,12 @@ demo: build
 	./target/release/littledog step --controller hybrid --com-velocity 0.05,0,0
 	./target/release/littledog cases --out $(OUT)/cases
 	$(PY) -m littledog.cases --plot $(OUT)/cases
-	@echo "Outputs: $(OUT)/littledog.urdf, $(OUT)/cases/cases.csv, $(OUT)/cases/*.png"
+	$(PY) training/evaluate.py policies/crawl-hybrid --episodes 20 --seed 0 --workers 2 --out $(OUT)/policy
+	$(PY) training/train.py --env littledog/Crawl-v0 --controller hybrid --timesteps $(DEMO_STEPS) --seed 0 --name demo-hybrid --runs-dir $(OUT)/runs --env-kwarg solver_iterations=2 --eval-freq 1000000000
+	$(PY) training/progress.py $(OUT)/runs/demo-hybrid
+	@echo "Outputs: $(OUT)/littledog.urdf; the four cases: $(OUT)/cases/cases.csv and $(OUT)/cases/*.png;"
+	@echo "  the committed policy: $(OUT)/policy/metrics.json, com_path.png, gait.png, speed.png, episode.gif;"
+	@echo "  the short training: $(OUT)/runs/demo-hybrid/ (model, monitor.csv, learning_curve.png)"
 
 clean:
 	rm -rf $(VENV) $(OUT) target
