@@ -70,7 +70,7 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
             break
         if truncated:
             break
-    return {"rows": rows, "frames": frames, "fell": fell, "x0": x0, "dt": dt}
+    return {"rows": rows, "frames": frames, "fell": fell, "x0": x0, "dt": dt, "seed": seed}
 
 
 def run_episodes(
@@ -131,6 +131,15 @@ def metrics(episodes, mass_kg: float) -> dict:
         "min_stability_margin_m": float(np.min(min_margins)),
         "cost_of_transport": float(np.median(cots)),
         "joint_limit_activations": int(np.sum(limits)),
+        "per_episode": [
+            {
+                "seed": ep["seed"],
+                "fell": ep["fell"],
+                "seconds": len(ep["rows"]) * ep["dt"],
+                "forward_speed_cm_s": 100 * v,
+            }
+            for ep, v in zip(episodes, speeds, strict=True)
+        ],
     }
 
 
@@ -256,7 +265,10 @@ def main(argv: list[str] | None = None) -> int:
             out / "episode.gif", np.stack(episodes[0]["frames"]), duration=1000 / fps, loop=0
         )
     for k, v in result.items():
-        print(f"{k:36s} {v}")
+        if k != "per_episode":
+            print(f"{k:36s} {v}")
+    fell = [e["seed"] for e in result["per_episode"] if e["fell"]]
+    print(f"{'seeds of the episodes that fell':36s} {fell or 'none'}")
     print(
         f"wrote {out}/metrics.json, com_path.png, gait.png, speed.png"
         + (", episode.gif" if args.gif else "")

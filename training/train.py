@@ -96,6 +96,7 @@ def train(args: argparse.Namespace) -> Path:
             k: (repr(v) if k == "policy_kwargs" else v) for k, v in algo_kwargs.items()
         },
         "init_from": str(args.init_from) if args.init_from else None,
+        "log_std": args.log_std,
         "command": " ".join([Path(sys.executable).name, *sys.argv]),
     }
     (run / "config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
@@ -135,6 +136,10 @@ def train(args: argparse.Namespace) -> Path:
     )
     if init:
         model.set_parameters(str(init[0]), device="cpu")
+    if args.log_std is not None:
+        # The policy's action noise (a state-independent log standard deviation per action).
+        with torch.no_grad():
+            model.policy.log_std.fill_(args.log_std)
     callbacks = [
         EvalCallback(
             eval_env,
@@ -219,6 +224,14 @@ def parser() -> argparse.ArgumentParser:
         default=None,
         help="start from the model and normalisation statistics of a run folder or of a "
         "checkpoint .zip (same algorithm and environment); the new run is its own folder",
+    )
+    p.add_argument(
+        "--log-std",
+        type=float,
+        default=None,
+        help="set the PPO policy's log standard deviation before training (after --init-from), "
+        "e.g. to fine-tune with less exploration noise so that the deterministic policy is "
+        "the one trained",
     )
     p.add_argument("--no-progress", dest="progress", action="store_false")
     return p
