@@ -122,12 +122,8 @@ def _renamed(err: ValueError) -> ValueError:
 
 
 def _action(action: Any, dim: int, name: str = "action") -> np.ndarray:
-    """Any real array-like of shape (dim,) as float64 clipped to [-1, 1]; else ValueError."""
-    if type(action) is np.ndarray and action.dtype == np.float64 and action.shape == (dim,):
-        # Fast path for what policies pass.
-        if not np.isfinite(action).all():
-            raise ValueError(f"{name} contains NaN or infinite values")
-        return np.minimum(np.maximum(action, -1.0), 1.0)
+    """Any real array-like of shape (dim,) as float64, else ValueError; the core then rejects
+    NaN or infinite values and clips to [-1, 1] (as for the arrays it takes directly)."""
     if np.iscomplexobj(action):
         raise ValueError(f"{name} must be real-valued, got complex values")
     try:
@@ -136,9 +132,7 @@ def _action(action: Any, dim: int, name: str = "action") -> np.ndarray:
         raise ValueError(f"{name} must be a real-valued array of shape ({dim},): {e}") from e
     if a.shape != (dim,):
         raise ValueError(f"{name} must have shape ({dim},), got {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} contains NaN or infinite values")
-    return np.clip(a, -1.0, 1.0)
+    return a
 
 
 class CrawlEnv(gym.Env):

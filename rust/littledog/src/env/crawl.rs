@@ -20,7 +20,7 @@ use super::observation::{write_observation, OBS_DIM};
 use super::options::{ActionMode, EnvOptions};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
-use crate::model::{JointVector, Model};
+use crate::model::{JointVector, Model, NUM_JOINTS};
 use crate::sim::{SimState, Simulation};
 use crate::support::{convex_hull, stability_margin};
 
@@ -94,7 +94,6 @@ pub struct CrawlEnv {
     steps: u64,
     done: bool,
     last_margin: f64,
-    last_action: Vec<f64>,
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
     history: Vec<f64>,
@@ -125,7 +124,6 @@ impl CrawlEnv {
             steps: 0,
             done: true,
             last_margin: 0.0,
-            last_action: vec![0.0; options.mode.dim()],
             last_outcome: None,
             episode_seed: 0,
             history: Vec::new(),
@@ -217,7 +215,6 @@ impl CrawlEnv {
         self.steps = 0;
         self.done = false;
         self.last_margin = self.margin();
-        self.last_action = vec![0.0; self.action_dim()];
         self.last_outcome = None;
         Ok(())
     }
@@ -279,7 +276,12 @@ impl CrawlEnv {
         let started = Instant::now();
         let mut physics = 0.0;
         let mut control = 0.0;
-        let a: Vec<f64> = action.iter().map(|x| x.clamp(-1.0, 1.0)).collect();
+        // The clipped action, on the stack (no allocation per step).
+        let mut clipped = [0.0; NUM_JOINTS];
+        let a = &mut clipped[..action.len()];
+        for (c, x) in a.iter_mut().zip(action) {
+            *c = x.clamp(-1.0, 1.0);
+        }
         let dt = self.options.sim.control_dt;
         let before = self.sim.state().clone();
         let mut limit_activations = 0;
@@ -398,7 +400,6 @@ impl CrawlEnv {
         self.steps += 1;
         self.done = terminated;
         self.history.extend_from_slice(action);
-        self.last_action = a;
         let outcome = StepOutcome {
             terms,
             terminated,
