@@ -28,6 +28,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import evaluate  # noqa: E402
+import progress  # noqa: E402
 import train  # noqa: E402
 
 CONFIGS = [
@@ -45,18 +46,10 @@ SMOOTH_EPISODES = 20
 def learning_curve(monitor: Path, grid: np.ndarray) -> np.ndarray:
     """Running mean (over ``SMOOTH_EPISODES`` episodes) of the episode return, interpolated on
     `grid` (environment steps) from a VecMonitor log."""
-    with monitor.open() as f:
-        next(f)  # the JSON header line
-        rows = list(csv.DictReader(f))
-    if not rows:
+    returns, lengths = progress.read_monitor(monitor)
+    if len(returns) == 0:
         return np.full_like(grid, np.nan, dtype=float)
-    lengths = np.cumsum([int(r["l"]) for r in rows])
-    returns = np.array([float(r["r"]) for r in rows])
-    csum = np.concatenate([[0.0], np.cumsum(returns)])
-    k = np.arange(1, len(returns) + 1)
-    lo = np.maximum(0, k - SMOOTH_EPISODES)
-    smooth = (csum[k] - csum[lo]) / (k - lo)
-    return np.interp(grid, lengths, smooth)
+    return np.interp(grid, np.cumsum(lengths), progress.running_mean(returns, SMOOTH_EPISODES))
 
 
 def main(argv: list[str] | None = None) -> int:

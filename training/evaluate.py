@@ -30,22 +30,27 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import torch
+import train
 import yaml
-from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.vec_env import VecNormalize
 
 import littledog
 from littledog.sb3 import CrawlVecEnv
 
-ALGOS = {"ppo": PPO, "sac": SAC}
 BODY_LENGTH_M = 0.30
 LEGS = ["FL", "FR", "HL", "HR"]
 
 
-def load_run(run: Path, overrides: dict | None = None):
+def run_config(run: Path, overrides: dict | None = None) -> dict:
+    """The run's ``config.yml`` with ``overrides`` applied to its environment arguments."""
     config = yaml.safe_load((run / "config.yml").read_text())
     config["env_kwargs"] = {**config["env_kwargs"], **(overrides or {})}
-    model = ALGOS[config["algo"]].load(run / "model.zip", device="cpu")
+    return config
+
+
+def load_run(run: Path, overrides: dict | None = None):
+    config = run_config(run, overrides)
+    model = train.ALGOS[config["algo"]].load(run / "model.zip", device="cpu")
     dummy = CrawlVecEnv(config["env_id"], num_envs=1, **config["env_kwargs"])
     norm = VecNormalize.load(str(run / "vecnormalize.pkl"), dummy)
     norm.training = False
@@ -191,13 +196,6 @@ def plots(ep, out: Path) -> None:
     plt.close(fig)
 
 
-def _kwarg(text: str) -> tuple[str, object]:
-    key, sep, value = text.partition("=")
-    if not key or not sep:
-        raise argparse.ArgumentTypeError("--env-kwarg takes KEY=VALUE")
-    return key, yaml.safe_load(value)
-
-
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("run", type=Path)
@@ -215,7 +213,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument(
         "--env-kwarg",
         action="append",
-        type=_kwarg,
+        type=train.key_value,
         metavar="KEY=VALUE",
         help="override an environment argument of the run (repeatable)",
     )
@@ -224,8 +222,8 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or args.run / "eval-report"
     out.mkdir(parents=True, exist_ok=True)
     overrides = dict(args.env_kwarg or [])
-    config = yaml.safe_load((args.run / "config.yml").read_text())
-    kwargs = {**config["env_kwargs"], **overrides}
+    config = run_config(args.run, overrides)
+    kwargs = config["env_kwargs"]
     env = gym.make(config["env_id"], render_mode="rgb_array", **kwargs)
     max_steps = int(round(args.max_seconds * env.metadata["render_fps"]))
     seeds = [args.seed + i for i in range(args.episodes)]

@@ -29,6 +29,14 @@ def read_monitor(path: Path) -> tuple[np.ndarray, np.ndarray]:
     return np.array([float(r["r"]) for r in rows]), np.array([int(r["l"]) for r in rows])
 
 
+def running_mean(values: np.ndarray, window: int) -> np.ndarray:
+    """Mean of each value and the up to ``window - 1`` before it (defined from the first one)."""
+    csum = np.concatenate([[0.0], np.cumsum(values)])
+    k = np.arange(1, len(values) + 1)
+    lo = np.maximum(0, k - window)
+    return (csum[k] - csum[lo]) / (k - lo)
+
+
 def summary(returns: np.ndarray, lengths: np.ndarray, chunks: int) -> list[dict]:
     """Per group of consecutive episodes: steps reached, episodes, mean return and length."""
     steps = np.cumsum(lengths)
@@ -75,12 +83,10 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or args.run
     out.mkdir(parents=True, exist_ok=True)
     steps = np.cumsum(lengths)
-    window = min(20, len(returns))
-    running = np.convolve(returns, np.ones(window) / window, mode="valid")
+    window = 20
     fig, ax = plt.subplots(figsize=(7, 3.5))
     ax.plot(steps, returns, ".", ms=3, alpha=0.4, label="episode return")
-    if len(running):
-        ax.plot(steps[window - 1 :], running, label=f"running mean ({window} episodes)")
+    ax.plot(steps, running_mean(returns, window), label=f"running mean ({window} episodes)")
     ax.set_xlabel("environment steps")
     ax.set_ylabel("episode return")
     ax.set_title(f"Training progress: {args.run.name}")

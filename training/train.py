@@ -183,10 +183,12 @@ def init_files(source: str) -> tuple[Path, Path]:
     return model, stats
 
 
-def _set_value(text: str) -> tuple[str, Any]:
-    key, _, value = text.partition("=")
-    if not key or not _:
-        raise argparse.ArgumentTypeError("--set takes KEY=VALUE")
+def key_value(text: str) -> tuple[str, Any]:
+    """``KEY=VALUE`` as (key, the YAML value): the type of ``--set`` and ``--env-kwarg`` here and
+    in evaluate.py."""
+    key, sep, value = text.partition("=")
+    if not key or not sep:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
     return key, yaml.safe_load(value)
 
 
@@ -207,14 +209,14 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint-freq", type=int, default=100_000)
     p.add_argument(
         "--set",
-        type=_set_value,
+        type=key_value,
         action="append",
         default=None,
         help="override one algorithm argument, KEY=VALUE (YAML value)",
     )
     p.add_argument(
         "--env-kwarg",
-        type=_set_value,
+        type=key_value,
         action="append",
         default=None,
         help="an environment argument, KEY=VALUE (e.g. alive_reward=1.0)",
