@@ -42,8 +42,8 @@ lint: setup
 test: setup test-rust test-python
 
 # The demo's short training: PPO from scratch on the hybrid Crawl-v0 for DEMO_STEPS steps at
-# the training physics of the committed policy (1 ms, 2 solver iterations); about 6-8 minutes
-# on 2 cores.
+# the training physics of the committed policy's first stages (1 ms, 2 solver iterations);
+# about 5 minutes on 2 cores.
 DEMO_STEPS ?= 100000
 
 demo: build
