@@ -48,6 +48,44 @@ def test_make_from_a_fresh_interpreter_string():
     assert {"swing_leg", "stability_margin", "x_position"} <= set(info)
 
 
+def test_info_holds_the_documented_entries_and_agrees_with_the_observation():
+    env = CrawlEnv()
+    obs, info = env.reset(seed=4)
+    keys_after_reset = set(info)
+    history = []
+    for k in range(40):
+        obs, _, _, _, info = env.step(np.full(6, 0.3))
+        assert set(info) == keys_after_reset | {
+            "reward_forward",
+            "reward_alive",
+            "reward_control",
+            "reward_tilt",
+            "reward_stability",
+            "diverged",
+            "limit_activations",
+        }
+        assert info["com_position"].shape == (3,) and info["com_position"].dtype == np.float64
+        assert info["feet"].shape == (4, 3) and info["feet"].dtype == np.float64
+        assert info["contacts"].shape == (4,) and info["contacts"].dtype == bool
+        assert info["com_position"][0] == info["x_position"]
+        # The observation's feet relative to the COM, in the heading frame (the world turned
+        # by the body's yaw, from the observed quaternion), match the world positions in info.
+        w, x, y, z = obs[1:5].astype(np.float64)
+        yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+        c, s = np.cos(yaw), np.sin(yaw)
+        d = info["feet"] - info["com_position"]
+        rel = np.column_stack([c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1], d[:, 2]])
+        np.testing.assert_allclose(obs[35:47], rel.ravel(), atol=1e-5)
+        np.testing.assert_array_equal(obs[47:51], info["contacts"].astype(np.float32))
+        history.append({k: np.copy(v) for k, v in info.items() if isinstance(v, np.ndarray)})
+        history[-1]["live"] = info
+    # Every step's arrays are its own: later steps did not write into earlier ones.
+    for h in history:
+        for key in ("com_position", "feet", "contacts"):
+            np.testing.assert_array_equal(h["live"][key], h[key])
+    assert history[0]["live"]["feet"] is not history[1]["live"]["feet"]
+
+
 @pytest.mark.parametrize("env_id", IDS)
 def test_same_seed_same_actions_same_run(env_id):
     a, b = gym.make(env_id), gym.make(env_id)

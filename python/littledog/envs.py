@@ -121,20 +121,6 @@ def _renamed(err: ValueError) -> ValueError:
     return ValueError(msg)
 
 
-def _action(action: Any, dim: int, name: str = "action") -> np.ndarray:
-    """Any real array-like of shape (dim,) as float64, else ValueError; the core then rejects
-    NaN or infinite values and clips to [-1, 1] (as for the arrays it takes directly)."""
-    if np.iscomplexobj(action):
-        raise ValueError(f"{name} must be real-valued, got complex values")
-    try:
-        a = np.asarray(action, dtype=np.float64)
-    except (TypeError, ValueError) as e:
-        raise ValueError(f"{name} must be a real-valued array of shape ({dim},): {e}") from e
-    if a.shape != (dim,):
-        raise ValueError(f"{name} must have shape ({dim},), got {a.shape}")
-    return a
-
-
 class CrawlEnv(gym.Env):
     """LittleDog crawling forward on flat ground, commanded through whole-body IK.
 
@@ -196,6 +182,26 @@ class CrawlEnv(gym.Env):
     - ``control``: −``ctrl_cost_weight`` × mean squared action;
     - ``tilt``: −``tilt_cost_weight`` × tilt² (rad², angle between body and world z);
     - ``stability``: ``stability_reward_weight`` × stability margin clipped to ±5 cm.
+
+    ## Info
+    ``step`` returns, and ``reset`` returns the entries from ``swing_leg`` on:
+
+    | Key | Type | Meaning |
+    |---|---|---|
+    | ``reward_forward`` … ``reward_stability`` | float | the reward terms above |
+    | ``diverged`` | bool | the simulation blew up (the episode ends) |
+    | ``limit_activations`` | int | joints whose position-limit task was active this step |
+    | ``swing_leg`` | str | ``"FL"``, ``"FR"``, ``"HL"`` or ``"HR"``: swinging or next |
+    | ``swinging`` | bool | a foot is in the air (not a four-foot phase) |
+    | ``phase_progress`` | float | progress of the current phase in [0, 1] |
+    | ``steps_taken`` | int | swings completed this episode |
+    | ``stability_margin`` | float | static stability margin over the stance feet, m |
+    | ``com_position`` | ndarray (3,) float64 | COM, world frame, m |
+    | ``x_position`` | float | COM x, m |
+    | ``contacts`` | ndarray (4,) bool | foot contact flags, FL FR HL HR |
+    | ``time`` | float | simulated time since reset, s |
+    | ``mechanical_power`` | float | sum over the 12 joints of abs(torque × joint rate), W |
+    | ``feet`` | ndarray (4, 3) float64 | foot positions, world frame, m |
 
     ## Starting State
     The home standing pose plus uniform noise of ±``reset_noise`` rad on every joint, level,
@@ -283,7 +289,6 @@ class CrawlEnv(gym.Env):
         except ValueError as e:
             raise _renamed(e) from None
         self._dim = self._env.action_dim
-        self._shape = (self._dim,)
         self.action_space = spaces.Box(-1.0, 1.0, (self._dim,), np.float32)
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_DIM,), np.float32)
         self.render_mode = render_mode
@@ -308,15 +313,13 @@ class CrawlEnv(gym.Env):
         return obs, self._env.info()
 
     def step(self, action):
-        self._check_open()
-        if not (
-            type(action) is np.ndarray and action.dtype.char in "fd" and action.shape == self._shape
-        ):
-            action = _action(action, self._dim)
-        # float32/float64 arrays of the right shape go straight to the core, which rejects
-        # NaN or infinite values (ValueError, nothing changes) and clips to [-1, 1].
+        if self._closed:
+            raise RuntimeError("the environment is closed")
+        # The core takes any real array-like of shape (dim,) (float32/float64 arrays without
+        # a conversion), rejects other shapes, complex, NaN or infinite values (ValueError,
+        # nothing changes) and clips to [-1, 1]; it returns a float reward and a bool.
         obs, reward, terminated, info = self._env.step(action)
-        return obs, float(reward), bool(terminated), False, info
+        return obs, reward, terminated, False, info
 
     def push(self, impulse) -> None:
         """Pushes the body with a linear impulse (3,) in N·s, world frame, before the next

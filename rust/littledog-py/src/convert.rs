@@ -21,18 +21,22 @@ pub fn to_py(e: Error) -> PyErr {
 
 /// `obj` as a flat float64 vector of `shape`, or a `ValueError` naming `name`.
 pub fn real_array(obj: &Bound<'_, PyAny>, name: &str, shape: &[usize]) -> PyResult<Vec<f64>> {
-    // Fast paths: a float64 or float32 numpy array of the right shape (what policies pass).
+    // Fast paths: a contiguous float64 or float32 numpy array of the right shape (what
+    // policies pass), copied straight from its buffer (`to_vec`, without the borrow
+    // registration `readonly` does: the single env's step calls this every step).
     let fast: Option<Vec<f64>> = if let Ok(array) = obj.cast::<PyArrayDyn<f64>>() {
-        (array.shape() == shape).then(|| array.readonly().as_array().iter().copied().collect())
+        (array.shape() == shape)
+            .then(|| array.to_vec().ok())
+            .flatten()
     } else if let Ok(array) = obj.cast::<PyArrayDyn<f32>>() {
-        (array.shape() == shape).then(|| {
-            array
-                .readonly()
-                .as_array()
-                .iter()
-                .map(|&x| x as f64)
-                .collect()
-        })
+        (array.shape() == shape)
+            .then(|| {
+                array
+                    .to_vec()
+                    .ok()
+                    .map(|v| v.into_iter().map(f64::from).collect())
+            })
+            .flatten()
     } else {
         None
     };

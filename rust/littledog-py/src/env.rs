@@ -6,12 +6,14 @@ use littledog::controller::ControllerKind;
 use littledog::env::{
     ActionMode, AutoReset, CrawlBatch, CrawlEnv, EnvOptions, RewardTerms, OBS_DIM,
 };
+use littledog::model::Leg;
 use littledog::render::{RenderOptions, Renderer};
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::intern;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyString};
 
 use crate::convert::{real_array, to_py};
 
@@ -45,14 +47,67 @@ fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
     Ok(o)
 }
 
-fn terms_dict<'py>(py: Python<'py>, t: &RewardTerms) -> PyResult<Bound<'py, PyDict>> {
+/// The keys of a step's `info`, in order: the reward terms, `diverged`, `limit_activations`,
+/// then the gait and body facts of [`PyCrawlEnv::fill_info`].
+const STEP_INFO_KEYS: [&str; 18] = [
+    "reward_forward",
+    "reward_alive",
+    "reward_control",
+    "reward_tilt",
+    "reward_stability",
+    "diverged",
+    "limit_activations",
+    "swing_leg",
+    "swinging",
+    "phase_progress",
+    "steps_taken",
+    "stability_margin",
+    "com_position",
+    "x_position",
+    "contacts",
+    "time",
+    "mechanical_power",
+    "feet",
+];
+
+/// A dict with every key of a step's `info` (values None), copied for each step.
+static STEP_INFO_TEMPLATE: PyOnceLock<Py<PyDict>> = PyOnceLock::new();
+
+fn step_info_template(py: Python<'_>) -> PyResult<Py<PyDict>> {
     let d = PyDict::new(py);
+    for k in STEP_INFO_KEYS {
+        d.set_item(PyString::intern(py, k), py.None())?;
+    }
+    Ok(d.unbind())
+}
+
+/// The array-valued entries of `info`: `com_position` (3,) and `feet` (4, 3) float64 in
+/// metres, world frame, and `contacts` (4,) bool, FL FR HL HR. Arrays rather than lists: three
+/// objects instead of seven lists and nineteen numbers per step.
+struct InfoArrays<'py> {
+    com: Bound<'py, PyArray1<f64>>,
+    contacts: Bound<'py, PyArray1<bool>>,
+    feet: Bound<'py, PyArray2<f64>>,
+}
+
+impl<'py> InfoArrays<'py> {
+    fn new(py: Python<'py>) -> Self {
+        InfoArrays {
+            com: PyArray1::zeros(py, 3, false),
+            contacts: PyArray1::from_slice(py, &[false; 4]),
+            feet: PyArray2::zeros(py, [4, 3], false),
+        }
+    }
+}
+
+fn set_terms(d: &Bound<'_, PyDict>, t: &RewardTerms) -> PyResult<()> {
+    let py = d.py();
     d.set_item(intern!(py, "reward_forward"), t.forward)?;
     d.set_item(intern!(py, "reward_alive"), t.alive)?;
     d.set_item(intern!(py, "reward_control"), t.control)?;
     d.set_item(intern!(py, "reward_tilt"), t.tilt)?;
     d.set_item(intern!(py, "reward_stability"), t.stability)?;
-    Ok(d)
+    Ok(())
 }
 
 /// The constructor's positional arguments (mode, physics_dt, control_dt, solver_iterations,
@@ -125,9 +180,13 @@ impl PyCrawlEnv {
 
     /// The current observation (float32, fresh array).
     fn observation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
-        let mut obs = vec![0.0f32; OBS_DIM];
-        self.inner.observe(&mut obs);
-        PyArray1::from_vec(py, obs)
+        // Written in place into a new numpy array (no Rust Vec and no owner object behind it).
+        let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
+        // SAFETY: the array was created just above, is contiguous, and nothing else refers
+        // to it yet.
+        let buf = unsafe { obs.as_slice_mut() }.expect("a new 1-D array is contiguous");
+        self.inner.observe(buf);
+        obs
     }
 
     /// One step with a float64 action of length `action_dim` (clipped to [-1, 1]); returns
@@ -139,23 +198,32 @@ impl PyCrawlEnv {
         action: &Bound<'py, PyAny>,
     ) -> PyResult<StepReturn<'py>> {
         let a = real_array(action, "action", &[self.inner.action_dim()])?;
+        // The observation array and the info dict are allocated before the physics step:
+        // after 3 ms of rapier the interpreter's and numpy's code and data are out of the
+        // caches, and every allocation made then costs several times more. The dict is a copy
+        // of a template that holds every key (one table, none of the resizes of a dict grown
+        // key by key). If the step fails they are dropped and nothing has changed.
+        let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
+        let info = STEP_INFO_TEMPLATE
+            .get_or_try_init(py, || step_info_template(py))?
+            .bind(py)
+            .copy()?;
+        let arrays = InfoArrays::new(py);
         let out = self.inner.step(&a).map_err(to_py)?;
-        let info = terms_dict(py, &out.terms)?;
+        // SAFETY: `obs` was created above, is contiguous, and nothing else refers to it yet.
+        self.inner
+            .observe(unsafe { obs.as_slice_mut() }.expect("a new 1-D array is contiguous"));
+        set_terms(&info, &out.terms)?;
         info.set_item(intern!(py, "diverged"), out.diverged)?;
         info.set_item(intern!(py, "limit_activations"), out.limit_activations)?;
-        self.fill_info(&info)?;
-        Ok((
-            self.observation(py),
-            out.terms.total(),
-            out.terminated,
-            info,
-        ))
+        self.fill_info(&info, arrays)?;
+        Ok((obs, out.terms.total(), out.terminated, info))
     }
 
     /// Gait and body facts for `info` (also used after reset).
     fn info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        self.fill_info(&d)?;
+        self.fill_info(&d, InfoArrays::new(py))?;
         Ok(d)
     }
 
@@ -252,11 +320,19 @@ impl PyCrawlEnv {
         })
     }
 
-    fn fill_info(&self, d: &Bound<'_, PyDict>) -> PyResult<()> {
+    /// Writes the gait and body facts of `info` into `d`; the array-valued ones go into
+    /// `arrays` (allocated by the caller, before the physics step when stepping).
+    fn fill_info(&self, d: &Bound<'_, PyDict>, arrays: InfoArrays<'_>) -> PyResult<()> {
         let py = d.py();
         let s = self.inner.state();
         let g = self.inner.gait();
-        d.set_item(intern!(py, "swing_leg"), g.leg().name())?;
+        let leg = match g.leg() {
+            Leg::FL => intern!(py, "FL"),
+            Leg::FR => intern!(py, "FR"),
+            Leg::HL => intern!(py, "HL"),
+            Leg::HR => intern!(py, "HR"),
+        };
+        d.set_item(intern!(py, "swing_leg"), leg)?;
         d.set_item(intern!(py, "swinging"), g.swinging())?;
         d.set_item(intern!(py, "phase_progress"), g.progress())?;
         d.set_item(intern!(py, "steps_taken"), g.steps_taken())?;
@@ -264,9 +340,7 @@ impl PyCrawlEnv {
             intern!(py, "stability_margin"),
             self.inner.stability_margin(),
         )?;
-        d.set_item(intern!(py, "com_position"), s.com.as_slice().to_vec())?;
         d.set_item(intern!(py, "x_position"), s.com.x)?;
-        d.set_item(intern!(py, "contacts"), s.contacts.to_vec())?;
         d.set_item(intern!(py, "time"), s.time)?;
         let power: f64 = s
             .torques
@@ -275,10 +349,21 @@ impl PyCrawlEnv {
             .map(|(t, w)| (t * w).abs())
             .sum();
         d.set_item(intern!(py, "mechanical_power"), power)?;
-        d.set_item(
-            "feet",
-            s.feet.iter().map(|f| [f.x, f.y, f.z]).collect::<Vec<_>>(),
-        )?;
+        // SAFETY: the arrays were created by `InfoArrays::new`, are contiguous, and nothing
+        // else refers to them yet.
+        unsafe {
+            let com = arrays.com.as_slice_mut().expect("contiguous");
+            com.copy_from_slice(s.com.as_slice());
+            let contacts = arrays.contacts.as_slice_mut().expect("contiguous");
+            contacts.copy_from_slice(&s.contacts);
+            let feet = arrays.feet.as_slice_mut().expect("contiguous");
+            for (row, f) in feet.chunks_exact_mut(3).zip(&s.feet) {
+                row.copy_from_slice(f.as_slice());
+            }
+        }
+        d.set_item(intern!(py, "com_position"), arrays.com)?;
+        d.set_item(intern!(py, "contacts"), arrays.contacts)?;
+        d.set_item(intern!(py, "feet"), arrays.feet)?;
         Ok(())
     }
 
