@@ -7,15 +7,17 @@ Usage::
 Measures (medians of ``--repeats`` runs, one process, same machine):
 
 - the Rust core alone (``littledog._core.CrawlEnv.step``) and the single Gymnasium environment
-  through ``gymnasium.make``: steps/s, and the Python overhead per step (the median of the
-  wall time of ``env.step`` minus the time the core spent inside its Rust step, measured on the
-  same steps), at the default physics and with a short physics step (``SHORT_PHYSICS``): the
-  Python work after 3 ms of rapier runs with cold caches and costs several times more;
+  through ``gymnasium.make``: steps/s, and the Python overhead per step (the wall time of a
+  step minus the time the core spent inside its Rust step, measured on the same steps) through
+  each layer (the binding, the ``CrawlEnv`` class, ``gymnasium.make``'s wrappers), at the
+  default physics and with a short physics step (``SHORT_PHYSICS``): the Python work after
+  3 ms of rapier runs with cold caches and costs several times more (``cold_cache_probe_us``);
 - the vector environment (``gymnasium.make_vec``) on 1 thread and on all threads: steps/s and
   the ratio;
 - the SB3 adapter (``littledog.sb3.CrawlVecEnv``): steps/s;
 - when ``gymnasium[mujoco]`` is installed, Ant-v5 through ``gymnasium.make`` and ``make_vec``
-  in the same process, and the ratios (littledog / Ant) in steps/s and simulated s/s.
+  in the same process, its Python overhead measured the same way, and the ratios
+  (littledog / Ant) in steps/s and simulated s/s.
 """
 
 from __future__ import annotations
@@ -50,23 +52,66 @@ def single_rate(env, steps: int, actions: np.ndarray) -> float:
 SHORT_PHYSICS = {"physics_dt": 0.01, "solver_iterations": 1}
 
 
-def python_overhead_us(steps: int, actions: np.ndarray, **kwargs) -> float:
-    """Median per-step time of ``gymnasium.make(...).step`` minus the time spent inside the
-    Rust step itself (timed by the core over the same steps), in µs. ``kwargs`` go to
-    ``gymnasium.make`` (see ``SHORT_PHYSICS``)."""
+def python_overhead_us(steps: int, actions: np.ndarray, **kwargs) -> dict:
+    """Median Python overhead per step, in µs, of the three layers a step goes through: the
+    binding (``_core.CrawlEnv.step``: converting the action, building the observation and
+    ``info``), the Gymnasium class (``CrawlEnv.step``) and ``gymnasium.make``'s wrappers
+    (TimeLimit, OrderEnforcing, PassiveEnvChecker). Each is the step's wall time minus the
+    time the core spent inside its Rust step (timed by the core itself). The layers take
+    turns step by step on one running episode (``steps`` steps each), so a change in the
+    machine's load hits all three alike; the action is picked before the clock starts.
+    ``kwargs`` go to ``gymnasium.make`` (see ``SHORT_PHYSICS``)."""
     env = gym.make("littledog/Crawl-v0", **kwargs)
     core = env.unwrapped._env
+    layers = [
+        ("binding", core.step),
+        ("CrawlEnv", env.unwrapped.step),
+        ("gymnasium.make", env.step),
+    ]
+    samples: dict[str, list[float]] = {name: [] for name, _ in layers}
+    pc = time.perf_counter
     env.reset(seed=0)
-    overheads = []
-    for k in range(steps):
+    for k in range(steps * len(layers)):
+        name, step = layers[k % len(layers)]
+        a = actions[k % len(actions)]
         core.reset_timings()
-        t = time.perf_counter()
-        _, _, term, trunc, _ = env.step(actions[k % len(actions)])
-        wall = time.perf_counter() - t
-        overheads.append(wall - core.timings()["total"])
+        t = pc()
+        r = step(a)
+        wall = pc() - t
+        samples[name].append(wall - core.timings()["total"])
+        if r[2] or (len(r) == 5 and r[3]):
+            env.reset()
+    return {name: 1e6 * statistics.median(v) for name, v in samples.items()}
+
+
+def ant_overhead_us(steps: int, actions: np.ndarray) -> float:
+    """Ant-v5's Python overhead measured the same way: the median wall time of
+    ``gymnasium.make("Ant-v5").step`` minus the time inside MuJoCo's step
+    (``MujocoEnv._step_mujoco_simulation``: copying the control, ``mj_step`` for the frame
+    skip and ``mj_rnePostConstraint``; the control copy counted as physics favours Ant), µs."""
+    env = gym.make("Ant-v5")
+    inner = env.unwrapped
+    physics = inner._step_mujoco_simulation
+    spent = [0.0]
+    pc = time.perf_counter
+
+    def timed(ctrl, n_frames):
+        t = pc()
+        physics(ctrl, n_frames)
+        spent[0] += pc() - t
+
+    inner._step_mujoco_simulation = timed
+    env.reset(seed=0)
+    out = []
+    for k in range(steps):
+        a = actions[k % len(actions)]
+        spent[0] = 0.0
+        t = pc()
+        _, _, term, trunc, _ = env.step(a)
+        out.append(pc() - t - spent[0])
         if term or trunc:
             env.reset()
-    return 1e6 * statistics.median(overheads)
+    return 1e6 * statistics.median(out)
 
 
 def cold_cache_probe_us(steps: int, actions: np.ndarray) -> tuple[float, float]:
@@ -137,8 +182,8 @@ def main(argv: list[str] | None = None) -> int:
     core = _median_rate(lambda: core_rate(args.steps, actions), args.repeats)
     env = gym.make("littledog/Crawl-v0")
     single = _median_rate(lambda: single_rate(env, args.steps, actions), args.repeats)
-    overhead_us = python_overhead_us(args.steps, actions)
-    overhead_short_us = python_overhead_us(args.steps, actions, **SHORT_PHYSICS)
+    overhead = python_overhead_us(args.steps, actions)
+    overhead_short = python_overhead_us(args.steps, actions, **SHORT_PHYSICS)
     dict_after_us, dict_warm_us = cold_cache_probe_us(min(args.steps, 500), actions)
     n = args.num_envs
     v1 = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=1)
@@ -151,11 +196,13 @@ def main(argv: list[str] | None = None) -> int:
         sb3 = float("nan")
     print(f"machine: {cpus} CPUs; medians of {args.repeats} runs of {args.steps} steps")
     print(f"core CrawlEnv.step          {core:9.0f} steps/s  {core * dt:7.2f} sim s/s")
-    print(f"gymnasium.make Crawl-v0     {single:9.0f} steps/s", end="")
-    print(f"  (Python overhead {overhead_us:.1f} µs/step)")
+    print(f"gymnasium.make Crawl-v0     {single:9.0f} steps/s")
+    print("Python overhead per step (µs; wall time minus the Rust step), through each layer:")
+    print(f"  {'':34s}" + "".join(f"{k:>16s}" for k in overhead))
+    print(f"  {'default physics':34s}" + "".join(f"{v:16.1f}" for v in overhead.values()))
     print(
-        f"Python overhead with a short physics step {SHORT_PHYSICS}: {overhead_short_us:.1f} "
-        "µs/step (the same Python work with warm caches)"
+        f"  {'short physics step (warm caches)':34s}"
+        + "".join(f"{v:16.1f}" for v in overhead_short.values())
     )
     print(
         f"a 17-entry dict: {dict_after_us:.1f} µs right after a core step, "
@@ -174,9 +221,14 @@ def main(argv: list[str] | None = None) -> int:
     ant_actions = rng.uniform(-1, 1, (256, ant.action_space.shape[0]))
     ant_rate = _median_rate(lambda: single_rate(ant, args.steps, ant_actions), args.repeats)
     ant_dt = ant.unwrapped.dt
+    ant_overhead = ant_overhead_us(args.steps, ant_actions)
     antv = gym.make_vec("Ant-v5", num_envs=n, vectorization_mode="sync")
     antv_rate = _median_rate(lambda: vector_rate(antv, args.steps, n, ant_actions), args.repeats)
     print(f"gymnasium.make Ant-v5       {ant_rate:9.0f} steps/s  {ant_rate * ant_dt:7.2f} sim s/s")
+    print(
+        f"Ant-v5 Python overhead (wall time minus MuJoCo's step): {ant_overhead:.1f} µs/step "
+        f"(littledog through gymnasium.make: {overhead['gymnasium.make']:.1f})"
+    )
     print(f"make_vec Ant-v5 x{n} (sync)  {antv_rate:9.0f} steps/s")
     print(
         f"ratios littledog/Ant: single {single / ant_rate:.3f} steps/s, "
