@@ -62,6 +62,16 @@ enum Command {
         /// Leg joint model: multibody (default) or impulse.
         #[arg(long, default_value = "multibody")]
         joints: String,
+        /// Then a batch of this many environments at the default physics, on one thread and on
+        /// `--threads` threads, side by side (0: skip).
+        #[arg(long, default_value_t = 4)]
+        num_envs: usize,
+        /// Threads for the batch (default: all CPUs).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Interleaved rounds of the batch measurement (the medians are printed).
+        #[arg(long, default_value_t = 5)]
+        rounds: usize,
     },
     /// Run the paper's four test cases with its three controllers in the simulation: print
     /// the table and write DIR/cases.csv and DIR/series/*.csv.
@@ -239,11 +249,8 @@ fn bench(steps: u64, dts: &[f64], iterations: Option<usize>, joints: &str) -> Re
         }
         let mut env = CrawlEnv::new(opts).map_err(|e| e.to_string())?;
         env.reset(Some(0)).map_err(|e| e.to_string())?;
-        // A running gait: a forward COM push and a forward-up swing, not the home pose.
-        let action = |k: u64| {
-            let p = (k as f64 * 0.05).sin();
-            [0.4, 0.1 * p, 0.0, 0.5, 0.0, 0.3 * p]
-        };
+        // A running gait, not the home pose.
+        let action = bench_action;
         for k in 0..100 {
             if env.done() {
                 env.reset(None).map_err(|e| e.to_string())?;
@@ -276,6 +283,121 @@ fn bench(steps: u64, dts: &[f64], iterations: Option<usize>, joints: &str) -> Re
     Ok(())
 }
 
+/// A running gait's action for step `k`: a forward COM push and a forward-up swing.
+fn bench_action(k: u64) -> [f64; 6] {
+    let p = (k as f64 * 0.05).sin();
+    [0.4, 0.1 * p, 0.0, 0.5, 0.0, 0.3 * p]
+}
+
+/// Batched steps per second on one thread and on `threads`, and beside them the machine's
+/// ceiling: the same environments split over `threads` threads that step on without waiting
+/// for each other (a batch must wait for its slowest thread at every step). Measured in
+/// `rounds` interleaved rounds of `steps` environment steps each (so a change in the
+/// machine's load hits all three); medians are printed.
+fn bench_batch(steps: u64, n: usize, threads: usize, rounds: usize) -> Result<(), String> {
+    use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, EnvOptions};
+    let err = |e: littledog::Error| e.to_string();
+    let make = |t: usize| -> Result<CrawlBatch, String> {
+        let mut b = CrawlBatch::new(n, EnvOptions::default(), AutoReset::NextStep, Some(2000), t)
+            .map_err(err)?;
+        let seeds: Vec<Option<u64>> = (0..n as u64).map(Some).collect();
+        b.reset(&seeds).map_err(err)?;
+        Ok(b)
+    };
+    let (mut one, mut many) = (make(1)?, make(threads)?);
+    let mut free: Vec<CrawlEnv> = (0..n as u64)
+        .map(|i| {
+            let mut e = CrawlEnv::new(EnvOptions::default())?;
+            e.reset(Some(i))?;
+            Ok(e)
+        })
+        .collect::<Result<_, littledog::Error>>()
+        .map_err(err)?;
+    let calls = (steps / n as u64).max(1);
+    let mut k = 0u64;
+    let mut rate = |b: &mut CrawlBatch, calls: u64| -> Result<f64, String> {
+        let started = std::time::Instant::now();
+        for _ in 0..calls {
+            k += 1;
+            let a: Vec<f64> = (0..n).flat_map(|_| bench_action(k)).collect();
+            b.step(&a).map_err(err)?;
+        }
+        Ok((calls * n as u64) as f64 / started.elapsed().as_secs_f64())
+    };
+    let mut free_rate = |calls: u64| -> Result<f64, String> {
+        let started = std::time::Instant::now();
+        let results: Vec<Result<(), littledog::Error>> = std::thread::scope(|scope| {
+            let handles: Vec<_> = free
+                .chunks_mut(n.div_ceil(threads))
+                .map(|part| {
+                    scope.spawn(move || {
+                        for k in 0..calls {
+                            for e in part.iter_mut() {
+                                if e.done() {
+                                    e.reset(None)?;
+                                }
+                                e.step(&bench_action(k))?;
+                            }
+                        }
+                        Ok(())
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().expect("benchmark thread panicked"))
+                .collect()
+        });
+        results
+            .into_iter()
+            .collect::<Result<Vec<()>, _>>()
+            .map_err(err)?;
+        Ok((calls * n as u64) as f64 / started.elapsed().as_secs_f64())
+    };
+    rate(&mut one, 10)?;
+    rate(&mut many, 10)?;
+    let (mut r1, mut rn, mut rf) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..rounds.max(1) {
+        r1.push(rate(&mut one, calls)?);
+        rn.push(rate(&mut many, calls)?);
+        rf.push(free_rate(calls)?);
+    }
+    let ratio = |v: &[f64]| -> Vec<f64> { v.iter().zip(&r1).map(|(a, b)| a / b).collect() };
+    let median = |v: &[f64]| {
+        let mut v = v.to_vec();
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let listed = |v: &[f64]| {
+        v.iter()
+            .map(|r| format!("{r:.2}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let (batch, ceiling) = (ratio(&rn), ratio(&rf));
+    println!(
+        "batch of {n} at the default physics (medians of {} interleaved rounds):",
+        r1.len()
+    );
+    println!(
+        "  1 thread                      {:8.0} steps/s",
+        median(&r1)
+    );
+    println!(
+        "  {threads} threads                     {:8.0} steps/s  {:.2}x  (rounds: {})",
+        median(&rn),
+        median(&batch),
+        listed(&batch)
+    );
+    println!(
+        "  {threads} threads, no per-step wait   {:8.0} steps/s  {:.2}x  (rounds: {}; the ceiling)",
+        median(&rf),
+        median(&ceiling),
+        listed(&ceiling)
+    );
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -300,7 +422,19 @@ fn main() -> ExitCode {
             dt,
             solver_iterations,
             joints,
-        } => bench(steps, &dt, solver_iterations, &joints),
+            num_envs,
+            threads,
+            rounds,
+        } => bench(steps, &dt, solver_iterations, &joints).and_then(|()| {
+            let threads = threads.unwrap_or_else(|| {
+                std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+            });
+            if num_envs == 0 {
+                Ok(())
+            } else {
+                bench_batch(steps, num_envs, threads, rounds)
+            }
+        }),
         Command::Cases(args) => cases(args),
     };
     match result {

@@ -1,9 +1,10 @@
 //! Many crawl environments stepped together in one call, with autoreset, on threads the batch
-//! owns: each call splits the environments into `threads` contiguous chunks and steps them on
-//! scoped threads that end with the call. No global pool and no thread outlives a call, so a
-//! forked child process (gymnasium's `AsyncVectorEnv`) never inherits a pool it cannot use.
-//! Results do not depend on the thread count: each environment is stepped by exactly one thread
-//! and environments share nothing.
+//! owns: each call starts `threads - 1` scoped threads that end with the call, and they and the
+//! calling thread take the environments one at a time from a shared queue until none is left.
+//! No global pool and no thread outlives a call, so a forked child process (gymnasium's
+//! `AsyncVectorEnv`) never inherits a pool it cannot use. Results do not depend on the thread
+//! count or on which thread took which environment: each environment is stepped by exactly one
+//! thread and environments share nothing.
 //!
 //! Autoreset (gymnasium 1.x semantics):
 //! - [`AutoReset::NextStep`]: an environment that ended on step t is reset on step t+1, which
@@ -18,6 +19,7 @@ use super::crawl::{CrawlEnv, RewardTerms};
 use super::observation::OBS_DIM;
 use super::options::EnvOptions;
 use crate::error::Error;
+use std::sync::Mutex;
 
 /// When an ended environment is reset.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -168,141 +170,124 @@ impl CrawlBatch {
             reset: vec![false; n],
             final_obs: vec![0.0; n * OBS_DIM],
         };
-        let chunk = n.div_ceil(self.threads);
         let (mode, limit) = (self.mode, self.max_episode_steps);
-        let results: Vec<Result<(), Error>> = std::thread::scope(|scope| {
-            let mut handles = Vec::new();
-            let mut envs = &mut self.envs[..];
-            let mut ended = &mut self.ended[..];
-            let mut acts = actions;
-            let mut o = OutputSlices::new(&mut out);
-            while !envs.is_empty() {
-                let k = chunk.min(envs.len());
-                let (e_now, e_rest) = envs.split_at_mut(k);
-                let (d_now, d_rest) = ended.split_at_mut(k);
-                let (a_now, a_rest) = acts.split_at(k * a);
-                let (o_now, o_rest) = o.split(k);
-                envs = e_rest;
-                ended = d_rest;
-                acts = a_rest;
-                o = o_rest;
-                let work = move || step_chunk(e_now, d_now, a_now, o_now, mode, limit);
-                if envs.is_empty() && handles.len() + 1 == self.threads.min(n) {
-                    // The calling thread does the last chunk itself.
-                    handles.push(Err(work()));
-                } else {
-                    handles.push(Ok(scope.spawn(work)));
+        let slots = Slot::all(&mut self.envs, &mut self.ended, actions, &mut out);
+        // Environments are handed out one at a time to whichever thread is free, so a slow
+        // one (a reset rebuilds its rapier world) does not hold up a fixed share of the rest.
+        let queue = Mutex::new(slots.into_iter());
+        let work = || -> Result<(), Error> {
+            let mut first_error = Ok(());
+            loop {
+                let next = queue.lock().expect("batch queue lock").next();
+                match next {
+                    Some(slot) => {
+                        if let Err(e) = slot.step(mode, limit) {
+                            first_error = first_error.and(Err(e));
+                        }
+                    }
+                    None => return first_error,
                 }
             }
-            handles
-                .into_iter()
-                .map(|h| match h {
-                    Ok(j) => j.join().expect("environment thread panicked"),
-                    Err(r) => r,
-                })
-                .collect()
+        };
+        let workers = self.threads.min(n);
+        let results: Vec<Result<(), Error>> = std::thread::scope(|scope| {
+            let work = &work;
+            let handles: Vec<_> = (1..workers).map(|_| scope.spawn(work)).collect();
+            // The calling thread works too.
+            let mut results = vec![work()];
+            results.extend(
+                handles
+                    .into_iter()
+                    .map(|h| h.join().expect("environment thread panicked")),
+            );
+            results
         });
         results.into_iter().collect::<Result<Vec<()>, Error>>()?;
         Ok(out)
     }
 }
 
-/// Disjoint mutable views of a [`BatchStep`] for one chunk of environments.
-struct OutputSlices<'a> {
+/// One environment's share of a batched step: the environment, its ended flag and action, and
+/// where its results go in the [`BatchStep`].
+struct Slot<'a> {
+    env: &'a mut CrawlEnv,
+    ended: &'a mut bool,
+    action: &'a [f64],
     obs: &'a mut [f32],
-    rewards: &'a mut [f64],
-    terminated: &'a mut [bool],
-    truncated: &'a mut [bool],
-    diverged: &'a mut [bool],
-    terms: &'a mut [RewardTerms],
-    reset: &'a mut [bool],
     final_obs: &'a mut [f32],
+    reward: &'a mut f64,
+    terms: &'a mut RewardTerms,
+    terminated: &'a mut bool,
+    truncated: &'a mut bool,
+    diverged: &'a mut bool,
+    reset: &'a mut bool,
 }
 
-impl<'a> OutputSlices<'a> {
-    fn new(b: &'a mut BatchStep) -> Self {
-        OutputSlices {
-            obs: &mut b.obs,
-            rewards: &mut b.rewards,
-            terminated: &mut b.terminated,
-            truncated: &mut b.truncated,
-            diverged: &mut b.diverged,
-            terms: &mut b.terms,
-            reset: &mut b.reset,
-            final_obs: &mut b.final_obs,
+impl<'a> Slot<'a> {
+    /// The slots of every environment, in order.
+    fn all(
+        envs: &'a mut [CrawlEnv],
+        ended: &'a mut [bool],
+        actions: &'a [f64],
+        out: &'a mut BatchStep,
+    ) -> Vec<Slot<'a>> {
+        let a = actions.len() / envs.len().max(1);
+        let mut slots = Vec::with_capacity(envs.len());
+        let mut obs = out.obs.chunks_mut(OBS_DIM);
+        let mut final_obs = out.final_obs.chunks_mut(OBS_DIM);
+        let mut rewards = out.rewards.iter_mut();
+        let mut terms = out.terms.iter_mut();
+        let mut terminated = out.terminated.iter_mut();
+        let mut truncated = out.truncated.iter_mut();
+        let mut diverged = out.diverged.iter_mut();
+        let mut reset = out.reset.iter_mut();
+        for ((env, ended), action) in envs.iter_mut().zip(ended).zip(actions.chunks(a)) {
+            let missing = "a BatchStep has a row per environment";
+            slots.push(Slot {
+                env,
+                ended,
+                action,
+                obs: obs.next().expect(missing),
+                final_obs: final_obs.next().expect(missing),
+                reward: rewards.next().expect(missing),
+                terms: terms.next().expect(missing),
+                terminated: terminated.next().expect(missing),
+                truncated: truncated.next().expect(missing),
+                diverged: diverged.next().expect(missing),
+                reset: reset.next().expect(missing),
+            });
         }
+        slots
     }
 
-    fn split(self, k: usize) -> (OutputSlices<'a>, OutputSlices<'a>) {
-        let (o1, o2) = self.obs.split_at_mut(k * OBS_DIM);
-        let (r1, r2) = self.rewards.split_at_mut(k);
-        let (t1, t2) = self.terminated.split_at_mut(k);
-        let (u1, u2) = self.truncated.split_at_mut(k);
-        let (d1, d2) = self.diverged.split_at_mut(k);
-        let (w1, w2) = self.terms.split_at_mut(k);
-        let (s1, s2) = self.reset.split_at_mut(k);
-        let (f1, f2) = self.final_obs.split_at_mut(k * OBS_DIM);
-        (
-            OutputSlices {
-                obs: o1,
-                rewards: r1,
-                terminated: t1,
-                truncated: u1,
-                diverged: d1,
-                terms: w1,
-                reset: s1,
-                final_obs: f1,
-            },
-            OutputSlices {
-                obs: o2,
-                rewards: r2,
-                terminated: t2,
-                truncated: u2,
-                diverged: d2,
-                terms: w2,
-                reset: s2,
-                final_obs: f2,
-            },
-        )
-    }
-}
-
-fn step_chunk(
-    envs: &mut [CrawlEnv],
-    ended: &mut [bool],
-    actions: &[f64],
-    out: OutputSlices<'_>,
-    mode: AutoReset,
-    limit: Option<u64>,
-) -> Result<(), Error> {
-    let a = actions.len() / envs.len().max(1);
-    for (i, env) in envs.iter_mut().enumerate() {
-        let obs = &mut out.obs[i * OBS_DIM..(i + 1) * OBS_DIM];
-        if mode == AutoReset::NextStep && ended[i] {
+    /// Steps (or, in NextStep mode after an end, resets) this environment.
+    fn step(self, mode: AutoReset, limit: Option<u64>) -> Result<(), Error> {
+        let env = self.env;
+        if mode == AutoReset::NextStep && *self.ended {
             env.reset(None)?;
-            env.observe(obs);
-            ended[i] = false;
-            out.reset[i] = true;
-            continue;
+            env.observe(self.obs);
+            *self.ended = false;
+            *self.reset = true;
+            return Ok(());
         }
-        let outcome = env.step(&actions[i * a..(i + 1) * a])?;
+        let outcome = env.step(self.action)?;
         let truncated = !outcome.terminated && limit.is_some_and(|l| env.steps() >= l);
-        out.rewards[i] = outcome.terms.total();
-        out.terms[i] = outcome.terms;
-        out.terminated[i] = outcome.terminated;
-        out.truncated[i] = truncated;
-        out.diverged[i] = outcome.diverged;
-        env.observe(obs);
+        *self.reward = outcome.terms.total();
+        *self.terms = outcome.terms;
+        *self.terminated = outcome.terminated;
+        *self.truncated = truncated;
+        *self.diverged = outcome.diverged;
+        env.observe(self.obs);
         if outcome.terminated || truncated {
             match mode {
-                AutoReset::NextStep => ended[i] = true,
+                AutoReset::NextStep => *self.ended = true,
                 AutoReset::SameStep => {
-                    out.final_obs[i * OBS_DIM..(i + 1) * OBS_DIM].copy_from_slice(obs);
+                    self.final_obs.copy_from_slice(self.obs);
                     env.reset(None)?;
-                    env.observe(obs);
+                    env.observe(self.obs);
                 }
             }
         }
+        Ok(())
     }
-    Ok(())
 }
