@@ -2,7 +2,7 @@
 
 Usage::
 
-    python -m littledog.bench [--steps 3000] [--num-envs 4]
+    python -m littledog.bench [--steps 3000] [--num-envs 4] [--repeats 3] [--overhead-only]
 
 Measures (medians of ``--repeats`` runs, one process, same machine):
 
@@ -10,10 +10,12 @@ Measures (medians of ``--repeats`` runs, one process, same machine):
   through ``gymnasium.make``: steps/s, and the Python overhead per step (the wall time of a
   step minus the time the core spent inside its Rust step, measured on the same steps) through
   each layer (the binding, the ``CrawlEnv`` class, ``gymnasium.make``'s wrappers), at the
-  default physics and with a short physics step (``SHORT_PHYSICS``): the Python work after
-  3 ms of rapier runs with cold caches and costs several times more (``cold_cache_probe_us``);
-- the vector environment (``gymnasium.make_vec``) on 1 thread and on all threads: steps/s and
-  the ratio;
+  default physics and with a short physics step (``SHORT_PHYSICS``): Python work that runs
+  milliseconds after its last run costs several times more on a shared machine
+  (``cold_cache_probe_us``); ``--overhead-only`` prints just this (to compare two builds:
+  run ``python python/littledog/bench.py --overhead-only`` with ``PYTHONPATH`` at the other);
+- the vector environment (``gymnasium.make_vec``) on 1 thread and on all threads, in
+  interleaved rounds: steps/s and the median of the rounds' ratios;
 - the SB3 adapter (``littledog.sb3.CrawlVecEnv``): steps/s;
 - when ``gymnasium[mujoco]`` is installed, Ant-v5 through ``gymnasium.make`` and ``make_vec``
   in the same process, its Python overhead measured the same way, and the ratios
@@ -114,26 +116,39 @@ def ant_overhead_us(steps: int, actions: np.ndarray) -> float:
     return 1e6 * statistics.median(out)
 
 
-def cold_cache_probe_us(steps: int, actions: np.ndarray) -> tuple[float, float]:
-    """Median time to build a 17-entry dict (the size of a step's ``info``) right after a core
-    step and in a tight loop, in µs: the evidence that Python work after rapier's step runs
-    with cold caches."""
+def cold_cache_probe_us(steps: int, actions: np.ndarray) -> dict[str, float]:
+    """Median time to build a 17-entry dict (the size of a step's ``info``), in µs: right after
+    a core step, right after a 3 ms Python busy-wait (no rapier), and in a tight loop. The
+    evidence that Python work milliseconds after its last run is slower on this machine
+    whatever ran in between, not because rapier's data evicted the interpreter's."""
     core = gym.make("littledog/Crawl-v0").unwrapped._env
     core.reset(0)
     pc = time.perf_counter
-    after, warm = [], []
-    for k in range(steps):
+
+    def after_step(k):
         _, _, term, _ = core.step(actions[k % len(actions)])
-        t = pc()
-        {i: float(i) for i in range(17)}
-        after.append(pc() - t)
         if term:
             core.reset(None)
-    for _ in range(steps):
+
+    def busy_wait(_):
         t = pc()
-        {i: float(i) for i in range(17)}
-        warm.append(pc() - t)
-    return 1e6 * statistics.median(after), 1e6 * statistics.median(warm)
+        while pc() - t < 0.003:
+            pass
+
+    out = {}
+    for name, before in (
+        ("after a core step", after_step),
+        ("after a 3 ms busy-wait", busy_wait),
+        ("in a tight loop", lambda _: None),
+    ):
+        samples = []
+        for k in range(steps):
+            before(k)
+            t = pc()
+            {i: float(i) for i in range(17)}
+            samples.append(pc() - t)
+        out[name] = 1e6 * statistics.median(samples)
+    return out
 
 
 def core_rate(steps: int, actions: np.ndarray) -> float:
@@ -173,23 +188,39 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--steps", type=int, default=3000)
     p.add_argument("--num-envs", type=int, default=4)
     p.add_argument("--repeats", type=int, default=3)
+    p.add_argument(
+        "--overhead-only",
+        action="store_true",
+        help="print only the Python overhead per layer and exit (to compare two builds)",
+    )
     args = p.parse_args(argv)
     rng = np.random.default_rng(0)
     actions = rng.uniform(-0.5, 0.5, (256, 6))
     cpus = os.cpu_count() or 1
     dt = 0.01  # simulated seconds per littledog step (100 Hz)
 
+    if args.overhead_only:
+        for label, kwargs in (("default physics", {}), ("short physics step", SHORT_PHYSICS)):
+            o = python_overhead_us(args.steps, actions, **kwargs)
+            print(f"{label}: " + ", ".join(f"{k} {v:.1f} µs" for k, v in o.items()))
+        return 0
     core = _median_rate(lambda: core_rate(args.steps, actions), args.repeats)
     env = gym.make("littledog/Crawl-v0")
     single = _median_rate(lambda: single_rate(env, args.steps, actions), args.repeats)
     overhead = python_overhead_us(args.steps, actions)
     overhead_short = python_overhead_us(args.steps, actions, **SHORT_PHYSICS)
-    dict_after_us, dict_warm_us = cold_cache_probe_us(min(args.steps, 500), actions)
+    probe = cold_cache_probe_us(min(args.steps, 500), actions)
     n = args.num_envs
     v1 = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=1)
     vn = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=min(n, cpus))
-    r1 = _median_rate(lambda: vector_rate(v1, args.steps, n, actions), args.repeats)
-    rn = _median_rate(lambda: vector_rate(vn, args.steps, n, actions), args.repeats)
+    # Interleaved rounds (1 thread, then all threads), so load changes hit both alike.
+    rounds = [
+        (vector_rate(v1, args.steps, n, actions), vector_rate(vn, args.steps, n, actions))
+        for _ in range(args.repeats)
+    ]
+    r1 = statistics.median(a for a, _ in rounds)
+    rn = statistics.median(b for _, b in rounds)
+    ratio = statistics.median(b / a for a, b in rounds)
     try:
         sb3 = _median_rate(lambda: sb3_rate(args.steps, n, actions), args.repeats)
     except ImportError:
@@ -204,13 +235,11 @@ def main(argv: list[str] | None = None) -> int:
         f"  {'short physics step (warm caches)':34s}"
         + "".join(f"{v:16.1f}" for v in overhead_short.values())
     )
-    print(
-        f"a 17-entry dict: {dict_after_us:.1f} µs right after a core step, "
-        f"{dict_warm_us:.1f} µs in a tight loop"
-    )
+    print("a 17-entry dict: " + ", ".join(f"{v:.1f} µs {k}" for k, v in probe.items()))
     print(f"make_vec x{n}, 1 thread      {r1:9.0f} steps/s")
     print(
-        f"make_vec x{n}, {min(n, cpus)} threads     {rn:9.0f} steps/s  ({rn / r1:.2f}x one thread)"
+        f"make_vec x{n}, {min(n, cpus)} threads     {rn:9.0f} steps/s  ({ratio:.2f}x one thread; "
+        f"rounds {' '.join(f'{b / a:.2f}' for a, b in rounds)})"
     )
     print(f"SB3 CrawlVecEnv x{n}         {sb3:9.0f} steps/s")
     try:
