@@ -216,7 +216,8 @@ def test_trajectories_are_byte_identical_across_processes():
     assert a == b and len(a.splitlines()) == 3
 
 
-def test_soak_script_runs_briefly():
+@pytest.mark.parametrize("single", [False, True])
+def test_soak_script_runs_briefly(single):
     cmd = [
         sys.executable,
         "-m",
@@ -233,7 +234,9 @@ def test_soak_script_runs_briefly():
         "500",
         "--max-growth-mib",
         "64",
-    ]
+    ] + (["--single"] if single else [])
     out = subprocess.run(cmd, capture_output=True, text=True)
     assert out.returncode == 0, out.stdout + out.stderr
     assert "RSS growth" in out.stdout
+    # Samples every 500 environment steps: 8 of them for one env, 4 for a batch of two.
+    assert out.stdout.count("rss") == (8 if single else 4)

@@ -1,8 +1,10 @@
-"""Soak run: many random-policy steps across a batch, with resident memory sampled.
+"""Soak run: many random-policy steps across a batch (or, with ``--single``, one environment
+through ``gymnasium.make``, ``info`` and all), with resident memory sampled.
 
 Usage::
 
     python -m littledog.soak --steps 1000000 --num-envs 4 [--physics-dt 0.005 --solver-iterations 2]
+    python -m littledog.soak --single --steps 300000 --every 25000 [--physics-dt ...]
 
 Prints the resident set size (from /proc/self/statm) every ``--every`` batched steps and the
 growth between the first sample after warm-up and the last; checks every observation and reward
@@ -16,6 +18,7 @@ import argparse
 import os
 import time
 
+import gymnasium as gym
 import numpy as np
 
 from littledog.envs import CrawlVectorEnv
@@ -28,6 +31,25 @@ def rss_mib() -> float:
     return pages * os.sysconf("SC_PAGE_SIZE") / 2**20
 
 
+class _Single:
+    """``gymnasium.make("littledog/Crawl-v0")`` stepped like a vector env of one (resetting
+    when an episode ends), so the soak covers the single env's observation and info."""
+
+    def __init__(self, physics_dt: float, solver_iterations: int):
+        self.env = gym.make(
+            "littledog/Crawl-v0", physics_dt=physics_dt, solver_iterations=solver_iterations
+        )
+
+    def reset(self, seed: int):
+        return self.env.reset(seed=seed)
+
+    def step(self, actions: np.ndarray):
+        obs, reward, term, trunc, info = self.env.step(actions[0])
+        if term or trunc:
+            self.env.reset()
+        return obs, np.array([reward]), np.array([term]), np.array([trunc]), info
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m littledog.soak", description=__doc__)
     p.add_argument("--steps", type=int, default=1_000_000, help="environment steps in all")
@@ -37,12 +59,21 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--every", type=int, default=2_000, help="batched steps between samples")
     p.add_argument("--max-growth-mib", type=float, default=8.0)
     p.add_argument("--seed", type=int, default=0)
-    args = p.parse_args(argv)
-    venv = CrawlVectorEnv(
-        num_envs=args.num_envs,
-        physics_dt=args.physics_dt,
-        solver_iterations=args.solver_iterations,
+    p.add_argument(
+        "--single",
+        action="store_true",
+        help="one environment through gymnasium.make instead of the vector env",
     )
+    args = p.parse_args(argv)
+    if args.single:
+        args.num_envs = 1
+        venv = _Single(args.physics_dt, args.solver_iterations)
+    else:
+        venv = CrawlVectorEnv(
+            num_envs=args.num_envs,
+            physics_dt=args.physics_dt,
+            solver_iterations=args.solver_iterations,
+        )
     venv.reset(seed=args.seed)
     rng = np.random.default_rng(args.seed)
     batched = args.steps // args.num_envs
