@@ -198,11 +198,12 @@ impl PyCrawlEnv {
         action: &Bound<'py, PyAny>,
     ) -> PyResult<StepReturn<'py>> {
         let a = real_array(action, "action", &[self.inner.action_dim()])?;
-        // The observation array and the info dict are allocated before the physics step:
-        // after 3 ms of rapier the interpreter's and numpy's code and data are out of the
-        // caches, and every allocation made then costs several times more. The dict is a copy
-        // of a template that holds every key (one table, none of the resizes of a dict grown
-        // key by key). If the step fails they are dropped and nothing has changed.
+        // The observation array, the info dict and its arrays are allocated before the
+        // physics step, right after the caller's Python code: interpreter and numpy work that
+        // runs milliseconds after its last run is several times slower on a shared machine
+        // (`littledog.bench`'s dict probe), so only values are written after the step. The
+        // dict is a copy of a template that holds every key (one table, none of the resizes
+        // of a dict grown key by key). If the step fails they are dropped; nothing changed.
         let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
         let info = STEP_INFO_TEMPLATE
             .get_or_try_init(py, || step_info_template(py))?
