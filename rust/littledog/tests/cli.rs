@@ -1,0 +1,65 @@
+//! The `littledog` CLI's bench runs end to end with tiny budgets and prints what
+//! docs/PERFORMANCE.md quotes from it (the figures themselves come from the full runs).
+
+use std::process::Command;
+
+fn littledog(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_littledog"))
+        .args(args)
+        .output()
+        .expect("the littledog binary runs")
+}
+
+#[test]
+fn bench_prints_the_step_table_and_the_batch_beside_its_ceiling() {
+    let out = littledog(&[
+        "bench",
+        "--steps",
+        "20",
+        "--dt",
+        "0.001,0.002",
+        "--num-envs",
+        "2",
+        "--threads",
+        "2",
+        "--rounds",
+        "1",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    // One row of seven figures per physics time step, then the three batch rows.
+    let rows = text
+        .lines()
+        .filter(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            f.len() == 7 && f[..4].iter().all(|x| x.parse::<f64>().is_ok())
+        })
+        .count();
+    assert_eq!(rows, 2, "{text}");
+    assert!(text.contains("batch of 2"), "{text}");
+    assert!(text.contains("1 thread "), "{text}");
+    assert!(text.contains("no per-step wait"), "{text}");
+}
+
+#[test]
+fn bench_rejects_bad_settings_with_an_error() {
+    for args in [
+        &["bench", "--steps", "5", "--num-envs", "2", "--threads", "0"][..],
+        &["bench", "--steps", "5", "--dt", "-0.001", "--num-envs", "0"][..],
+        &[
+            "bench",
+            "--steps",
+            "5",
+            "--joints",
+            "rubber",
+            "--num-envs",
+            "0",
+        ][..],
+    ] {
+        let out = littledog(args);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("error"), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
