@@ -50,7 +50,8 @@ def single_rate(env, steps: int, actions: np.ndarray) -> float:
 
 
 #: Physics settings for the overhead measured with a short physics step: one 10 ms step at one
-#: solver iteration (about 0.15 ms of rapier instead of 3 ms), so the caches stay warm.
+#: solver iteration (about 0.15 ms of rapier instead of 3 ms), so the Python work runs again
+#: within a fraction of a millisecond (see ``cold_cache_probe_us``).
 SHORT_PHYSICS = {"physics_dt": 0.01, "solver_iterations": 1}
 
 
@@ -117,10 +118,10 @@ def ant_overhead_us(steps: int, actions: np.ndarray) -> float:
 
 
 def cold_cache_probe_us(steps: int, actions: np.ndarray) -> dict[str, float]:
-    """Median time to build a 17-entry dict (the size of a step's ``info``), in µs: right after
-    a core step, right after a 3 ms Python busy-wait (no rapier), and in a tight loop. The
-    evidence that Python work milliseconds after its last run is slower on this machine
-    whatever ran in between, not because rapier's data evicted the interpreter's."""
+    """Median time to build a 17-entry dict (about the size of a step's ``info``), in µs:
+    right after a core step, right after a 3 ms Python busy-wait (no rapier), and in a tight
+    loop. The evidence that Python work milliseconds after its last run is slower on this
+    machine whatever ran in between, not because rapier's data evicted the interpreter's."""
     core = gym.make("littledog/Crawl-v0").unwrapped._env
     core.reset(0)
     pc = time.perf_counter
@@ -231,10 +232,7 @@ def main(argv: list[str] | None = None) -> int:
     print("Python overhead per step (µs; wall time minus the Rust step), through each layer:")
     print(f"  {'':34s}" + "".join(f"{k:>16s}" for k in overhead))
     print(f"  {'default physics':34s}" + "".join(f"{v:16.1f}" for v in overhead.values()))
-    print(
-        f"  {'short physics step (warm caches)':34s}"
-        + "".join(f"{v:16.1f}" for v in overhead_short.values())
-    )
+    print(f"  {'short physics step':34s}" + "".join(f"{v:16.1f}" for v in overhead_short.values()))
     print("a 17-entry dict: " + ", ".join(f"{v:.1f} µs {k}" for k, v in probe.items()))
     print(f"make_vec x{n}, 1 thread      {r1:9.0f} steps/s")
     print(

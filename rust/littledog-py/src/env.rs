@@ -13,7 +13,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::PyDict;
 
 use crate::convert::{real_array, to_py};
 
@@ -47,39 +47,9 @@ fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
     Ok(o)
 }
 
-/// The keys of a step's `info`, in order: the reward terms, `diverged`, `limit_activations`,
-/// then the gait and body facts of [`PyCrawlEnv::fill_info`].
-const STEP_INFO_KEYS: [&str; 18] = [
-    "reward_forward",
-    "reward_alive",
-    "reward_control",
-    "reward_tilt",
-    "reward_stability",
-    "diverged",
-    "limit_activations",
-    "swing_leg",
-    "swinging",
-    "phase_progress",
-    "steps_taken",
-    "stability_margin",
-    "com_position",
-    "x_position",
-    "contacts",
-    "time",
-    "mechanical_power",
-    "feet",
-];
-
-/// A dict with every key of a step's `info` (values None), copied for each step.
+/// A dict with every key of a step's `info` (values None), made from the first step's `info`
+/// and copied for each later step.
 static STEP_INFO_TEMPLATE: PyOnceLock<Py<PyDict>> = PyOnceLock::new();
-
-fn step_info_template(py: Python<'_>) -> PyResult<Py<PyDict>> {
-    let d = PyDict::new(py);
-    for k in STEP_INFO_KEYS {
-        d.set_item(PyString::intern(py, k), py.None())?;
-    }
-    Ok(d.unbind())
-}
 
 /// The array-valued entries of `info`: `com_position` (3,) and `feet` (4, 3) float64 in
 /// metres, world frame, and `contacts` (4,) bool, FL FR HL HR. Arrays rather than lists: three
@@ -180,12 +150,8 @@ impl PyCrawlEnv {
 
     /// The current observation (float32, fresh array).
     fn observation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
-        // Written in place into a new numpy array (no Rust Vec and no owner object behind it).
         let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
-        // SAFETY: the array was created just above, is contiguous, and nothing else refers
-        // to it yet.
-        let buf = unsafe { obs.as_slice_mut() }.expect("a new 1-D array is contiguous");
-        self.inner.observe(buf);
+        self.observe_into(&obs);
         obs
     }
 
@@ -203,21 +169,29 @@ impl PyCrawlEnv {
         // runs milliseconds after its last run is several times slower on a shared machine
         // (`littledog.bench`'s dict probe), so only values are written after the step. The
         // dict is a copy of a template that holds every key (one table, none of the resizes
-        // of a dict grown key by key). If the step fails they are dropped; nothing changed.
+        // of a dict grown key by key; the first step grows one and leaves the template). If
+        // the step fails they are dropped; nothing changed.
         let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
-        let info = STEP_INFO_TEMPLATE
-            .get_or_try_init(py, || step_info_template(py))?
-            .bind(py)
-            .copy()?;
+        let template = STEP_INFO_TEMPLATE.get(py);
+        let info = match template {
+            Some(t) => t.bind(py).copy()?,
+            None => PyDict::new(py),
+        };
         let arrays = InfoArrays::new(py);
         let out = self.inner.step(&a).map_err(to_py)?;
-        // SAFETY: `obs` was created above, is contiguous, and nothing else refers to it yet.
-        self.inner
-            .observe(unsafe { obs.as_slice_mut() }.expect("a new 1-D array is contiguous"));
+        self.observe_into(&obs);
         set_terms(&info, &out.terms)?;
         info.set_item(intern!(py, "diverged"), out.diverged)?;
         info.set_item(intern!(py, "limit_activations"), out.limit_activations)?;
         self.fill_info(&info, arrays)?;
+        if template.is_none() {
+            let keys = PyDict::new(py);
+            for k in info.keys() {
+                keys.set_item(k, py.None())?;
+            }
+            // Another environment may have set it first: same keys either way.
+            let _ = STEP_INFO_TEMPLATE.set(py, keys.unbind());
+        }
         Ok((obs, out.terms.total(), out.terminated, info))
     }
 
@@ -319,6 +293,15 @@ impl PyCrawlEnv {
             args,
             renderer: None,
         })
+    }
+
+    /// Writes the current observation in place into `obs`, a 1-D float32 array of `OBS_DIM`
+    /// this binding has just created (no Rust Vec and no owner object behind it).
+    fn observe_into(&self, obs: &Bound<'_, PyArray1<f32>>) {
+        // SAFETY: callers pass an array they created and have not shared yet; a new 1-D
+        // array is contiguous.
+        let buf = unsafe { obs.as_slice_mut() }.expect("a new 1-D array is contiguous");
+        self.inner.observe(buf);
     }
 
     /// Writes the gait and body facts of `info` into `d`; the array-valued ones go into
