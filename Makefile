@@ -34,6 +34,7 @@ test-python: setup
 	$(PY) -m pytest -q
 
 lint: setup
+	vendor/check-patch.sh
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	$(VENV)/bin/ruff check python tests training
