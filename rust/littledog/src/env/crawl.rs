@@ -26,6 +26,10 @@ use crate::support::{convex_hull, stability_margin};
 
 /// Largest speed of the body before a step counts as a numerical blow-up, m/s.
 const DIVERGENCE_SPEED: f64 = 50.0;
+/// Largest distance of the body from the origin before a step counts as a numerical blow-up,
+/// m (an episode of 20 s at 50 m/s). rapier can absorb an absurd impulse into a finite state
+/// thrown kilometres away with small velocities, which the speed bound alone misses.
+const DIVERGENCE_DISTANCE: f64 = 1000.0;
 
 /// The reward of one step, term by term; `total()` is the reward.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -476,6 +480,7 @@ fn state_is_sane(s: &SimState) -> bool {
         && s.base_linear_velocity.iter().all(|x| x.is_finite())
         && s.base_angular_velocity.iter().all(|x| x.is_finite());
     finite
+        && s.base_position.norm() < DIVERGENCE_DISTANCE
         && s.base_linear_velocity.norm() < DIVERGENCE_SPEED
         && s.base_angular_velocity.norm() < 20.0 * DIVERGENCE_SPEED
 }
