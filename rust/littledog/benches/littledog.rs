@@ -1,6 +1,8 @@
 //! Criterion benchmarks of the hot paths, on states taken from a running crawl (not only the
-//! home pose): leg kinematics, whole-body Jacobians, each controller's solve, one physics step,
-//! one environment step, and batched steps for N = 1, 2, 4, 8, 16 environments.
+//! home pose): leg kinematics, whole-body Jacobians, each controller's solve, the multibody's
+//! mass matrix on the vendored rapier's sparse and dense paths, one physics step at the default
+//! and at the previous default settings, one environment step, and batched steps for
+//! N = 1, 2, 4, 8, 16 environments.
 //!
 //! Run: `cargo bench -p littledog --bench littledog` (add `-- <filter>` for one group).
 
@@ -13,7 +15,11 @@ use littledog::controller::{
 use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, EnvOptions};
 use littledog::sim::{SimOptions, Simulation};
 use littledog::{whole_body_jacobians, Kinematics, Model, StanceSet};
-use nalgebra::Vector3;
+use nalgebra::{DVector, Vector3};
+
+#[path = "../tests/common/tree.rs"]
+#[allow(dead_code)]
+mod tree;
 
 /// A deterministic "policy" that makes the crawl move: forward COM push, swing forward-up.
 fn action(k: usize) -> [f64; 6] {
@@ -123,18 +129,55 @@ fn controllers(c: &mut Criterion) {
     group.finish();
 }
 
+/// What one solver substep does with LittleDog's multibody: forward kinematics, velocities,
+/// both mass matrices and the factorization, then 36 solves (the 12 motor rows and the 24 rows
+/// of the four foot welds), on rapier's dense path and on the patch's sparse one.
+fn mass_matrix(c: &mut Criterion) {
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(4);
+    let mut group = c.benchmark_group("mass_matrix");
+    for dense in [true, false] {
+        let mut t = tree::littledog_tree();
+        t.randomize(&mut rng);
+        let b = DVector::from_fn(18, |i, _| (i as f32 * 0.37).sin());
+        let name = if dense { "dense_lu" } else { "sparse_ltdl" };
+        group.bench_function(name, |bench| {
+            bench.iter(|| {
+                let w = &mut t.world;
+                let mb = w.multibody_joints.get_mut(t.joints[0]).unwrap().0;
+                mb.set_dense_mass_matrix(dense);
+                mb.forward_kinematics(&w.bodies, false);
+                mb.update_velocities(&mut w.bodies);
+                mb.update_mass_matrix(1e-3, &w.bodies);
+                let mut x = b.clone();
+                for _ in 0..36 {
+                    x.copy_from(&b);
+                    mb.inv_augmented_mass().solve_mut(&mut x);
+                }
+                black_box(x)
+            })
+        });
+    }
+    group.finish();
+}
+
 fn physics(c: &mut Criterion) {
     let model = Model::littledog();
-    let opts = SimOptions {
-        control_dt: 0.001,
-        ..SimOptions::default()
-    };
-    let mut sim = Simulation::new(&model, opts).unwrap();
     let q = model.home_pose();
     let zero = littledog::JointVector::zeros();
-    c.bench_function("physics/one_step_1ms", |b| {
-        b.iter(|| sim.step(&q, &zero).unwrap())
-    });
+    // The default (1 ms, one substep of 4 PGS sweeps) and the previous one (4 substeps of 1).
+    for (name, iterations, pgs) in [
+        ("physics/one_step_1ms", 1, 4),
+        ("physics/one_step_1ms_4x1", 4, 1),
+    ] {
+        let opts = SimOptions {
+            control_dt: 0.001,
+            solver_iterations: iterations,
+            pgs_iterations: pgs,
+            ..SimOptions::default()
+        };
+        let mut sim = Simulation::new(&model, opts).unwrap();
+        c.bench_function(name, |b| b.iter(|| sim.step(&q, &zero).unwrap()));
+    }
 }
 
 fn env_steps(c: &mut Criterion) {
@@ -179,5 +222,12 @@ fn env_steps(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, kinematics, controllers, physics, env_steps);
+criterion_group!(
+    benches,
+    kinematics,
+    controllers,
+    mass_matrix,
+    physics,
+    env_steps
+);
 criterion_main!(benches);

@@ -27,12 +27,13 @@ fn bench_prints_the_step_table_and_the_batch_beside_its_ceiling() {
     ]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{text}");
-    // One row of seven figures per physics time step, then the three batch rows.
+    // One row of eight figures per physics time step (dt, iterations, PGS sweeps, steps/s,
+    // simulated s/s and three shares), then the three batch rows.
     let rows = text
         .lines()
         .filter(|l| {
             let f: Vec<&str> = l.split_whitespace().collect();
-            f.len() == 7 && f[..4].iter().all(|x| x.parse::<f64>().is_ok())
+            f.len() == 8 && f[..5].iter().all(|x| x.parse::<f64>().is_ok())
         })
         .count();
     assert_eq!(rows, 2, "{text}");
@@ -55,6 +56,18 @@ fn bench_rejects_bad_settings_with_an_error() {
             "--num-envs",
             "0",
         ][..],
+        &[
+            "bench",
+            "--steps",
+            "5",
+            "--pgs-iterations",
+            "0",
+            "--num-envs",
+            "0",
+        ][..],
+        &["cases", "--out", "/nonexistent/x", "--sweep", "0.001:x"][..],
+        &["cases", "--out", "/nonexistent/x", "--sweep", "0.001:1:4:2"][..],
+        &["cases", "--out", "/nonexistent/x", "--pgs-iterations", "65"][..],
     ] {
         let out = littledog(args);
         assert!(!out.status.success(), "{args:?} succeeded");

@@ -59,6 +59,9 @@ enum Command {
         /// rapier solver iterations (default: the simulation's, 4).
         #[arg(long)]
         solver_iterations: Option<usize>,
+        /// PGS sweeps inside each solver iteration (default: the simulation's).
+        #[arg(long)]
+        pgs_iterations: Option<usize>,
         /// Leg joint model: multibody (default) or impulse.
         #[arg(long, default_value = "multibody")]
         joints: String,
@@ -142,10 +145,12 @@ struct CasesArgs {
     /// Physics time step, s (default: the simulation's, 0.001).
     #[arg(long)]
     dt: Option<f64>,
-    /// Also run the table at each of these physics time steps (comma-separated, s) and
-    /// write DIR/dt_sweep.csv.
-    #[arg(long, value_delimiter = ',')]
-    sweep: Vec<f64>,
+    /// Also run the table at each of these settings and write DIR/sweep.csv, comparing each
+    /// with the first: comma-separated DT[:ITERATIONS[:PGS]] (physics step in s, solver
+    /// iterations, PGS sweeps; missing parts are this run's), e.g.
+    /// 0.0005:4:1,0.001:4:1,0.001:1:4.
+    #[arg(long, value_delimiter = ',', value_parser = parse_sweep_point)]
+    sweep: Vec<SweepPoint>,
     /// Worker threads.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -158,6 +163,9 @@ struct CasesArgs {
     /// rapier solver iterations (default: the simulation's).
     #[arg(long)]
     solver_iterations: Option<usize>,
+    /// PGS sweeps inside each solver iteration (default: the simulation's).
+    #[arg(long)]
+    pgs_iterations: Option<usize>,
     /// Multiply the servo gains kp and kd by this factor (default 1: LittleDog's hardware
     /// gains), to study how servo stiffness changes the table.
     #[arg(long, default_value_t = 1.0)]
@@ -165,6 +173,34 @@ struct CasesArgs {
     /// Leg joint model: multibody (default) or impulse.
     #[arg(long, default_value = "multibody")]
     joints: String,
+}
+
+/// One setting of `cases --sweep`.
+#[derive(Clone, Copy, Debug)]
+struct SweepPoint {
+    dt: f64,
+    iterations: Option<usize>,
+    pgs: Option<usize>,
+}
+
+fn parse_sweep_point(s: &str) -> Result<SweepPoint, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let bad = || format!("expected DT[:ITERATIONS[:PGS]], got {s:?}");
+    if parts.is_empty() || parts.len() > 3 {
+        return Err(bad());
+    }
+    let dt = parts[0].parse::<f64>().map_err(|_| bad())?;
+    let count = |i: usize| -> Result<Option<usize>, String> {
+        parts
+            .get(i)
+            .map(|p| p.parse::<usize>().map_err(|_| bad()))
+            .transpose()
+    };
+    Ok(SweepPoint {
+        dt,
+        iterations: count(1)?,
+        pgs: count(2)?,
+    })
 }
 
 fn cases(args: CasesArgs) -> Result<(), String> {
@@ -189,16 +225,20 @@ fn cases(args: CasesArgs) -> Result<(), String> {
     if let Some(n) = args.solver_iterations {
         opts.sim.solver_iterations = n;
     }
+    if let Some(n) = args.pgs_iterations {
+        opts.sim.pgs_iterations = n;
+    }
     opts.sim.joints = JointKind::from_name(&args.joints).map_err(|e| e.to_string())?;
     opts.sim.validate().map_err(|e| e.to_string())?;
     opts.controller.validate().map_err(|e| e.to_string())?;
     let started = std::time::Instant::now();
     let results = table::run_all(&model, &opts, threads).map_err(|e| e.to_string())?;
     println!(
-        "The paper's four cases, {} joints, physics dt {} ms, {} solver iterations, control {} Hz ({:.1} s wall):",
+        "The paper's four cases, {} joints, physics dt {} ms, {} solver iterations x {} PGS sweeps, control {} Hz ({:.1} s wall):",
         opts.sim.joints.name(),
         opts.sim.physics_dt * 1e3,
         opts.sim.solver_iterations,
+        opts.sim.pgs_iterations,
         1.0 / opts.sim.control_dt,
         started.elapsed().as_secs_f64()
     );
@@ -210,35 +250,95 @@ fn cases(args: CasesArgs) -> Result<(), String> {
         out.display()
     );
     if !sweep.is_empty() {
-        let mut w = csv::Writer::from_path(out.join("dt_sweep.csv")).map_err(|e| e.to_string())?;
-        let mut header = vec!["physics_dt_s".to_string()];
-        header.extend(table::TABLE_COLUMNS.iter().map(|s| s.to_string()));
-        w.write_record(&header).map_err(|e| e.to_string())?;
-        for &dt in sweep.iter() {
-            let mut o = opts;
-            o.sim.physics_dt = dt;
-            let results = table::run_all(&model, &o, threads).map_err(|e| e.to_string())?;
-            println!("\nphysics dt {} ms:", dt * 1e3);
-            print!("{}", table::format_table(&results));
-            for r in &results {
-                let mut row = vec![dt.to_string()];
-                row.extend(table::row(r));
-                w.write_record(&row).map_err(|e| e.to_string())?;
-            }
-        }
-        w.flush().map_err(|e| e.to_string())?;
-        println!("wrote {}/dt_sweep.csv", out.display());
+        sweep_cases(&model, &opts, sweep, threads, out)?;
     }
     Ok(())
 }
 
-fn bench(steps: u64, dts: &[f64], iterations: Option<usize>, joints: &str) -> Result<(), String> {
+/// `cases --sweep`: the table at each setting, written to DIR/sweep.csv, and each compared
+/// with the first setting's by `cases::fidelity`'s criterion.
+fn sweep_cases(
+    model: &Model,
+    opts: &littledog::cases::RunOptions,
+    sweep: &[SweepPoint],
+    threads: usize,
+    out: &std::path::Path,
+) -> Result<(), String> {
+    use littledog::cases::{fidelity, table};
+    let err = |e: csv::Error| e.to_string();
+    let mut w = csv::Writer::from_path(out.join("sweep.csv")).map_err(err)?;
+    let mut header: Vec<String> = ["physics_dt_s", "solver_iterations", "pgs_iterations"]
+        .map(String::from)
+        .to_vec();
+    header.extend(table::TABLE_COLUMNS.iter().map(|s| s.to_string()));
+    w.write_record(&header).map_err(err)?;
+    let mut summary = Vec::new();
+    let mut reference = None;
+    for point in sweep {
+        let mut o = *opts;
+        o.sim.physics_dt = point.dt;
+        o.sim.solver_iterations = point.iterations.unwrap_or(o.sim.solver_iterations);
+        o.sim.pgs_iterations = point.pgs.unwrap_or(o.sim.pgs_iterations);
+        o.sim.validate().map_err(|e| e.to_string())?;
+        let label = format!(
+            "{} ms x {} x {}",
+            o.sim.physics_dt * 1e3,
+            o.sim.solver_iterations,
+            o.sim.pgs_iterations
+        );
+        let started = std::time::Instant::now();
+        let results = table::run_all(model, &o, threads).map_err(|e| e.to_string())?;
+        let wall = started.elapsed().as_secs_f64();
+        println!("\n{label} (physics dt, solver iterations, PGS sweeps; {wall:.1} s wall):");
+        print!("{}", table::format_table(&results));
+        for r in &results {
+            let mut row = vec![
+                o.sim.physics_dt.to_string(),
+                o.sim.solver_iterations.to_string(),
+                o.sim.pgs_iterations.to_string(),
+            ];
+            row.extend(table::row(r));
+            w.write_record(&row).map_err(err)?;
+        }
+        let reference = reference.get_or_insert(results.clone());
+        let f = fidelity::compare(reference, &results);
+        summary.push((label, wall, f));
+    }
+    w.flush().map_err(|e| e.to_string())?;
+    println!(
+        "\nEach setting against the first (same falls within {} s except case 4 hybrid's time, RMS within {} mm):",
+        fidelity::FALL_TIME_TOLERANCE_S,
+        fidelity::RMS_TOLERANCE_M * 1e3
+    );
+    for (label, wall, f) in &summary {
+        println!(
+            "  {label:<18} {:<9} max RMS difference {:.2} mm, {wall:.1} s wall{}",
+            if f.same() { "same" } else { "different" },
+            f.max_rms_difference * 1e3,
+            if f.fall_mismatches.is_empty() {
+                String::new()
+            } else {
+                format!("; {}", f.fall_mismatches.join("; "))
+            }
+        );
+    }
+    println!("wrote {}/sweep.csv", out.display());
+    Ok(())
+}
+
+fn bench(
+    steps: u64,
+    dts: &[f64],
+    iterations: Option<usize>,
+    pgs: Option<usize>,
+    joints: &str,
+) -> Result<(), String> {
     use littledog::env::{CrawlEnv, EnvOptions};
     let joints = JointKind::from_name(joints).map_err(|e| e.to_string())?;
     println!("{} joints", joints.name());
     println!(
-        "{:>8} {:>6} {:>12} {:>10} {:>9} {:>7} {:>7}",
-        "dt_ms", "iters", "steps/s", "sim_s/s", "physics", "ik", "rest"
+        "{:>8} {:>6} {:>4} {:>12} {:>10} {:>9} {:>7} {:>7}",
+        "dt_ms", "iters", "pgs", "steps/s", "sim_s/s", "physics", "ik", "rest"
     );
     for &dt in dts {
         let mut opts = EnvOptions::default();
@@ -246,6 +346,9 @@ fn bench(steps: u64, dts: &[f64], iterations: Option<usize>, joints: &str) -> Re
         opts.sim.joints = joints;
         if let Some(n) = iterations {
             opts.sim.solver_iterations = n;
+        }
+        if let Some(n) = pgs {
+            opts.sim.pgs_iterations = n;
         }
         let mut env = CrawlEnv::new(opts).map_err(|e| e.to_string())?;
         env.reset(Some(0)).map_err(|e| e.to_string())?;
@@ -269,9 +372,10 @@ fn bench(steps: u64, dts: &[f64], iterations: Option<usize>, joints: &str) -> Re
         let t = env.timings();
         let rest = wall - t.physics - t.controller;
         println!(
-            "{:>8} {:>6} {:>12.0} {:>10.2} {:>8.1}% {:>6.1}% {:>6.1}%",
+            "{:>8} {:>6} {:>4} {:>12.0} {:>10.2} {:>8.1}% {:>6.1}% {:>6.1}%",
             dt * 1e3,
             opts.sim.solver_iterations,
+            opts.sim.pgs_iterations,
             steps as f64 / wall,
             steps as f64 * opts.sim.control_dt / wall,
             100.0 * t.physics / wall,
@@ -421,11 +525,12 @@ fn main() -> ExitCode {
             steps,
             dt,
             solver_iterations,
+            pgs_iterations,
             joints,
             num_envs,
             threads,
             rounds,
-        } => bench(steps, &dt, solver_iterations, &joints).and_then(|()| {
+        } => bench(steps, &dt, solver_iterations, pgs_iterations, &joints).and_then(|()| {
             let threads = threads.unwrap_or_else(|| {
                 std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
             });

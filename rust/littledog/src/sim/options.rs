@@ -50,9 +50,17 @@ pub struct SimOptions {
     /// Default 0.01 (100 Hz, what LittleDog's host computer ran). Must be a whole multiple
     /// of `physics_dt`.
     pub control_dt: f64,
-    /// rapier's `num_solver_iterations` (substeps per physics step). Default 4 (rapier's
-    /// default; fewer let the feet creep at 5 ms, see DESIGN.md §4).
+    /// rapier's `num_solver_iterations`: substeps per physics step, each of which rebuilds
+    /// the multibody's mass matrix and the constraints. Default 1. Project choice, with
+    /// [`Self::pgs_iterations`], from `littledog cases` at each setting (docs/PERFORMANCE.md,
+    /// "Fidelity"): 1 substep of 4 PGS sweeps gives the case table of the finest setting
+    /// (0.5 ms, 4 substeps) within 0.2 mm, as 4 substeps of 1 sweep (rapier's default) did,
+    /// at about 3× the speed; the cheaper settings had lost the table because the solver had
+    /// not converged, not because of the time step.
     pub solver_iterations: usize,
+    /// rapier's `num_internal_pgs_iterations`: projected Gauss-Seidel sweeps over the
+    /// constraints inside each substep. Default 4 (see [`Self::solver_iterations`]).
+    pub pgs_iterations: usize,
     /// Foot-ground friction coefficient. Default: the model's (1.0).
     pub friction: Option<f64>,
     /// How the leg joints are modelled. Default [`JointKind::Multibody`].
@@ -64,7 +72,8 @@ impl Default for SimOptions {
         SimOptions {
             physics_dt: 0.001,
             control_dt: 0.01,
-            solver_iterations: 4,
+            solver_iterations: 1,
+            pgs_iterations: 4,
             friction: None,
             joints: JointKind::Multibody,
         }
@@ -106,6 +115,9 @@ impl SimOptions {
         }
         if !(1..=64).contains(&self.solver_iterations) {
             return Err(Error::invalid("solver_iterations", "must be in 1..=64"));
+        }
+        if !(1..=64).contains(&self.pgs_iterations) {
+            return Err(Error::invalid("pgs_iterations", "must be in 1..=64"));
         }
         if let Some(f) = self.friction {
             if !(f.is_finite() && (0.0..=10.0).contains(&f)) {

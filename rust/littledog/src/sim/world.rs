@@ -149,6 +149,7 @@ impl Simulation {
             let ip = &mut world.integration_parameters;
             ip.dt = options.physics_dt as f32;
             ip.num_solver_iterations = options.solver_iterations;
+            ip.num_internal_pgs_iterations = options.pgs_iterations;
             ip.friction_in_bias_pass = true;
             ip.num_internal_stabilization_iterations = 1;
             ip.contact_recycling = false;

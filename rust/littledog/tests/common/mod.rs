@@ -2,6 +2,8 @@
 
 #![allow(dead_code)]
 
+pub mod tree;
+
 use littledog::model::{JointVector, Model, NUM_JOINTS};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
