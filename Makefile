@@ -43,8 +43,7 @@ lint: setup
 test: setup test-rust test-python
 
 # The demo's short training: PPO from scratch on the hybrid Crawl-v0 for DEMO_STEPS steps at
-# the training physics of the committed policy's first stages (1 ms, 2 solver iterations);
-# about 5 minutes on 2 cores.
+# the default physics (1 ms, one substep of 4 PGS sweeps).
 DEMO_STEPS ?= 100000
 
 demo: build
@@ -54,7 +53,7 @@ demo: build
 	./target/release/littledog cases --out $(OUT)/cases
 	$(PY) -m littledog.cases --plot $(OUT)/cases
 	$(PY) training/evaluate.py policies/crawl-hybrid --episodes 20 --seed 0 --workers 2 --out $(OUT)/policy
-	$(PY) training/train.py --env littledog/Crawl-v0 --controller hybrid --timesteps $(DEMO_STEPS) --seed 0 --name demo-hybrid --runs-dir $(OUT)/runs --env-kwarg solver_iterations=2 --eval-freq 1000000000
+	$(PY) training/train.py --env littledog/Crawl-v0 --controller hybrid --timesteps $(DEMO_STEPS) --seed 0 --name demo-hybrid --runs-dir $(OUT)/runs --eval-freq 1000000000
 	$(PY) training/progress.py $(OUT)/runs/demo-hybrid
 	@echo "Outputs: $(OUT)/littledog.urdf; the four cases: $(OUT)/cases/cases.csv and $(OUT)/cases/*.png;"
 	@echo "  the committed policy: $(OUT)/policy/metrics.json, com_path.png, gait.png, speed.png, episode.gif;"

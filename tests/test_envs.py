@@ -248,6 +248,8 @@ def test_step_before_reset_and_after_close():
         ({"forward_reward_weight": "big"}, "forward_reward_weight"),
         ({"forward_speed_cap": 0.0}, "forward_speed_cap"),
         ({"solver_iterations": 0}, "solver_iterations"),
+        ({"pgs_iterations": 65}, "pgs_iterations"),
+        ({"pgs_iterations": 2.0}, "pgs_iterations"),
         ({"render_mode": "human"}, "render_mode"),
         ({"width": 3}, "width"),
     ],
@@ -357,3 +359,23 @@ def test_forked_workers_after_the_parent_used_a_batch():
         assert np.isfinite(obs).all()
     finally:
         venv.close()
+
+
+def test_docstring_argument_table_matches_the_signature_defaults():
+    """The Arguments table of the docstring is a copy of the signature's defaults (which take
+    the simulation's from the Rust core): every row must agree."""
+    import inspect
+    import re
+
+    from littledog import _core
+
+    params = inspect.signature(CrawlEnv.__init__).parameters
+    section = CrawlEnv.__doc__.split("## Arguments")[1].split("##")[0]
+    rows = re.findall(r"^\s*\| ``(\w+)`` \| ([^|]+) \|", section, re.M)
+    assert len(rows) >= 12
+    for name, text in rows:
+        default = params[name].default
+        shown = text.strip().strip("`").strip('"')
+        assert shown == str(default), (name, shown, default)
+    for key, value in _core.SIM_DEFAULTS.items():
+        assert params[key].default == value, key

@@ -4,7 +4,7 @@ with each of the paper's three controllers and for JointCrawl-v0.
 Usage::
 
     python training/compare.py --timesteps 500000 --seeds 0 1 2 --out out/compare \\
-        [--env-kwarg solver_iterations=2]
+        [--env-kwarg physics_dt=0.002]
 
 Trains every (configuration, seed) with ``train.py``'s settings into ``OUT/runs/``, evaluates
 each final policy over ``--episodes`` deterministic episodes, and writes ``OUT/table.csv``

@@ -23,6 +23,9 @@ from gymnasium.vector.utils import batch_space
 from littledog import _core
 
 OBS_DIM = 60
+#: The simulation defaults the Rust core owns (physics_dt, control_hz, solver_iterations,
+#: pgs_iterations); the environments' signatures take them from here.
+_SIM = _core.SIM_DEFAULTS
 _NO_CONTROLLER = "controller: JointCrawl-v0 takes no controller (its actions are joints)"
 #: Bound of every observation entry (the Rust core clips to it).
 OBS_BOUND = 100.0
@@ -35,6 +38,7 @@ _ARG_NAMES = {
     "physics_dt": "physics_dt",
     "control_dt": "control_hz",
     "solver_iterations": "solver_iterations",
+    "pgs_iterations": "pgs_iterations",
     "friction": "friction",
     "reset_noise": "reset_noise",
     "reward.forward": "forward_reward_weight",
@@ -66,6 +70,7 @@ def _core_args(
     control_hz: float,
     physics_dt: float,
     solver_iterations: int,
+    pgs_iterations: int,
     friction: float,
     reset_noise: float,
     forward_reward_weight: float,
@@ -79,10 +84,11 @@ def _core_args(
     The defaults live in one place, :class:`CrawlEnv`'s signature (see ``_env_defaults``)."""
     control_hz = _real("control_hz", control_hz, 1.0, 1000.0)
     physics_dt = _real("physics_dt", physics_dt, 1e-5, 0.02)
-    if isinstance(solver_iterations, bool) or not isinstance(solver_iterations, int | np.integer):
-        raise ValueError(f"solver_iterations must be an int, got {solver_iterations!r}")
-    if not 1 <= int(solver_iterations) <= 64:
-        raise ValueError(f"solver_iterations must be in [1, 64], got {solver_iterations!r}")
+    for name, v in (("solver_iterations", solver_iterations), ("pgs_iterations", pgs_iterations)):
+        if isinstance(v, bool) or not isinstance(v, int | np.integer):
+            raise ValueError(f"{name} must be an int, got {v!r}")
+        if not 1 <= int(v) <= 64:
+            raise ValueError(f"{name} must be in [1, 64], got {v!r}")
     control_dt = 1.0 / control_hz
     ratio = control_dt / physics_dt
     if abs(ratio - round(ratio)) > 1e-6 * ratio:
@@ -106,6 +112,7 @@ def _core_args(
         physics_dt,
         control_dt,
         int(solver_iterations),
+        int(pgs_iterations),
         _real("friction", friction, 0.0, 10.0),
         _real("reset_noise", reset_noise, 0.0, 0.2),
         weights,
@@ -219,7 +226,8 @@ class CrawlEnv(gym.Env):
     | ``controller`` | ``"hybrid"`` | ``"single_leg"``, ``"workspace_centering"`` or ``"hybrid"`` |
     | ``control_hz`` | 100.0 | control rate (LittleDog's host ran about 100 Hz) |
     | ``physics_dt`` | 0.001 | physics step, s (1/control_hz must be a multiple) |
-    | ``solver_iterations`` | 4 | rapier solver iterations |
+    | ``solver_iterations`` | 1 | rapier solver iterations (substeps per physics step) |
+    | ``pgs_iterations`` | 4 | PGS sweeps over the constraints inside each substep |
     | ``friction`` | 1.0 | foot-ground friction coefficient |
     | ``reset_noise`` | 0.02 | joint noise at reset, rad |
     | ``forward_reward_weight`` | 10.0 | per m/s forward |
@@ -249,9 +257,10 @@ class CrawlEnv(gym.Env):
     def __init__(
         self,
         controller: str = "hybrid",
-        control_hz: float = 100.0,
-        physics_dt: float = 0.001,
-        solver_iterations: int = 4,
+        control_hz: float = _SIM["control_hz"],
+        physics_dt: float = _SIM["physics_dt"],
+        solver_iterations: int = _SIM["solver_iterations"],
+        pgs_iterations: int = _SIM["pgs_iterations"],
         friction: float = 1.0,
         reset_noise: float = 0.02,
         forward_reward_weight: float = 10.0,
@@ -275,6 +284,7 @@ class CrawlEnv(gym.Env):
             control_hz,
             physics_dt,
             solver_iterations,
+            pgs_iterations,
             friction,
             reset_noise,
             forward_reward_weight,

@@ -3,10 +3,11 @@ through ``gymnasium.make``, ``info`` and all), with resident memory sampled.
 
 Usage::
 
-    python -m littledog.soak --steps 1000000 --num-envs 4 [--physics-dt 0.005 --solver-iterations 2]
+    python -m littledog.soak --steps 1000000 --num-envs 4 [--physics-dt 0.005 --pgs-iterations 1]
     python -m littledog.soak --single --steps 300000 --every 25000 [--physics-dt ...]
 
-Prints the resident set size (from /proc/self/statm) every ``--every`` batched steps and the
+The physics options default to the environment's. Prints the resident set size (from
+/proc/self/statm) every ``--every`` batched steps and the
 growth between the first sample after warm-up and the last; checks every observation and reward
 for non-finite values. Exits non-zero on a non-finite value or when memory grew by more than
 ``--max-growth-mib``.
@@ -35,10 +36,8 @@ class _Single:
     """``gymnasium.make("littledog/Crawl-v0")`` stepped like a vector env of one (resetting
     when an episode ends), so the soak covers the single env's observation and info."""
 
-    def __init__(self, physics_dt: float, solver_iterations: int):
-        self.env = gym.make(
-            "littledog/Crawl-v0", physics_dt=physics_dt, solver_iterations=solver_iterations
-        )
+    def __init__(self, **physics):
+        self.env = gym.make("littledog/Crawl-v0", **physics)
 
     def reset(self, seed: int):
         return self.env.reset(seed=seed)
@@ -54,8 +53,9 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m littledog.soak", description=__doc__)
     p.add_argument("--steps", type=int, default=1_000_000, help="environment steps in all")
     p.add_argument("--num-envs", type=int, default=4)
-    p.add_argument("--physics-dt", type=float, default=0.001)
-    p.add_argument("--solver-iterations", type=int, default=4)
+    p.add_argument("--physics-dt", type=float, help="default: the environment's")
+    p.add_argument("--solver-iterations", type=int, help="default: the environment's")
+    p.add_argument("--pgs-iterations", type=int, help="default: the environment's")
     p.add_argument("--every", type=int, default=2_000, help="batched steps between samples")
     p.add_argument("--max-growth-mib", type=float, default=8.0)
     p.add_argument("--seed", type=int, default=0)
@@ -65,15 +65,16 @@ def main(argv: list[str] | None = None) -> int:
         help="one environment through gymnasium.make instead of the vector env",
     )
     args = p.parse_args(argv)
+    physics = {
+        k: v
+        for k in ("physics_dt", "solver_iterations", "pgs_iterations")
+        if (v := getattr(args, k)) is not None
+    }
     if args.single:
         args.num_envs = 1
-        venv = _Single(args.physics_dt, args.solver_iterations)
+        venv = _Single(**physics)
     else:
-        venv = CrawlVectorEnv(
-            num_envs=args.num_envs,
-            physics_dt=args.physics_dt,
-            solver_iterations=args.solver_iterations,
-        )
+        venv = CrawlVectorEnv(num_envs=args.num_envs, **physics)
     venv.reset(seed=args.seed)
     rng = np.random.default_rng(args.seed)
     batched = args.steps // args.num_envs

@@ -19,8 +19,16 @@ use crate::convert::{real_array, to_py};
 
 /// Options shared by the single and batched environments, from the constructor arguments.
 fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
-    let (mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward) =
-        args.clone();
+    let (
+        mode,
+        physics_dt,
+        control_dt,
+        solver_iterations,
+        pgs_iterations,
+        friction,
+        reset_noise,
+        reward,
+    ) = args.clone();
     let mode = if mode == "joint" {
         ActionMode::Joint
     } else {
@@ -34,6 +42,7 @@ fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
     o.sim.physics_dt = physics_dt;
     o.sim.control_dt = control_dt;
     o.sim.solver_iterations = solver_iterations;
+    o.sim.pgs_iterations = pgs_iterations;
     o.sim.friction = Some(friction);
     (
         o.reward.forward,
@@ -81,11 +90,13 @@ fn set_terms(d: &Bound<'_, PyDict>, t: &RewardTerms) -> PyResult<()> {
 }
 
 /// The constructor's positional arguments (mode, physics_dt, control_dt, solver_iterations,
-/// friction, reset_noise, reward weights: forward, forward_cap, alive, control, tilt, stability).
+/// pgs_iterations, friction, reset_noise, reward weights: forward, forward_cap, alive, control,
+/// tilt, stability).
 type CtorArgs = (
     String,
     f64,
     f64,
+    usize,
     usize,
     f64,
     f64,
@@ -105,12 +116,14 @@ pub struct PyCrawlEnv {
 #[pymethods]
 impl PyCrawlEnv {
     #[new]
-    #[pyo3(signature = (mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward))]
+    #[pyo3(signature = (mode, physics_dt, control_dt, solver_iterations, pgs_iterations, friction, reset_noise, reward))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         mode: String,
         physics_dt: f64,
         control_dt: f64,
         solver_iterations: usize,
+        pgs_iterations: usize,
         friction: f64,
         reset_noise: f64,
         reward: (f64, f64, f64, f64, f64, f64),
@@ -120,6 +133,7 @@ impl PyCrawlEnv {
             physics_dt,
             control_dt,
             solver_iterations,
+            pgs_iterations,
             friction,
             reset_noise,
             reward,
@@ -370,7 +384,7 @@ fn flags<'py>(py: Python<'py>, v: &[bool]) -> Bound<'py, PyArray1<bool>> {
 #[pymethods]
 impl PyCrawlBatch {
     #[new]
-    #[pyo3(signature = (num_envs, mode, physics_dt, control_dt, solver_iterations, friction, reset_noise, reward,
+    #[pyo3(signature = (num_envs, mode, physics_dt, control_dt, solver_iterations, pgs_iterations, friction, reset_noise, reward,
         same_step_autoreset, max_episode_steps, threads))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -379,6 +393,7 @@ impl PyCrawlBatch {
         physics_dt: f64,
         control_dt: f64,
         solver_iterations: usize,
+        pgs_iterations: usize,
         friction: f64,
         reset_noise: f64,
         reward: (f64, f64, f64, f64, f64, f64),
@@ -391,6 +406,7 @@ impl PyCrawlBatch {
             physics_dt,
             control_dt,
             solver_iterations,
+            pgs_iterations,
             friction,
             reset_noise,
             reward,
@@ -480,4 +496,17 @@ impl PyCrawlBatch {
         }
         Ok(d)
     }
+}
+
+/// The simulation's defaults (`littledog::sim::SimOptions::default()`), which the Python
+/// environments' signatures take: `physics_dt` (s), `control_hz`, `solver_iterations`,
+/// `pgs_iterations`.
+pub fn sim_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let o = littledog::sim::SimOptions::default();
+    let d = PyDict::new(py);
+    d.set_item("physics_dt", o.physics_dt)?;
+    d.set_item("control_hz", 1.0 / o.control_dt)?;
+    d.set_item("solver_iterations", o.solver_iterations)?;
+    d.set_item("pgs_iterations", o.pgs_iterations)?;
+    Ok(d)
 }

@@ -19,5 +19,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::PyCrawlBatch>()?;
     m.add_function(wrap_pyfunction!(robot::whole_body_jacobians, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("SIM_DEFAULTS", env::sim_defaults(m.py())?)?;
     Ok(())
 }
