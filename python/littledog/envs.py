@@ -248,7 +248,11 @@ class CrawlEnv(gym.Env):
       capped at 0.15 m/s, alive bonus 0.1 → 0.5, stability weight 2 → 5) because the first
       weights made falling forward the best return, and its gait sped up (four-foot phases
       0.4 s → 0.1 s, swing-foot scale (0.6, 0.3, 0.4) → (1.0, 0.3, 0.5) m/s) because a
-      0.4 s phase capped a crawl below the 7.2 cm/s target.
+      0.4 s phase capped a crawl below the 7.2 cm/s target. Later its default physics became
+      one substep of 4 PGS sweeps per 1 ms step (was 4 substeps of 1 sweep: the same case
+      table, about 3× faster; ``solver_iterations=4, pgs_iterations=1`` gives the old
+      dynamics), and rapier's multibody became tree-sparse (the same dynamics to f32
+      rounding).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -368,7 +372,7 @@ class JointCrawlEnv(CrawlEnv):
     As :class:`CrawlEnv` but without ``controller``.
 
     ## Version History
-    - v0: initial version.
+    - v0: initial version; its default physics changed with :class:`CrawlEnv`'s (see there).
     """
 
     def __init__(self, **kwargs):
