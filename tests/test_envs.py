@@ -347,8 +347,35 @@ def test_registration_from_a_fresh_interpreter():
     assert out.stdout.strip() == "(60,) 2000"
 
 
+def _step_inherited_batch(venv, queue):
+    obs, *_ = venv.step(np.zeros((venv.num_envs, 6)))
+    queue.put(bool(np.isfinite(obs).all()))
+
+
+def test_a_forked_child_can_step_the_batch_it_inherited():
+    # A fork copies the batch's thread pool but not its threads: the child must make its own
+    # pool instead of waiting on threads that do not exist.
+    import multiprocessing
+
+    venv = CrawlVectorEnv(num_envs=4, threads=2)
+    venv.reset(seed=0)
+    venv.step(np.zeros((4, 6)))
+    ctx = multiprocessing.get_context("fork")
+    queue = ctx.Queue()
+    child = ctx.Process(target=_step_inherited_batch, args=(venv, queue))
+    child.start()
+    child.join(timeout=60)
+    hung = child.is_alive()
+    if hung:
+        child.kill()
+    assert not hung, "the forked child hung stepping the inherited batch"
+    assert child.exitcode == 0 and queue.get(timeout=5)
+    obs, *_ = venv.step(np.zeros((4, 6)))  # the parent's pool still works
+    assert np.isfinite(obs).all()
+
+
 def test_forked_workers_after_the_parent_used_a_batch():
-    # The batch's threads live only inside each call, so a fork after use cannot hang.
+    # The parent's batch keeps its pool; the children make their own environments.
     parent = CrawlVectorEnv(num_envs=2, threads=2)
     parent.reset(seed=0)
     parent.step(np.zeros((2, 6)))

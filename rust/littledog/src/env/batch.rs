@@ -1,10 +1,13 @@
-//! Many crawl environments stepped together in one call, with autoreset, on threads the batch
-//! owns: each call starts `threads - 1` scoped threads that end with the call, and they and the
-//! calling thread take the environments one at a time from a shared queue until none is left.
-//! No global pool and no thread outlives a call, so a forked child process (gymnasium's
-//! `AsyncVectorEnv`) never inherits a pool it cannot use. Results do not depend on the thread
-//! count or on which thread took which environment: each environment is stepped by exactly one
-//! thread and environments share nothing.
+//! Many crawl environments stepped together in one call, with autoreset: the calling thread
+//! and `threads - 1` workers of the batch's own thread pool take the environments one at a time
+//! from a shared queue until none is left. The pool (rayon's) is made on first use and lives as
+//! long as the batch, so a step costs a wake-up instead of a thread start (at about 0.35 ms per
+//! environment step, starting threads on every call held two threads to about 1.55x one, the
+//! pool to about 1.7x; docs/PERFORMANCE.md). A forked child process (gymnasium's
+//! `AsyncVectorEnv`) inherits the pool's state but not its threads: the batch notices the new
+//! process id and makes a new pool. Results do not depend on the thread count or on which
+//! thread took which environment: each environment is stepped by exactly one thread and
+//! environments share nothing.
 //!
 //! Autoreset (gymnasium 1.x semantics):
 //! - [`AutoReset::NextStep`]: an environment that ended on step t is reset on step t+1, which
@@ -59,6 +62,37 @@ pub struct CrawlBatch {
     mode: AutoReset,
     max_episode_steps: Option<u64>,
     threads: usize,
+    pool: Pool,
+}
+
+/// The batch's worker threads: a rayon pool made on first use and remade in a forked child
+/// (a fork copies the pool's state but not its threads).
+#[derive(Default)]
+struct Pool {
+    pool: Option<(u32, rayon::ThreadPool)>,
+}
+
+impl Pool {
+    fn get(&mut self, threads: usize) -> Result<&rayon::ThreadPool, Error> {
+        let pid = std::process::id();
+        if let Some((owner, old)) = self.pool.take() {
+            if owner == pid {
+                self.pool = Some((owner, old));
+            } else {
+                // Its threads do not exist in this process: dropping it would wait on them.
+                std::mem::forget(old);
+            }
+        }
+        if self.pool.is_none() {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .thread_name(|i| format!("littledog-batch-{i}"))
+                .build()
+                .map_err(|e| Error::invalid("threads", e.to_string()))?;
+            self.pool = Some((pid, pool));
+        }
+        Ok(&self.pool.as_ref().expect("made above").1)
+    }
 }
 
 impl CrawlBatch {
@@ -94,6 +128,7 @@ impl CrawlBatch {
             mode,
             max_episode_steps,
             threads,
+            pool: Pool::default(),
         })
     }
 
@@ -172,8 +207,9 @@ impl CrawlBatch {
         };
         let (mode, limit) = (self.mode, self.max_episode_steps);
         let slots = Slot::all(&mut self.envs, &mut self.ended, actions, &mut out);
-        // Environments are handed out one at a time to whichever thread is free, so a slow
-        // one (a reset rebuilds its rapier world) does not hold up a fixed share of the rest.
+        // Environments are handed out one at a time to whichever thread is free (the calling
+        // thread and the pool's), so a slow one (a reset rebuilds its rapier world) does not
+        // hold up a fixed share of the rest.
         let queue = Mutex::new(slots.into_iter());
         let work = || -> Result<(), Error> {
             let mut first_error = Ok(());
@@ -190,18 +226,27 @@ impl CrawlBatch {
             }
         };
         let workers = self.threads.min(n);
-        let results: Vec<Result<(), Error>> = std::thread::scope(|scope| {
-            let work = &work;
-            let handles: Vec<_> = (1..workers).map(|_| scope.spawn(work)).collect();
-            // The calling thread works too.
-            let mut results = vec![work()];
-            results.extend(
-                handles
-                    .into_iter()
-                    .map(|h| h.join().expect("environment thread panicked")),
-            );
-            results
-        });
+        let results: Vec<Result<(), Error>> = if workers == 1 {
+            vec![work()]
+        } else {
+            let theirs: Vec<Mutex<Result<(), Error>>> =
+                (1..workers).map(|_| Mutex::new(Ok(()))).collect();
+            let mut mine = Ok(());
+            self.pool.get(workers - 1)?.in_place_scope(|scope| {
+                for out in &theirs {
+                    let work = &work;
+                    scope.spawn(move |_| *out.lock().expect("batch result lock") = work());
+                }
+                mine = work();
+            });
+            std::iter::once(mine)
+                .chain(
+                    theirs
+                        .into_iter()
+                        .map(|r| r.into_inner().expect("batch result lock")),
+                )
+                .collect()
+        };
         results.into_iter().collect::<Result<Vec<()>, Error>>()?;
         Ok(out)
     }
