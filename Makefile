@@ -17,7 +17,7 @@ $(PY):
 	$(PY) -m pip install --quiet --upgrade pip
 
 # Reinstall whenever the Rust or Python sources or the packaging change.
-$(STAMP): $(PY) pyproject.toml Cargo.toml $(shell find rust python -type f \( -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name 'Cargo.toml' \))
+$(STAMP): $(PY) pyproject.toml Cargo.toml Cargo.lock $(shell find rust python vendor/rapier3d/src -type f \( -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name 'Cargo.toml' \))
 	$(PY) -m pip install --quiet "maturin>=1.9.4,<2"
 	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin develop --release --extras test --quiet
 	touch $(STAMP)
