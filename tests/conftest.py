@@ -1,4 +1,4 @@
-"""Shared fixtures: the robot and seeded random poses as DESIGN.md §2 specifies them."""
+"""Shared fixtures: the robot and seeded random poses as docs/DESIGN.md §2 specifies them."""
 
 import numpy as np
 import pytest

@@ -1,5 +1,5 @@
 """The exported URDF loaded into another rigid-body library (pinocchio): same masses, frames
-and limits, and the whole-body Jacobians pass DESIGN.md §2's consistent-motion property with
+and limits, and the whole-body Jacobians pass docs/DESIGN.md §2's consistent-motion property with
 the motion computed entirely by pinocchio."""
 
 import numpy as np

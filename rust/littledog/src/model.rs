@@ -5,7 +5,7 @@
 //! LittleDog example, Boston Dynamics' SDK examples and CMU's kinematics code) unless its doc
 //! comment says it is this project's choice. Units are SI (m, kg, kg·m², rad, rad/s, N·m).
 //!
-//! Conventions (public API, see `DESIGN.md` §1): body frame x forward, y left, z up, origin at
+//! Conventions (public API, see `docs/DESIGN.md` §1): body frame x forward, y left, z up, origin at
 //! the centre of the four hip-roll joints; legs in the order FL, FR, HL, HR; each leg's joints
 //! in chain order hip_roll (axis +x), hip_pitch (axis +y), knee (axis +y), axes not mirrored;
 //! joint index `j = 3 * leg + joint`.

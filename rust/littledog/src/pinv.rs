@@ -1,7 +1,7 @@
 //! The singularity-robust right pseudo-inverse J⁺ = Jᵀ(JJᵀ + λ²I)⁻¹ of a 3×N task Jacobian,
 //! used by eqs. (6), (7) and (18).
 //!
-//! Erratum (DESIGN.md §3): the paper prints J⁺ = (JᵀJ)⁻¹Jᵀ, the left inverse, but its tasks are
+//! Erratum (docs/DESIGN.md §3): the paper prints J⁺ = (JᵀJ)⁻¹Jᵀ, the left inverse, but its tasks are
 //! redundant (3 < 12), so the right inverse Jᵀ(JJᵀ)⁻¹ is meant. Choice: damped least squares
 //! with damping switched on only near a singularity (Nakamura & Hanafusa 1986; Chiaverini
 //! 1997): with σ_min the smallest singular value of J, λ² = 0 while σ_min ≥ ε, and

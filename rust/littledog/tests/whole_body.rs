@@ -1,4 +1,4 @@
-//! The whole-body Jacobians against the property of DESIGN.md §2 and against a second,
+//! The whole-body Jacobians against the property of docs/DESIGN.md §2 and against a second,
 //! literal evaluation of the paper's eqs. (8)–(16) with dense matrices and SVD
 //! pseudo-inverses.
 //!

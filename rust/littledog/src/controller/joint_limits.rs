@@ -8,7 +8,7 @@
 //! subtracted from the task velocities (the tasks are solved in the nullspace of the limit
 //! task). The active set only grows, so at most 12 re-solves; in practice 0 or 1.
 //!
-//! Speed limits (DESIGN.md §3): hips 7 rad/s, knee 10 rad/s; if any joint exceeds its limit the
+//! Speed limits (docs/DESIGN.md §3): hips 7 rad/s, knee 10 rad/s; if any joint exceeds its limit the
 //! whole q̇ is scaled down uniformly, which keeps its direction (and so the task directions).
 
 use crate::error::Error;

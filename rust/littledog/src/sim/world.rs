@@ -5,7 +5,7 @@
 //! box and the knees that detect any non-foot contact with the ground. Only the feet collide.
 //!
 //! rapier's maths types are glam `f32`; the conversions to the project's `f64` nalgebra types
-//! happen here and nowhere else. Settings found by the prototypes (DESIGN.md §4):
+//! happen here and nowhere else. Settings found by the prototypes (docs/DESIGN.md §4):
 //! `friction_in_bias_pass = true` (else the feet creep), force-based motors (acceleration-based
 //! ones scale gains by effective mass and collapse), the multibody's default 0.1 N·m·s/rad
 //! damping removed (the servo's kd is the only damping), and no sleeping. Joint rates are read

@@ -1,4 +1,4 @@
-//! Shared helpers for the integration tests: random poses as DESIGN.md §2 specifies them.
+//! Shared helpers for the integration tests: random poses as docs/DESIGN.md §2 specifies them.
 
 #![allow(dead_code)]
 
