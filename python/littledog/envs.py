@@ -53,6 +53,16 @@ _ARG_NAMES = {
 }
 
 
+def _int(name: str, value: Any, low: int, high: int | None = None) -> int:
+    """An int (not a bool) in [low, high], or ValueError naming the argument."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer):
+        raise ValueError(f"{name} must be an int, got {value!r}")
+    if int(value) < low or (high is not None and int(value) > high):
+        bounds = f"[{low}, {high}]" if high is not None else f">= {low}"
+        raise ValueError(f"{name} must be an int {bounds}, got {value!r}")
+    return int(value)
+
+
 def _real(name: str, value: Any, low: float | None = None, high: float | None = None) -> float:
     """A finite real number in [low, high], or ValueError naming the argument."""
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
@@ -84,11 +94,8 @@ def _core_args(
     The defaults live in one place, :class:`CrawlEnv`'s signature (see ``_env_defaults``)."""
     control_hz = _real("control_hz", control_hz, 1.0, 1000.0)
     physics_dt = _real("physics_dt", physics_dt, 1e-5, 0.02)
-    for name, v in (("solver_iterations", solver_iterations), ("pgs_iterations", pgs_iterations)):
-        if isinstance(v, bool) or not isinstance(v, int | np.integer):
-            raise ValueError(f"{name} must be an int, got {v!r}")
-        if not 1 <= int(v) <= 64:
-            raise ValueError(f"{name} must be in [1, 64], got {v!r}")
+    solver_iterations = _int("solver_iterations", solver_iterations, 1, 64)
+    pgs_iterations = _int("pgs_iterations", pgs_iterations, 1, 64)
     control_dt = 1.0 / control_hz
     ratio = control_dt / physics_dt
     if abs(ratio - round(ratio)) > 1e-6 * ratio:
@@ -280,9 +287,7 @@ class CrawlEnv(gym.Env):
         mode = self._mode(controller)
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        for name, v in (("width", width), ("height", height)):
-            if isinstance(v, bool) or not isinstance(v, int | np.integer) or not 16 <= v <= 4096:
-                raise ValueError(f"{name} must be an int in [16, 4096], got {v!r}")
+        width, height = _int("width", width, 16, 4096), _int("height", height, 16, 4096)
         self._args = _core_args(
             mode,
             control_hz,
@@ -432,8 +437,7 @@ class CrawlVectorEnv(VectorEnv):
         controller: str = "hybrid",
         **kwargs,
     ):
-        if isinstance(num_envs, bool) or not isinstance(num_envs, int | np.integer) or num_envs < 1:
-            raise ValueError(f"num_envs must be a positive int, got {num_envs!r}")
+        num_envs = _int("num_envs", num_envs, 1)
         if kwargs.get("render_mode") is not None:
             raise ValueError("render_mode: the vector environment does not render")
         kwargs.pop("render_mode", None)
@@ -443,8 +447,7 @@ class CrawlVectorEnv(VectorEnv):
             raise ValueError(f"autoreset_mode {self._autoreset} is not supported")
         if threads is None:
             threads = min(int(num_envs), os.cpu_count() or 1)
-        if isinstance(threads, bool) or not isinstance(threads, int | np.integer) or threads < 1:
-            raise ValueError(f"threads must be a positive int, got {threads!r}")
+        threads = _int("threads", threads, 1)
         if max_episode_steps is not None and (
             isinstance(max_episode_steps, bool) or int(max_episode_steps) < 1
         ):
@@ -543,10 +546,7 @@ class CrawlVectorEnv(VectorEnv):
         """Pushes environment ``index`` with a linear impulse (3,) in N·s, world frame."""
         if self._closed:
             raise RuntimeError("the environment is closed")
-        if isinstance(index, bool) or not isinstance(index, int | np.integer):
-            raise ValueError(f"index must be an int, got {index!r}")
-        if not 0 <= int(index) < self.num_envs:
-            raise ValueError(f"index must be in [0, {self.num_envs}), got {index!r}")
+        index = _int("index", index, 0, self.num_envs - 1)
         self._batch.push(int(index), np.asarray(impulse, dtype=np.float64))
 
     def close_extras(self, **kwargs):
