@@ -43,7 +43,7 @@ impl PyController {
         pinv_threshold: Option<f64>,
         pinv_damping: Option<f64>,
     ) -> PyResult<Self> {
-        let kind = ControllerKind::from_name(kind).map_err(to_py)?;
+        let kind = kind.parse::<ControllerKind>().map_err(to_py)?;
         let g = Gains::default();
         let l = JointLimitOptions::default();
         let p = PinvOptions::default();

@@ -32,7 +32,7 @@ fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
     let mode = if mode == "joint" {
         ActionMode::Joint
     } else {
-        ActionMode::Task(ControllerKind::from_name(&mode).map_err(to_py)?)
+        ActionMode::Task(mode.parse::<ControllerKind>().map_err(to_py)?)
     };
     let mut o = EnvOptions {
         mode,

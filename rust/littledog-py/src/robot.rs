@@ -23,7 +23,7 @@ pub struct Robot {
 
 fn leg_arg(obj: &Bound<'_, PyAny>) -> PyResult<Leg> {
     if let Ok(name) = obj.extract::<String>() {
-        return Leg::from_name(&name).map_err(crate::convert::to_py);
+        return name.parse::<Leg>().map_err(crate::convert::to_py);
     }
     match obj.extract::<i64>() {
         Ok(i) if (0..NUM_LEGS as i64).contains(&i) => Ok(Leg::ALL[i as usize]),

@@ -54,22 +54,9 @@ impl Leg {
             .ok_or_else(|| Error::invalid("leg", format!("index {i} is not in 0..4")))
     }
 
-    /// Upper-case short name: "FL", "FR", "HL", "HR".
+    /// Upper-case short name: "FL", "FR", "HL", "HR" ([`str::parse`] takes it in any case).
     pub fn name(self) -> &'static str {
         ["FL", "FR", "HL", "HR"][self.index()]
-    }
-
-    /// Parses a short name (case-insensitive).
-    pub fn from_name(name: &str) -> Result<Leg, Error> {
-        Leg::ALL
-            .into_iter()
-            .find(|l| l.name().eq_ignore_ascii_case(name))
-            .ok_or_else(|| {
-                Error::invalid(
-                    "leg",
-                    format!("unknown leg {name:?}; expected FL, FR, HL or HR"),
-                )
-            })
     }
 
     /// True for FL and FR.
@@ -85,6 +72,20 @@ impl Leg {
     /// Index of this leg's first joint in a [`JointVector`].
     pub fn first_joint(self) -> usize {
         JOINTS_PER_LEG * self.index()
+    }
+}
+
+impl std::fmt::Display for Leg {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Leg {
+    type Err = Error;
+
+    fn from_str(name: &str) -> Result<Leg, Error> {
+        crate::error::parse_name("leg", &name.to_ascii_uppercase(), &Leg::ALL, |l| l.name())
     }
 }
 

@@ -374,5 +374,8 @@ fn bad_input_is_a_clear_error() {
     let mut opts = ControllerOptions::default();
     opts.gains.com = -1.0;
     assert!(ControllerKind::Hybrid.build(&model, opts).is_err());
-    assert!(ControllerKind::from_name("centering").is_err());
+    assert!("centering".parse::<ControllerKind>().is_err());
+    for kind in ControllerKind::ALL {
+        assert_eq!(kind.to_string().parse::<ControllerKind>().unwrap(), kind);
+    }
 }

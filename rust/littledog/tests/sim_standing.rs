@@ -3,7 +3,7 @@
 mod common;
 
 use littledog::model::Model;
-use littledog::sim::{JointKind, SimOptions, Simulation};
+use littledog::sim::{JointModel, SimOptions, Simulation};
 
 const SETTLE_S: f64 = 0.5;
 
@@ -13,7 +13,7 @@ const SETTLE_S: f64 = 0.5;
 fn reset_places_the_links_at_the_requested_angles() {
     let model = Model::littledog();
     let mut rng = common::rng(7);
-    for joints in [JointKind::Multibody, JointKind::Impulse] {
+    for joints in [JointModel::Multibody, JointModel::Impulse] {
         let opts = SimOptions {
             joints,
             ..SimOptions::default()
@@ -39,18 +39,18 @@ fn reset_places_the_links_at_the_requested_angles() {
 
 #[test]
 fn standing_still_for_ten_seconds() {
-    standing(JointKind::Multibody);
+    standing(JointModel::Multibody);
 }
 
 /// Impulse joints at the default 1 ms / 4 iterations sag: height error 10.5 mm, slip 0.94 mm
 /// (multibody: 3.3 mm, 0.001 mm).
 #[test]
-#[ignore = "impulse joints sag about 10 mm standing (JointKind::Impulse is an experiment)"]
+#[ignore = "impulse joints sag about 10 mm standing (JointModel::Impulse is an experiment)"]
 fn standing_still_for_ten_seconds_impulse_joints() {
-    standing(JointKind::Impulse);
+    standing(JointModel::Impulse);
 }
 
-fn standing(joints: JointKind) {
+fn standing(joints: JointModel) {
     let model = Model::littledog();
     let opts = SimOptions {
         joints,

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 use littledog::controller::{ControllerKind, ControllerOptions, MeasuredState, TaskCommand};
-use littledog::sim::JointKind;
+use littledog::sim::JointModel;
 use littledog::{Kinematics, Model, StanceSet};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -33,7 +33,7 @@ enum Command {
     Step {
         /// Controller: single_leg, workspace_centering or hybrid.
         #[arg(long, default_value = "hybrid")]
-        controller: String,
+        controller: ControllerKind,
         /// Commanded COM velocity vx,vy,vz in m/s (world frame).
         #[arg(
             long,
@@ -64,7 +64,7 @@ enum Command {
         pgs_iterations: Option<usize>,
         /// Leg joint model: multibody (default) or impulse.
         #[arg(long, default_value = "multibody")]
-        joints: String,
+        joints: JointModel,
         /// Then a batch of this many environments at the default physics, on one thread and on
         /// `--threads` threads, side by side (0: skip).
         #[arg(long, default_value_t = 4)]
@@ -81,14 +81,13 @@ enum Command {
     Cases(CasesArgs),
 }
 
-fn step(controller: &str, vel: &[f64]) -> Result<(), String> {
+fn step(kind: ControllerKind, vel: &[f64]) -> Result<(), String> {
     if vel.len() != 3 || vel.iter().any(|v| !v.is_finite()) {
         return Err(format!(
             "--com-velocity needs three finite numbers vx,vy,vz, got {vel:?}"
         ));
     }
     let model = Model::littledog();
-    let kind = ControllerKind::from_name(controller).map_err(|e| e.to_string())?;
     let ctrl = kind
         .build(&model, ControllerOptions::default())
         .map_err(|e| e.to_string())?;
@@ -172,7 +171,7 @@ struct CasesArgs {
     servo_scale: f64,
     /// Leg joint model: multibody (default) or impulse.
     #[arg(long, default_value = "multibody")]
-    joints: String,
+    joints: JointModel,
 }
 
 /// One setting of `cases --sweep`.
@@ -228,7 +227,7 @@ fn cases(args: CasesArgs) -> Result<(), String> {
     if let Some(n) = args.pgs_iterations {
         opts.sim.pgs_iterations = n;
     }
-    opts.sim.joints = JointKind::from_name(&args.joints).map_err(|e| e.to_string())?;
+    opts.sim.joints = args.joints;
     opts.sim.validate().map_err(|e| e.to_string())?;
     opts.controller.validate().map_err(|e| e.to_string())?;
     let started = std::time::Instant::now();
@@ -331,10 +330,9 @@ fn bench(
     dts: &[f64],
     iterations: Option<usize>,
     pgs: Option<usize>,
-    joints: &str,
+    joints: JointModel,
 ) -> Result<(), String> {
     use littledog::env::{CrawlEnv, EnvOptions};
-    let joints = JointKind::from_name(joints).map_err(|e| e.to_string())?;
     println!("{} joints", joints.name());
     println!(
         "{:>8} {:>6} {:>4} {:>12} {:>10} {:>9} {:>7} {:>7}",
@@ -520,7 +518,7 @@ fn main() -> ExitCode {
         Command::Step {
             controller,
             com_velocity,
-        } => step(&controller, &com_velocity),
+        } => step(controller, &com_velocity),
         Command::Bench {
             steps,
             dt,
@@ -530,7 +528,7 @@ fn main() -> ExitCode {
             num_envs,
             threads,
             rounds,
-        } => bench(steps, &dt, solver_iterations, pgs_iterations, &joints).and_then(|()| {
+        } => bench(steps, &dt, solver_iterations, pgs_iterations, joints).and_then(|()| {
             let threads = threads.unwrap_or_else(|| {
                 std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
             });

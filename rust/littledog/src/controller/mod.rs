@@ -141,26 +141,13 @@ impl ControllerKind {
         ControllerKind::Hybrid,
     ];
 
-    /// Public name: `single_leg`, `workspace_centering`, `hybrid`.
+    /// Public name: `single_leg`, `workspace_centering`, `hybrid` (what [`str::parse`] takes).
     pub fn name(self) -> &'static str {
         match self {
             ControllerKind::SingleLeg => "single_leg",
             ControllerKind::WorkspaceCentering => "workspace_centering",
             ControllerKind::Hybrid => "hybrid",
         }
-    }
-
-    /// Parses a public name.
-    pub fn from_name(name: &str) -> Result<ControllerKind, Error> {
-        ControllerKind::ALL
-            .into_iter()
-            .find(|k| k.name() == name)
-            .ok_or_else(|| {
-                Error::invalid(
-                    "controller",
-                    format!("unknown controller {name:?}; expected single_leg, workspace_centering or hybrid"),
-                )
-            })
     }
 
     /// Builds the controller for `model` with `options`.
@@ -261,5 +248,19 @@ impl StepContext {
             com_velocity,
             swing_velocity,
         })
+    }
+}
+
+impl std::fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for ControllerKind {
+    type Err = Error;
+
+    fn from_str(name: &str) -> Result<ControllerKind, Error> {
+        crate::error::parse_name("controller", name, &ControllerKind::ALL, |k| k.name())
     }
 }

@@ -5,6 +5,6 @@ mod options;
 mod state;
 mod world;
 
-pub use options::{JointKind, SimOptions};
+pub use options::{JointModel, SimOptions};
 pub use state::SimState;
 pub use world::{Simulation, CONTACT_FORCE_THRESHOLD};

@@ -4,7 +4,7 @@ use crate::error::Error;
 
 /// How the 12 leg joints are modelled in rapier3d.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum JointKind {
+pub enum JointModel {
     /// A reduced-coordinate multibody rooted at the body (exact joints; rapier rebuilds the
     /// multibody's mass matrix at every substep). The default.
     #[default]
@@ -18,25 +18,30 @@ pub enum JointKind {
     Impulse,
 }
 
-impl JointKind {
-    /// Parses `multibody` or `impulse`.
-    pub fn from_name(name: &str) -> Result<JointKind, Error> {
-        match name {
-            "multibody" => Ok(JointKind::Multibody),
-            "impulse" => Ok(JointKind::Impulse),
-            _ => Err(Error::invalid(
-                "joints",
-                format!("must be multibody or impulse, got {name:?}"),
-            )),
-        }
-    }
+impl JointModel {
+    /// Both, the default first.
+    pub const ALL: [JointModel; 2] = [JointModel::Multibody, JointModel::Impulse];
 
-    /// The name [`Self::from_name`] parses.
+    /// Public name: `multibody` or `impulse` (what [`str::parse`] takes).
     pub fn name(self) -> &'static str {
         match self {
-            JointKind::Multibody => "multibody",
-            JointKind::Impulse => "impulse",
+            JointModel::Multibody => "multibody",
+            JointModel::Impulse => "impulse",
         }
+    }
+}
+
+impl std::fmt::Display for JointModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for JointModel {
+    type Err = Error;
+
+    fn from_str(name: &str) -> Result<JointModel, Error> {
+        crate::error::parse_name("joints", name, &JointModel::ALL, |k| k.name())
     }
 }
 
@@ -63,8 +68,8 @@ pub struct SimOptions {
     pub pgs_iterations: usize,
     /// Foot-ground friction coefficient. Default: the model's (1.0).
     pub friction: Option<f64>,
-    /// How the leg joints are modelled. Default [`JointKind::Multibody`].
-    pub joints: JointKind,
+    /// How the leg joints are modelled. Default [`JointModel::Multibody`].
+    pub joints: JointModel,
 }
 
 impl Default for SimOptions {
@@ -75,7 +80,7 @@ impl Default for SimOptions {
             solver_iterations: 1,
             pgs_iterations: 4,
             friction: None,
-            joints: JointKind::Multibody,
+            joints: JointModel::Multibody,
         }
     }
 }

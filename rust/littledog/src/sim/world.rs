@@ -26,7 +26,7 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
-use super::options::{JointKind, SimOptions};
+use super::options::{JointModel, SimOptions};
 use super::state::SimState;
 use crate::error::Error;
 use crate::kinematics::Kinematics;
@@ -70,7 +70,7 @@ fn q32(r: &UnitQuaternion<f64>) -> Rotation {
     Rotation::from_xyzw(r.i as f32, r.j as f32, r.k as f32, r.w as f32)
 }
 
-/// The 12 leg joints, in either of the [`JointKind`] models.
+/// The 12 leg joints, in either of the [`JointModel`] models.
 enum Joints {
     Multibody([MultibodyJointHandle; NUM_JOINTS]),
     Impulse([ImpulseJointHandle; NUM_JOINTS]),
@@ -248,7 +248,7 @@ impl Simulation {
                     .motor_position(p.home[k] as f32, kp_k as f32, kd_k as f32)
                     .motor_max_force(model.servo.torque_limit as f32);
                 match options.joints {
-                    JointKind::Multibody => mb_joints.push(
+                    JointModel::Multibody => mb_joints.push(
                         world
                             .multibody_joints
                             .insert(parents[k], links[k], joint, true)
@@ -256,7 +256,7 @@ impl Simulation {
                                 Error::invalid("model", "multibody joint would close a loop")
                             })?,
                     ),
-                    JointKind::Impulse => {
+                    JointModel::Impulse => {
                         imp_joints.push(
                             world
                                 .impulse_joints
@@ -314,8 +314,10 @@ impl Simulation {
             foot_bodies: foot_bodies.try_into().expect("4 feet"),
             links: all_links.try_into().expect("12 links"),
             joints: match options.joints {
-                JointKind::Multibody => Joints::Multibody(mb_joints.try_into().expect("12 joints")),
-                JointKind::Impulse => Joints::Impulse(imp_joints.try_into().expect("12 joints")),
+                JointModel::Multibody => {
+                    Joints::Multibody(mb_joints.try_into().expect("12 joints"))
+                }
+                JointModel::Impulse => Joints::Impulse(imp_joints.try_into().expect("12 joints")),
             },
             feet: feet.try_into().expect("4 feet"),
             sensors,
