@@ -1,5 +1,5 @@
 //! The crawl environments: determinism, batched = single, bad actions change nothing, random
-//! policies stay finite, and the reward is the sum of its terms.
+//! policies stay finite, and the reward terms follow their formulas.
 
 use littledog::controller::ControllerKind;
 use littledog::env::{ActionMode, AutoReset, CrawlBatch, CrawlEnv, EnvOptions, OBS_DIM};
@@ -31,7 +31,7 @@ fn rollout(env: &mut CrawlEnv, seed: u64, acts: &[Vec<f64>]) -> Vec<u32> {
 }
 
 #[test]
-fn same_seed_same_trajectory_and_reward_is_the_sum() {
+fn same_seed_same_trajectory() {
     for mode in [ActionMode::Task(ControllerKind::Hybrid), ActionMode::Joint] {
         let opts = EnvOptions {
             mode,
@@ -42,13 +42,51 @@ fn same_seed_same_trajectory_and_reward_is_the_sum() {
         let mut b = CrawlEnv::new(opts).unwrap();
         assert_eq!(rollout(&mut a, 7, &acts), rollout(&mut b, 7, &acts));
         assert_ne!(rollout(&mut a, 7, &acts), rollout(&mut b, 8, &acts));
-        let out = a.last_outcome().unwrap();
-        let t = out.terms;
-        assert_eq!(
-            t.total(),
-            t.forward + t.alive + t.control + t.tilt + t.stability
-        );
     }
+}
+
+/// The reward terms against the documented formulas, recomputed from the public state before
+/// and after each step and from the action as given (out of range, so the clipping counts):
+/// forward = w·min(ΔCOM_x/Δt, cap), alive = w unless the episode ended, control = −w·mean of the
+/// clipped action squared, tilt = −w·(angle of the body's z axis from the vertical)².
+#[test]
+fn reward_terms_follow_their_formulas() {
+    let opts = EnvOptions::default();
+    let w = opts.reward;
+    let dt = opts.sim.control_dt;
+    let mut env = CrawlEnv::new(opts).unwrap();
+    env.reset(Some(4)).unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    let mut ended = 0;
+    for _ in 0..400 {
+        if env.done() {
+            env.reset(None).unwrap();
+        }
+        let a: Vec<f64> = (0..6).map(|_| rng.random_range(-1.5..1.5)).collect();
+        let x_before = env.state().com.x;
+        let out = env.step(&a).unwrap();
+        let s = env.state();
+        let t = out.terms;
+        if out.diverged {
+            continue;
+        }
+        let speed = (s.com.x - x_before) / dt;
+        assert!((t.forward - w.forward * speed.min(w.forward_cap)).abs() < 1e-9);
+        assert_eq!(t.alive, if out.terminated { 0.0 } else { w.alive });
+        let mean_sq = a.iter().map(|x| x.clamp(-1.0, 1.0).powi(2)).sum::<f64>() / 6.0;
+        assert!((t.control + w.control * mean_sq).abs() < 1e-12);
+        let q = s.base_orientation.quaternion();
+        let tilt = (1.0 - 2.0 * (q.i * q.i + q.j * q.j))
+            .clamp(-1.0, 1.0)
+            .acos();
+        assert!((t.tilt + w.tilt * tilt * tilt).abs() < 1e-9);
+        assert!(t.stability.abs() <= w.stability * 0.05 + 1e-12);
+        ended += usize::from(out.terminated);
+    }
+    assert!(
+        ended > 0,
+        "some episode ended, so the alive term's zero is checked"
+    );
 }
 
 #[test]
