@@ -406,3 +406,13 @@ def test_docstring_argument_table_matches_the_signature_defaults():
         assert shown == str(default), (name, shown, default)
     for key, value in _core.SIM_DEFAULTS.items():
         assert params[key].default == value, key
+
+
+def test_dt_is_the_control_period():
+    assert CrawlEnv().dt == pytest.approx(0.01)
+    assert CrawlEnv(control_hz=40.0).dt == pytest.approx(0.025)
+    env = gym.make("littledog/Crawl-v0", control_hz=50.0)
+    obs, info = env.reset(seed=0)
+    t0 = info["time"]
+    _, _, _, _, info = env.step(np.zeros(6, np.float32))
+    assert info["time"] - t0 == pytest.approx(env.unwrapped.dt)

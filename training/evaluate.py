@@ -60,7 +60,7 @@ def load_run(run: Path, overrides: dict | None = None):
 
 def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
     obs, info = env.reset(seed=seed)
-    dt = 1.0 / env.metadata["render_fps"]
+    dt = env.unwrapped.dt
     rows, frames = [], []
     x0 = info["x_position"]
     fell = False
@@ -225,7 +225,7 @@ def main(argv: list[str] | None = None) -> int:
     config = run_config(args.run, overrides)
     kwargs = config["env_kwargs"]
     env = gym.make(config["env_id"], render_mode="rgb_array", **kwargs)
-    max_steps = int(round(args.max_seconds * env.metadata["render_fps"]))
+    max_steps = int(round(args.max_seconds / env.unwrapped.dt))
     seeds = [args.seed + i for i in range(args.episodes)]
     workers = max(1, min(args.workers, len(seeds)))
     if workers == 1:

@@ -248,7 +248,8 @@ class CrawlEnv(gym.Env):
 
     Invalid values raise ``ValueError`` naming the argument. ``reset(options=...)`` takes no
     options (``None`` or ``{}``); any key raises ``ValueError``. ``reset(seed=None)`` continues
-    the environment's own seed sequence, so a run is reproducible from its first seed.
+    the environment's own seed sequence, so a run is reproducible from its first seed. The
+    ``dt`` property is the simulated time per step, 1/``control_hz`` s, as MujocoEnv's.
 
     ## Version History
     - v0: initial version. Before the first release its reward was revised (forward speed
@@ -314,6 +315,11 @@ class CrawlEnv(gym.Env):
         self.width, self.height = int(width), int(height)
         self.metadata = {**type(self).metadata, "render_fps": int(round(float(control_hz)))}
         self._closed = False
+
+    @property
+    def dt(self) -> float:
+        """Simulated seconds per environment step, 1/``control_hz`` (as MujocoEnv's ``dt``)."""
+        return self._args[2]
 
     @classmethod
     def _mode(cls, controller: str) -> str:
