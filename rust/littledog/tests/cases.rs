@@ -53,3 +53,22 @@ fn plan_velocities_are_derivatives_of_positions() {
         assert_eq!(plan.at(0.0).com.velocity, Vector3::zeros());
     }
 }
+
+/// The default physics keeps the finest setting's case table (`cases::fidelity`'s criterion:
+/// the same falls at the same times, RMS errors within 0.3 mm), so a change of the default
+/// settings or of the simulation that loses the paper's results fails here. The full table at
+/// both settings: about a minute in the test profile.
+#[test]
+fn the_default_physics_keeps_the_finest_settings_case_table() {
+    use littledog::cases::{fidelity, table};
+    let model = Model::littledog();
+    let default = RunOptions::default();
+    let mut finest = default;
+    finest.sim.physics_dt = 0.0005;
+    finest.sim.solver_iterations = 4;
+    finest.sim.pgs_iterations = 1;
+    let reference = table::run_all(&model, &finest, 2).unwrap();
+    let results = table::run_all(&model, &default, 2).unwrap();
+    let f = fidelity::compare(&reference, &results);
+    assert!(f.same(), "{f:?}");
+}
