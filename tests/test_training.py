@@ -1,14 +1,11 @@
 """train.py → evaluate.py end to end on a tiny budget, and the same seed giving the same run."""
 
 import json
-import sys
 from pathlib import Path
 
+import evaluate  # training/, on pytest's pythonpath (pyproject.toml)
 import pytest
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "training"))
-import evaluate  # noqa: E402
-import train  # noqa: E402
+import train
 
 
 def _train(runs: Path, name: str) -> Path:

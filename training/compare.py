@@ -21,15 +21,13 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import sys
 from pathlib import Path
 
+# evaluate, progress and train are siblings (a script's folder is first on sys.path).
+import evaluate
 import numpy as np
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-import evaluate  # noqa: E402
-import progress  # noqa: E402
-import train  # noqa: E402
+import progress
+import train
 
 CONFIGS = [
     ("Crawl-v0 hybrid", "littledog/Crawl-v0", "hybrid"),
