@@ -2,7 +2,9 @@
 rendering, and long random runs."""
 
 import pickle
+import re
 import warnings
+from pathlib import Path
 
 import cloudpickle
 import gymnasium as gym
@@ -416,3 +418,18 @@ def test_dt_is_the_control_period():
     t0 = info["time"]
     _, _, _, _, info = env.step(np.zeros(6, np.float32))
     assert info["time"] - t0 == pytest.approx(env.unwrapped.dt)
+
+
+def test_python_constants_are_the_cores_and_the_stub_lists_the_controllers():
+    import typing
+
+    from littledog import _core, envs
+
+    assert (envs.OBS_DIM, envs.OBS_BOUND) == (_core.OBS_DIM, _core.OBS_BOUND) == (60, 100.0)
+    assert envs.CONTROLLERS == tuple(_core.CONTROLLERS)
+    stub = (Path(envs.__file__).parent / "_core.pyi").read_text()
+    literal = re.search(r"ControllerName = (Literal\[.*\])", stub).group(1)
+    assert typing.get_args(eval(literal, {"Literal": typing.Literal})) == envs.CONTROLLERS
+    env = CrawlEnv()
+    assert env.observation_space.shape == (envs.OBS_DIM,)
+    assert env.observation_space.high.max() == envs.OBS_BOUND

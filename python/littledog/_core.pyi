@@ -11,6 +11,13 @@ __version__: str
 LegName = Literal["FL", "FR", "HL", "HR"]
 ControllerName = Literal["single_leg", "workspace_centering", "hybrid"]
 
+OBS_DIM: int
+OBS_BOUND: float
+#: The controller names, in the paper's order (ControllerName lists the same for type checkers).
+CONTROLLERS: tuple[str, str, str]
+#: physics_dt, control_hz, solver_iterations, pgs_iterations
+SIM_DEFAULTS: dict[str, float | int]
+
 class Robot:
     """The LittleDog robot model: parameters, URDF, body-frame kinematics."""
 

@@ -20,7 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
-CONTROLLERS = ["single_leg", "workspace_centering", "hybrid"]
+from littledog.envs import CONTROLLERS as _CONTROLLERS
+
+CONTROLLERS = list(_CONTROLLERS)
 TITLES = {
     "single_leg": "Single-leg IK",
     "workspace_centering": "Whole-body, workspace centering",

@@ -22,14 +22,15 @@ from gymnasium.vector.utils import batch_space
 
 from littledog import _core
 
-OBS_DIM = 60
+#: Observation size, the bound of every entry (the Rust core clips to it) and the controller
+#: names: the core's, as the binding exposes them.
+OBS_DIM = _core.OBS_DIM
 #: The simulation defaults the Rust core owns (physics_dt, control_hz, solver_iterations,
 #: pgs_iterations); the environments' signatures take them from here.
 _SIM = _core.SIM_DEFAULTS
 _NO_CONTROLLER = "controller: JointCrawl-v0 takes no controller (its actions are joints)"
-#: Bound of every observation entry (the Rust core clips to it).
-OBS_BOUND = 100.0
-CONTROLLERS = ("single_leg", "workspace_centering", "hybrid")
+OBS_BOUND = _core.OBS_BOUND
+CONTROLLERS = tuple(_core.CONTROLLERS)
 #: Episode length at registration: 20 s at the default 100 Hz.
 MAX_EPISODE_STEPS = 2000
 

@@ -20,5 +20,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(robot::whole_body_jacobians, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("SIM_DEFAULTS", env::sim_defaults(m.py())?)?;
+    m.add("OBS_DIM", littledog::env::OBS_DIM)?;
+    m.add("OBS_BOUND", f64::from(littledog::env::OBS_BOUND))?;
+    m.add(
+        "CONTROLLERS",
+        littledog::controller::ControllerKind::ALL.map(|k| k.name()),
+    )?;
     Ok(())
 }

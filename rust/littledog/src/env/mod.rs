@@ -11,5 +11,5 @@ pub mod options;
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
 pub use crawl::{CrawlEnv, RewardTerms, StepOutcome, StepTimings};
 pub use gait::{GaitOptions, GaitScheduler, Phase, SwingEnd};
-pub use observation::OBS_DIM;
+pub use observation::{OBS_BOUND, OBS_DIM};
 pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};
