@@ -1,9 +1,9 @@
 //! The LittleDog robot as one value: geometry, masses, joint limits, servo gains and the home
 //! pose.
 //!
-//! Every number comes from `shared/littledog-model.md` (the MIT simulation model behind Drake's
-//! LittleDog example, Boston Dynamics' SDK examples and CMU's kinematics code) unless its doc
-//! comment says it is this project's choice. Units are SI (m, kg, kg·m², rad, rad/s, N·m).
+//! Every number comes from the sources listed in `docs/DESIGN.md` §6 (the MIT simulation model
+//! behind Drake's LittleDog example, Boston Dynamics' SDK examples and CMU's kinematics code)
+//! unless its doc comment says it is this project's choice. Units are SI (m, kg, kg·m², rad, rad/s, N·m).
 //!
 //! Conventions (public API, see `docs/DESIGN.md` §1): body frame x forward, y left, z up, origin at
 //! the centre of the four hip-roll joints; legs in the order FL, FR, HL, HR; each leg's joints
@@ -214,7 +214,7 @@ fn v(x: f64, y: f64, z: f64) -> Vector3<f64> {
 }
 
 impl Model {
-    /// LittleDog's parameters from `littledog-model.md`.
+    /// LittleDog's parameters (`docs/DESIGN.md` §6).
     pub fn littledog() -> Model {
         let legs = Leg::ALL.map(|leg| {
             let sx = if leg.is_front() { 1.0 } else { -1.0 };

@@ -36,7 +36,7 @@ const GROUND_GROUP: Group = Group::GROUP_1;
 const FOOT_GROUP: Group = Group::GROUP_2;
 const SENSOR_GROUP: Group = Group::GROUP_3;
 /// Radius of the knee sensors that flag a knee touching the ground, m (the lower-leg
-/// capsule's radius in `littledog-model.md`).
+/// capsule's radius, `docs/DESIGN.md` §6).
 const KNEE_SENSOR_RADIUS: f64 = 0.012;
 /// Gap left under the lowest foot when the robot is placed at reset, m.
 const PLACEMENT_GAP: f64 = 1e-4;
