@@ -50,29 +50,3 @@ pub fn ensure_finite<'a>(
         Err(Error::invalid(what, "contains NaN or infinite values"))
     }
 }
-
-/// The item of `all` whose `name_of` is `name`, or [`Error::Invalid`] naming `what` and listing
-/// the names: what the `FromStr` of the project's name-carrying enums does, so that each enum's
-/// names are written once (in its `name()`).
-pub fn parse_name<T: Copy>(
-    what: &str,
-    name: &str,
-    all: &[T],
-    name_of: impl Fn(T) -> &'static str,
-) -> Result<T, Error> {
-    all.iter()
-        .copied()
-        .find(|&item| name_of(item) == name)
-        .ok_or_else(|| {
-            let names: Vec<&str> = all.iter().map(|&item| name_of(item)).collect();
-            let expected = match names.split_last() {
-                Some((last, [])) => last.to_string(),
-                Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
-                None => String::new(),
-            };
-            Error::invalid(
-                what,
-                format!("unknown {what} {name:?}; expected {expected}"),
-            )
-        })
-}

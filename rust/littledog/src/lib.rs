@@ -20,6 +20,7 @@ pub mod kinematics;
 pub mod leg;
 pub mod leg_ik;
 pub mod model;
+pub mod names;
 pub mod pinv;
 pub mod render;
 pub mod sim;

@@ -75,19 +75,7 @@ impl Leg {
     }
 }
 
-impl std::fmt::Display for Leg {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Leg {
-    type Err = Error;
-
-    fn from_str(name: &str) -> Result<Leg, Error> {
-        crate::error::parse_name("leg", &name.to_ascii_uppercase(), &Leg::ALL, |l| l.name())
-    }
-}
+crate::names::public_names!(Leg, "leg", str::to_ascii_uppercase);
 
 /// A joint's place in its leg's chain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -251,16 +251,4 @@ impl StepContext {
     }
 }
 
-impl std::fmt::Display for ControllerKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for ControllerKind {
-    type Err = Error;
-
-    fn from_str(name: &str) -> Result<ControllerKind, Error> {
-        crate::error::parse_name("controller", name, &ControllerKind::ALL, |k| k.name())
-    }
-}
+crate::names::public_names!(ControllerKind, "controller");

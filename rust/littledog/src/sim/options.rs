@@ -31,19 +31,7 @@ impl JointModel {
     }
 }
 
-impl std::fmt::Display for JointModel {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for JointModel {
-    type Err = Error;
-
-    fn from_str(name: &str) -> Result<JointModel, Error> {
-        crate::error::parse_name("joints", name, &JointModel::ALL, |k| k.name())
-    }
-}
+crate::names::public_names!(JointModel, "joints");
 
 /// How the rapier3d world is stepped.
 #[derive(Clone, Copy, Debug, PartialEq)]
