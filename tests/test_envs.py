@@ -394,7 +394,6 @@ def test_docstring_argument_table_matches_the_signature_defaults():
     """The Arguments table of the docstring is a copy of the signature's defaults (which take
     the simulation's from the Rust core): every row must agree."""
     import inspect
-    import re
 
     from littledog import _core
 

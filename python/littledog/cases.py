@@ -20,9 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from littledog.envs import CONTROLLERS as _CONTROLLERS
+from littledog.envs import CONTROLLERS
 
-CONTROLLERS = list(_CONTROLLERS)
 TITLES = {
     "single_leg": "Single-leg IK",
     "workspace_centering": "Whole-body, workspace centering",

@@ -25,12 +25,12 @@ from littledog import _core
 #: Observation size, the bound of every entry (the Rust core clips to it) and the controller
 #: names: the core's, as the binding exposes them.
 OBS_DIM = _core.OBS_DIM
+OBS_BOUND = _core.OBS_BOUND
+CONTROLLERS = tuple(_core.CONTROLLERS)
 #: The simulation defaults the Rust core owns (physics_dt, control_hz, solver_iterations,
 #: pgs_iterations); the environments' signatures take them from here.
 _SIM = _core.SIM_DEFAULTS
 _NO_CONTROLLER = "controller: JointCrawl-v0 takes no controller (its actions are joints)"
-OBS_BOUND = _core.OBS_BOUND
-CONTROLLERS = tuple(_core.CONTROLLERS)
 #: Episode length at registration: 20 s at the default 100 Hz.
 MAX_EPISODE_STEPS = 2000
 
@@ -119,8 +119,8 @@ def _core_args(
         mode,
         physics_dt,
         control_dt,
-        int(solver_iterations),
-        int(pgs_iterations),
+        solver_iterations,
+        pgs_iterations,
         _real("friction", friction, 0.0, 10.0),
         _real("reset_noise", reset_noise, 0.0, 0.2),
         weights,
@@ -313,7 +313,7 @@ class CrawlEnv(gym.Env):
         self.action_space = spaces.Box(-1.0, 1.0, (self._dim,), np.float32)
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_DIM,), np.float32)
         self.render_mode = render_mode
-        self.width, self.height = int(width), int(height)
+        self.width, self.height = width, height
         self.metadata = {**type(self).metadata, "render_fps": int(round(float(control_hz)))}
         self._closed = False
 
@@ -554,7 +554,7 @@ class CrawlVectorEnv(VectorEnv):
         if self._closed:
             raise RuntimeError("the environment is closed")
         index = _int("index", index, 0, self.num_envs - 1)
-        self._batch.push(int(index), np.asarray(impulse, dtype=np.float64))
+        self._batch.push(index, np.asarray(impulse, dtype=np.float64))
 
     def close_extras(self, **kwargs):
         self._closed = True

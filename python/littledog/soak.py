@@ -7,10 +7,9 @@ Usage::
     python -m littledog.soak --single --steps 300000 --every 25000 [--physics-dt ...]
 
 The physics options default to the environment's. Prints the resident set size (from
-/proc/self/statm) every ``--every`` batched steps and the
-growth between the first sample after warm-up and the last; checks every observation and reward
-for non-finite values. Exits non-zero on a non-finite value or when memory grew by more than
-``--max-growth-mib``.
+/proc/self/statm) every ``--every`` batched steps and the growth between the first sample
+after warm-up and the last; checks every observation and reward for non-finite values. Exits
+non-zero on a non-finite value or when memory grew by more than ``--max-growth-mib``.
 """
 
 from __future__ import annotations
