@@ -1,20 +1,21 @@
 //! Whether a cheaper simulation setting keeps the case table: a table compared with a
 //! reference table (the finest setting), run by run.
 //!
-//! The criterion (docs/PERFORMANCE.md, "Fidelity"): the same runs fall, at the same time
+//! The criterion (docs/PERFORMANCE.md, "2. The solver"): the same runs fall, at the same time
 //! within [`FALL_TIME_TOLERANCE_S`], and the RMS errors of the runs that stand are within
 //! [`RMS_TOLERANCE_M`] of the reference. One run is exempt from the fall time:
 //! [`CHAOTIC_RUN`], the hybrid in case 4, which rocks about a diagonal of its support triangle
-//! for many seconds before it tips, and whose fall time moves between 15.9 and 18.1 s with every
-//! setting, the finest ones included; that it falls is still compared.
+//! for many seconds before it tips, and whose fall time moves between 14.5 and 18.1 s across the
+//! 1–2 ms settings of `docs/cases/sweep.csv` (17.0 s at the finest); that it falls is still
+//! compared.
 
 use super::plan::Case;
 use super::run::RunResult;
 use crate::controller::ControllerKind;
 
 /// Largest difference of an RMS error from the reference's, m. Project choice: 0.3 mm, about
-/// a thirtieth of the smallest three-foot error (case 2's, 9.7 mm) and three times the
-/// difference between the two finest settings.
+/// a thirtieth of the smallest three-foot error (case 2's, 9.7 mm) and twice the largest
+/// difference between the two finest settings (0.15 mm, `docs/cases/sweep.csv`).
 pub const RMS_TOLERANCE_M: f64 = 3e-4;
 /// Largest difference of a fall time from the reference's, s (ten control steps).
 pub const FALL_TIME_TOLERANCE_S: f64 = 0.1;

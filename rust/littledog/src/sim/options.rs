@@ -46,7 +46,7 @@ pub struct SimOptions {
     /// rapier's `num_solver_iterations`: substeps per physics step, each of which rebuilds
     /// the multibody's mass matrix and the constraints. Default 1. Project choice, with
     /// [`Self::pgs_iterations`], from `littledog cases` at each setting (docs/PERFORMANCE.md,
-    /// "Fidelity"): 1 substep of 4 PGS sweeps gives the case table of the finest setting
+    /// "2. The solver"): 1 substep of 4 PGS sweeps gives the case table of the finest setting
     /// (0.5 ms, 4 substeps) within 0.2 mm, as 4 substeps of 1 sweep (rapier's default) did,
     /// at about 3× the speed; the cheaper settings had lost the table because the solver had
     /// not converged, not because of the time step.
