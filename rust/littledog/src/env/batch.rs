@@ -75,13 +75,9 @@ struct Pool {
 impl Pool {
     fn get(&mut self, threads: usize) -> Result<&rayon::ThreadPool, Error> {
         let pid = std::process::id();
-        if let Some((owner, old)) = self.pool.take() {
-            if owner == pid {
-                self.pool = Some((owner, old));
-            } else {
-                // Its threads do not exist in this process: dropping it would wait on them.
-                std::mem::forget(old);
-            }
+        if self.pool.as_ref().is_some_and(|(owner, _)| *owner != pid) {
+            // Its threads do not exist in this process: dropping it would wait on them.
+            std::mem::forget(self.pool.take());
         }
         if self.pool.is_none() {
             let pool = rayon::ThreadPoolBuilder::new()
