@@ -162,8 +162,7 @@ fn mass_matrix(c: &mut Criterion) {
 
 fn physics(c: &mut Criterion) {
     let model = Model::littledog();
-    let q = model.home_pose();
-    let zero = littledog::JointVector::zeros();
+    let hold = littledog::sim::JointCommand::hold(&model, &model.home_pose()).unwrap();
     // The default (1 ms, one substep of 4 PGS sweeps) and the previous one (4 substeps of 1).
     for (name, iterations, pgs) in [
         ("physics/one_step_1ms", 1, 4),
@@ -176,7 +175,7 @@ fn physics(c: &mut Criterion) {
             ..SimOptions::default()
         };
         let mut sim = Simulation::new(&model, opts).unwrap();
-        c.bench_function(name, |b| b.iter(|| sim.step(&q, &zero).unwrap()));
+        c.bench_function(name, |b| b.iter(|| sim.step(&hold).unwrap()));
     }
 }
 

@@ -10,7 +10,7 @@ use crate::leg::LegChain;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_LEGS};
 
 /// Body-frame kinematics of the robot at joint angles `q`.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Kinematics {
     /// The joint angles this was evaluated at.
     pub q: JointVector,

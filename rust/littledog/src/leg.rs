@@ -13,7 +13,7 @@ use nalgebra::{Matrix3, Vector3};
 use crate::model::LegParams;
 
 /// Every frame of one leg at given joint angles, in the body frame.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LegChain {
     /// Hip-roll joint position (= `hip_position`).
     pub roll_origin: Vector3<f64>,

@@ -2,7 +2,26 @@
 //! signed distance from the COM's ground projection to the polygon's nearest edge (positive
 //! inside). Used by the case metrics and the environment's observation and reward.
 
-use nalgebra::Vector2;
+use nalgebra::{Vector2, Vector3};
+
+use crate::model::NUM_LEGS;
+use crate::stance::StanceSet;
+
+/// Static stability margin of `com` over the feet of `stance` (their ground projections), m:
+/// [`stability_margin`] of the COM's projection and the stance feet's [`convex_hull`].
+pub fn stance_margin(
+    stance: StanceSet,
+    feet: &[Vector3<f64>; NUM_LEGS],
+    com: &Vector3<f64>,
+) -> f64 {
+    let mut pts = [Vector2::zeros(); NUM_LEGS];
+    let mut n = 0;
+    for leg in stance.legs() {
+        pts[n] = feet[leg.index()].xy();
+        n += 1;
+    }
+    stability_margin(&convex_hull(&pts[..n]), &com.xy())
+}
 
 /// Convex hull of ground points, counter-clockwise, without collinear points.
 pub fn convex_hull(points: &[Vector2<f64>]) -> Vec<Vector2<f64>> {

@@ -71,21 +71,21 @@ fn reward_terms_follow_their_formulas() {
             continue;
         }
         let speed = (s.com.x - x_before) / dt;
-        assert!((t.forward - w.forward * speed.min(w.forward_cap)).abs() < 1e-9);
-        assert_eq!(t.alive, if out.terminated { 0.0 } else { w.alive });
+        assert!((t.forward - w.forward_reward_weight * speed.min(w.forward_speed_cap)).abs() < 1e-9);
+        assert_eq!(t.survive, if out.terminated { 0.0 } else { w.healthy_reward });
         let mean_sq = a.iter().map(|x| x.clamp(-1.0, 1.0).powi(2)).sum::<f64>() / 6.0;
-        assert!((t.control + w.control * mean_sq).abs() < 1e-12);
+        assert!((t.ctrl + w.ctrl_cost_weight * mean_sq).abs() < 1e-12);
         let q = s.base_orientation.quaternion();
         let tilt = (1.0 - 2.0 * (q.i * q.i + q.j * q.j))
             .clamp(-1.0, 1.0)
             .acos();
-        assert!((t.tilt + w.tilt * tilt * tilt).abs() < 1e-9);
-        assert!(t.stability.abs() <= w.stability * 0.05 + 1e-12);
+        assert!((t.tilt + w.tilt_cost_weight * tilt * tilt).abs() < 1e-9);
+        assert!(t.stability.abs() <= w.stability_reward_weight * 0.05 + 1e-12);
         ended += usize::from(out.terminated);
     }
     assert!(
         ended > 0,
-        "some episode ended, so the alive term's zero is checked"
+        "some episode ended, so the survive term's zero is checked"
     );
 }
 

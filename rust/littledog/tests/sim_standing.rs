@@ -58,14 +58,14 @@ fn standing(joints: JointModel) {
     };
     let mut sim = Simulation::new(&model, opts).unwrap();
     let q = model.home_pose();
-    let zero = littledog::JointVector::zeros();
+    let hold = littledog::sim::JointCommand::hold(&model, &q).unwrap();
     let weight = model.total_mass() * model.gravity;
     let nominal_height = 0.146;
     let mut feet0 = None;
     let (mut worst_height, mut worst_slip, mut worst_force, mut worst_zmp) =
         (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     while sim.state().time < 10.0 {
-        sim.step(&q, &zero).unwrap();
+        sim.step(&hold).unwrap();
         let s = sim.state();
         assert!(!s.non_foot_contact);
         if s.time < SETTLE_S {

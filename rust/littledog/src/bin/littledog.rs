@@ -335,8 +335,13 @@ fn bench(
     use littledog::env::{CrawlEnv, EnvOptions};
     println!("{} joints", joints.name());
     println!(
-        "{:>8} {:>6} {:>4} {:>12} {:>10} {:>9} {:>7} {:>7}",
-        "dt_ms", "iters", "pgs", "steps/s", "sim_s/s", "physics", "ik", "rest"
+        "{:>8} {:>6} {:>4} {:>12} {:>10}{}",
+        "dt_ms",
+        "iters",
+        "pgs",
+        "steps/s",
+        "sim_s/s",
+        Split::HEADER
     );
     for &dt in dts {
         let mut opts = EnvOptions::default();
@@ -358,7 +363,7 @@ fn bench(
             }
             env.step(&action(k)).map_err(|e| e.to_string())?;
         }
-        env.reset_timings();
+        let split = Split::start(&mut env);
         let started = std::time::Instant::now();
         for k in 0..steps {
             if env.done() {
@@ -367,22 +372,58 @@ fn bench(
             env.step(&action(k)).map_err(|e| e.to_string())?;
         }
         let wall = started.elapsed().as_secs_f64();
-        let t = env.timings();
-        let rest = wall - t.physics - t.controller;
         println!(
-            "{:>8} {:>6} {:>4} {:>12.0} {:>10.2} {:>8.1}% {:>6.1}% {:>6.1}%",
+            "{:>8} {:>6} {:>4} {:>12.0} {:>10.2}{}",
             dt * 1e3,
             opts.sim.solver_iterations,
             opts.sim.pgs_iterations,
             steps as f64 / wall,
             steps as f64 * opts.sim.control_dt / wall,
+            split.row(&env, wall)
+        );
+    }
+    println!("(one hybrid Crawl-v0 environment on one thread{})", Split::NOTE);
+    Ok(())
+}
+
+/// The share of a bench's wall time in physics, IK and the rest: columns only in a build with
+/// the crate feature `profile` (`cargo run --release --features profile -- bench`), whose
+/// step times its phases; the product's step reads no clock.
+struct Split;
+
+impl Split {
+    #[cfg(feature = "profile")]
+    const HEADER: &str = "   physics      ik    rest";
+    #[cfg(not(feature = "profile"))]
+    const HEADER: &str = "";
+    #[cfg(feature = "profile")]
+    const NOTE: &str = "; 'rest' includes resets, gait, reward, readout";
+    #[cfg(not(feature = "profile"))]
+    const NOTE: &str = "; build with --features profile for the physics/IK split";
+
+    fn start(env: &mut littledog::env::CrawlEnv) -> Split {
+        #[cfg(feature = "profile")]
+        env.reset_timings();
+        let _ = env;
+        Split
+    }
+
+    #[cfg(feature = "profile")]
+    fn row(&self, env: &littledog::env::CrawlEnv, wall: f64) -> String {
+        let t = env.timings();
+        let rest = wall - t.physics - t.controller;
+        format!(
+            " {:>8.1}% {:>6.1}% {:>6.1}%",
             100.0 * t.physics / wall,
             100.0 * t.controller / wall,
             100.0 * rest / wall
-        );
+        )
     }
-    println!("(one hybrid Crawl-v0 environment on one thread; 'rest' includes resets, gait, reward, readout)");
-    Ok(())
+
+    #[cfg(not(feature = "profile"))]
+    fn row(&self, _env: &littledog::env::CrawlEnv, _wall: f64) -> String {
+        String::new()
+    }
 }
 
 /// A running gait's action for step `k`: a forward COM push and a forward-up swing.

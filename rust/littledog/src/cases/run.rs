@@ -1,8 +1,9 @@
 //! Runs one case with one controller in the simulation and measures it.
 //!
 //! Loop, every control period Δt: read the simulated state, ask the controller for q̇ given the
-//! plan's reference, integrate q_cmd ← q_cmd + q̇ Δt (clamped to the joint limits), and step the
-//! simulation with the servos tracking q_cmd (q̇ as their velocity reference). The controllers
+//! plan's reference, integrate it into the servo command ([`JointCommand`]: q_cmd ← q_cmd + q̇ Δt,
+//! clamped to the joint limits), and step the simulation with the servos tracking q_cmd (q̇ as
+//! their velocity reference). The controllers
 //! see only the measured state.
 //!
 //! A fall ([`FallCriteria`]) ends the run. Metrics cover the measured window (or the part of it
@@ -15,9 +16,9 @@ use crate::controller::{
     ControllerKind, ControllerOptions, MeasuredState, SwingTarget, TaskCommand,
 };
 use crate::error::Error;
-use crate::model::{JointVector, Model, NUM_LEGS};
-use crate::sim::{SimOptions, SimState, Simulation};
-use crate::support::{convex_hull, stability_margin};
+use crate::model::{Model, NUM_LEGS};
+use crate::sim::{JointCommand, SimOptions, SimState, Simulation};
+use crate::support::stance_margin;
 
 /// When the robot counts as fallen: the same definition as the environment's termination.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -131,7 +132,7 @@ pub struct RunResult {
     pub series: Vec<Record>,
 }
 
-fn command(reference: &Reference, yaw: f64) -> TaskCommand {
+fn task(reference: &Reference, yaw: f64) -> TaskCommand {
     TaskCommand {
         stance: reference.stance,
         com_position: reference.com.position,
@@ -144,15 +145,6 @@ fn command(reference: &Reference, yaw: f64) -> TaskCommand {
     }
 }
 
-fn margin(state: &SimState, reference: &Reference) -> f64 {
-    let pts: Vec<Vector2<f64>> = reference
-        .stance
-        .legs()
-        .map(|l| state.feet[l.index()].xy())
-        .collect();
-    stability_margin(&convex_hull(&pts), &state.com.xy())
-}
-
 /// Runs `case` with `controller` and measures it.
 pub fn run_case(
     model: &Model,
@@ -162,20 +154,18 @@ pub fn run_case(
 ) -> Result<RunResult, Error> {
     let mut sim = Simulation::new(model, opts.sim)?;
     let home = model.home_pose();
-    let zero = JointVector::zeros();
+    let mut command = JointCommand::hold(model, &home)?;
     while sim.state().time < opts.params.settle_s - 1e-9 {
-        sim.step(&home, &zero)?;
+        sim.step(&command)?;
     }
     let settled = sim.state().clone();
     let plan = Plan::new(case, &opts.params, &settled.com, &settled.feet);
     let ctrl = controller.build(model, opts.controller)?;
     let yaw0 = settled.base_orientation.euler_angles().2;
     let dt = opts.sim.control_dt;
-    let (lo, hi) = (model.lower_limits(), model.upper_limits());
     let steps = (plan.duration() / dt).round() as usize;
     let swing_index = super::plan::SWING_LEG.index();
 
-    let mut q_cmd = home;
     let mut series = Vec::with_capacity(steps);
     let mut fall_time = f64::NAN;
     for k in 0..steps {
@@ -187,16 +177,15 @@ pub fn run_case(
             base_position: state.base_position,
             base_orientation: state.base_orientation,
         };
-        let Ok(solution) = ctrl.solve(&command(&reference, yaw0), &measured) else {
+        let Ok(solution) = ctrl.solve_at(&task(&reference, yaw0), &measured, &state.kinematics)
+        else {
             // Inputs are finite and the stance has three feet, so only a stance the Jacobians
             // cannot use fails, and that arises only once the robot is falling over.
             fall_time = t;
             break;
         };
-        q_cmd = (q_cmd + solution.qdot * dt)
-            .zip_map(&lo, f64::max)
-            .zip_map(&hi, f64::min);
-        sim.step(&q_cmd, &solution.qdot)?;
+        command.integrate(&solution.qdot, dt)?;
+        sim.step(&command)?;
         let state = sim.state();
         let next = plan.at(t + dt);
         let (roll, pitch, yaw) = state.base_orientation.euler_angles();
@@ -208,7 +197,7 @@ pub fn run_case(
             swing_desired: next.swing.map_or(Vector3::repeat(f64::NAN), |s| s.position),
             swing: state.feet[swing_index],
             zmp: state.zmp.unwrap_or(Vector2::repeat(f64::NAN)),
-            margin: margin(state, &next),
+            margin: stance_margin(next.stance, &state.feet, &state.com),
             rpy: Vector3::new(roll, pitch, yaw),
             contacts: state.contacts,
             feet: state.feet,

@@ -178,15 +178,30 @@ pub trait Controller {
     fn kind(&self) -> ControllerKind;
     /// Its options.
     fn options(&self) -> &ControllerOptions;
-    /// One control step. Fails on non-finite input, a stance of fewer than three feet, a
-    /// swing target that does not match the stance, or a degenerate stance.
-    fn solve(&self, cmd: &TaskCommand, state: &MeasuredState) -> Result<Solution, Error>;
+    /// The robot it controls.
+    fn model(&self) -> &Model;
+    /// One control step with the body-frame kinematics `kin` already evaluated at `state.q`
+    /// (the simulation computes them once per step: [`crate::sim::SimState::kinematics`]).
+    /// Fails on non-finite input, kinematics evaluated at another `q`, a stance of fewer than
+    /// three feet, a swing target that does not match the stance, or a degenerate stance.
+    fn solve_at(
+        &self,
+        cmd: &TaskCommand,
+        state: &MeasuredState,
+        kin: &Kinematics,
+    ) -> Result<Solution, Error>;
+    /// One control step, evaluating the kinematics at `state.q`; fails as
+    /// [`Controller::solve_at`].
+    fn solve(&self, cmd: &TaskCommand, state: &MeasuredState) -> Result<Solution, Error> {
+        ensure_finite("q", state.q.iter())?;
+        self.solve_at(cmd, state, &Kinematics::new(self.model(), &state.q))
+    }
 }
 
 /// Everything a controller derives from one command and state before solving.
 #[derive(Clone, Debug)]
-pub(crate) struct StepContext {
-    pub kin: Kinematics,
+pub(crate) struct StepContext<'a> {
+    pub kin: &'a Kinematics,
     pub r_b: Matrix3<f64>,
     pub swing_leg: Option<Leg>,
     /// Feedback COM velocity command, world.
@@ -195,15 +210,22 @@ pub(crate) struct StepContext {
     pub swing_velocity: Vector3<f64>,
 }
 
-impl StepContext {
-    /// Validates the inputs and applies the task feedback.
+impl<'a> StepContext<'a> {
+    /// Validates the inputs (`kin` must be evaluated at `state.q`) and applies the task
+    /// feedback.
     pub fn new(
-        model: &Model,
         gains: &Gains,
         cmd: &TaskCommand,
         state: &MeasuredState,
-    ) -> Result<StepContext, Error> {
+        kin: &'a Kinematics,
+    ) -> Result<StepContext<'a>, Error> {
         ensure_finite("q", state.q.iter())?;
+        if kin.q != state.q {
+            return Err(Error::invalid(
+                "kinematics",
+                "evaluated at another joint configuration than the measured q",
+            ));
+        }
         ensure_finite("base_position", state.base_position.iter())?;
         ensure_finite("base_orientation", state.base_orientation.coords.iter())?;
         ensure_finite("com_position", cmd.com_position.iter())?;
@@ -230,7 +252,6 @@ impl StepContext {
             }
             (None, None) => {}
         }
-        let kin = Kinematics::new(model, &state.q);
         let r_b = *state.base_orientation.to_rotation_matrix().matrix();
         let com_measured = state.base_position + r_b * kin.com;
         let com_velocity = cmd.com_velocity + gains.com * (cmd.com_position - com_measured);

@@ -16,6 +16,7 @@ use super::{
     TaskCommand,
 };
 use crate::error::Error;
+use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_LEGS};
 use crate::pinv::damped_pinv;
 
@@ -120,8 +121,17 @@ impl Controller for SingleLegController {
         &self.options
     }
 
-    fn solve(&self, cmd: &TaskCommand, state: &MeasuredState) -> Result<Solution, Error> {
-        let ctx = StepContext::new(&self.model, &self.options.gains, cmd, state)?;
+    fn model(&self) -> &Model {
+        &self.model
+    }
+
+    fn solve_at(
+        &self,
+        cmd: &TaskCommand,
+        state: &MeasuredState,
+        kin: &Kinematics,
+    ) -> Result<Solution, Error> {
+        let ctx = StepContext::new(&self.options.gains, cmd, state, kin)?;
         let pdot = self.foot_rates(&ctx, cmd, state);
         let (mut qdot, limited) =
             solve_with_limits(&self.model, &self.options.limits, &state.q, |locked| {

@@ -19,6 +19,7 @@ use super::{
 };
 use crate::com::Matrix3x12;
 use crate::error::Error;
+use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Model, NUM_JOINTS};
 use crate::whole_body::whole_body_jacobians;
 
@@ -83,9 +84,18 @@ impl Controller for WholeBodyController {
         self.single_leg.options()
     }
 
-    fn solve(&self, cmd: &TaskCommand, state: &MeasuredState) -> Result<Solution, Error> {
+    fn model(&self) -> &Model {
+        &self.model
+    }
+
+    fn solve_at(
+        &self,
+        cmd: &TaskCommand,
+        state: &MeasuredState,
+        kin: &Kinematics,
+    ) -> Result<Solution, Error> {
         let opts = *self.options();
-        let ctx = StepContext::new(&self.model, &opts.gains, cmd, state)?;
+        let ctx = StepContext::new(&opts.gains, cmd, state, kin)?;
         let jac = whole_body_jacobians(&ctx.kin, &ctx.r_b, cmd.stance)?;
         let reference = match self.redundancy {
             Redundancy::WorkspaceCentering => -opts.gains.centering * (state.q - self.home),

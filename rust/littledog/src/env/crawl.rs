@@ -9,20 +9,21 @@
 //! velocity are built the same way from a[3..6], during four-foot phases that part of the action
 //! is ignored. The controller turns the command into q̇, integrated into the servo targets.
 
-use std::time::Instant;
-
-use nalgebra::{UnitQuaternion, Vector2, Vector3};
+use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::gait::{GaitScheduler, SwingEnd};
 use super::observation::{write_observation, OBS_DIM};
 use super::options::{ActionMode, EnvOptions};
+#[cfg(feature = "profile")]
+use super::profile::StepTimings;
+use super::profile::{Phase, Stopwatch};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
 use crate::model::{JointVector, Model, NUM_JOINTS};
-use crate::sim::{SimState, Simulation};
-use crate::support::{convex_hull, stability_margin};
+use crate::sim::{JointCommand, SimState, Simulation};
+use crate::support::stance_margin;
 
 /// Largest speed of the body before a step counts as a numerical blow-up, m/s.
 const DIVERGENCE_SPEED: f64 = 50.0;
@@ -31,25 +32,41 @@ const DIVERGENCE_SPEED: f64 = 50.0;
 /// thrown kilometres away with small velocities, which the speed bound alone misses.
 const DIVERGENCE_DISTANCE: f64 = 1000.0;
 
-/// The reward of one step, term by term; `total()` is the reward.
+/// The reward of one step, term by term; `total()` is the reward. The terms are named as
+/// Gymnasium's MuJoCo environments name theirs (Ant-v5's `reward_forward`, `reward_ctrl`,
+/// `reward_survive`); [`RewardTerms::NAMES`] are the `info` keys.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RewardTerms {
     /// Forward progress: w · min(Δx_COM / Δt, cap).
     pub forward: f64,
-    /// Alive bonus (0 on the terminating step).
-    pub alive: f64,
-    /// Control effort: −w · mean(a²).
-    pub control: f64,
-    /// Tilt: −w · tilt².
+    /// Healthy (alive) bonus, 0 on the terminating step.
+    pub survive: f64,
+    /// Control cost: −w · mean(a²).
+    pub ctrl: f64,
+    /// Tilt cost: −w · tilt².
     pub tilt: f64,
     /// Stability: w · clip(margin, ±0.05 m).
     pub stability: f64,
 }
 
 impl RewardTerms {
+    /// Each term's `info` key, in the order of [`RewardTerms::values`].
+    pub const NAMES: [&'static str; 5] = [
+        "reward_forward",
+        "reward_survive",
+        "reward_ctrl",
+        "reward_tilt",
+        "reward_stability",
+    ];
+
+    /// The terms in the order of [`RewardTerms::NAMES`].
+    pub fn values(&self) -> [f64; 5] {
+        [self.forward, self.survive, self.ctrl, self.tilt, self.stability]
+    }
+
     /// The reward: the sum of the terms, in this fixed order.
     pub fn total(&self) -> f64 {
-        self.forward + self.alive + self.control + self.tilt + self.stability
+        self.forward + self.survive + self.ctrl + self.tilt + self.stability
     }
 }
 
@@ -69,18 +86,12 @@ pub struct StepOutcome {
     pub limit_activations: usize,
 }
 
-/// Wall time spent in each part of [`CrawlEnv::step`], accumulated since the last reset of
-/// the timings (for `littledog bench`).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct StepTimings {
-    /// Steps timed.
-    pub steps: u64,
-    /// In the physics engine (`Simulation::step`), s.
-    pub physics: f64,
-    /// In the controller (kinematics, whole-body Jacobians, pseudo-inverses), s.
-    pub controller: f64,
-    /// The whole step, s.
-    pub total: f64,
+/// What the action did before the physics step: how many joints the limit task held, and
+/// whether the IK could not be solved (the targets are then held and the episode ends).
+#[derive(Clone, Copy, Debug, Default)]
+struct Actuation {
+    limit_activations: usize,
+    ik_failed: bool,
 }
 
 /// One LittleDog crawl environment.
@@ -91,7 +102,7 @@ pub struct CrawlEnv {
     controller: Option<Box<dyn Controller + Send + Sync>>,
     gait: GaitScheduler,
     rng: ChaCha8Rng,
-    q_cmd: JointVector,
+    command: JointCommand,
     com_target: Vector3<f64>,
     swing_target: Vector3<f64>,
     yaw0: f64,
@@ -101,6 +112,7 @@ pub struct CrawlEnv {
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
     history: Vec<f64>,
+    #[cfg(feature = "profile")]
     timings: StepTimings,
 }
 
@@ -117,7 +129,7 @@ impl CrawlEnv {
         let mut env = CrawlEnv {
             gait: GaitScheduler::new(options.gait)?,
             options,
-            q_cmd: model.home_pose(),
+            command: JointCommand::hold(&model, &model.home_pose())?,
             model,
             sim,
             controller,
@@ -131,6 +143,7 @@ impl CrawlEnv {
             last_outcome: None,
             episode_seed: 0,
             history: Vec::new(),
+            #[cfg(feature = "profile")]
             timings: StepTimings::default(),
         };
         env.reset(Some(0))?;
@@ -186,14 +199,14 @@ impl CrawlEnv {
     /// Starts an episode. Every episode has a seed: `seed`, or without one the next number of
     /// the generator seeded by the previous episode's seed, so a sequence of resets is
     /// reproducible from the first seed. The robot stands at the home pose plus uniform joint
-    /// noise of ±`reset_noise`, level, facing +x at the origin.
+    /// noise of ±`reset_noise_scale`, level, facing +x at the origin.
     pub fn reset(&mut self, seed: Option<u64>) -> Result<(), Error> {
         let s = seed.unwrap_or_else(|| self.rng.random());
         self.rng = ChaCha8Rng::seed_from_u64(s);
         self.episode_seed = s;
         self.history.clear();
         let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
-        let noise = self.options.reset_noise;
+        let noise = self.options.reset_noise_scale;
         let home = self.model.home_pose();
         let mut q = home;
         for j in 0..q.len() {
@@ -206,11 +219,10 @@ impl CrawlEnv {
         }
         self.sim.reset(&q, 0.0, 0.0, 0.0)?;
         // Let the servos take the weight before the first action (not part of the episode).
-        let zero = JointVector::zeros();
+        self.command = JointCommand::hold(&self.model, &q)?;
         for _ in 0..5 {
-            self.sim.step(&q, &zero)?;
+            self.sim.step(&self.command)?;
         }
-        self.q_cmd = q;
         self.gait = GaitScheduler::new(self.options.gait)?;
         let s = self.sim.state();
         self.com_target = s.com;
@@ -233,13 +245,7 @@ impl CrawlEnv {
 
     fn margin(&self) -> f64 {
         let s = self.sim.state();
-        let pts: Vec<Vector2<f64>> = self
-            .gait
-            .stance()
-            .legs()
-            .map(|l| s.feet[l.index()].xy())
-            .collect();
-        stability_margin(&convex_hull(&pts), &s.com.xy())
+        stance_margin(self.gait.stance(), &s.feet, &s.com)
     }
 
     /// Moves `target` by `velocity`·Δt and keeps it within `lead` of `measured`.
@@ -259,7 +265,57 @@ impl CrawlEnv {
 
     /// One control step with `action` (length `action_dim()`, finite; clipped to [-1, 1]).
     /// On error (wrong length, non-finite values, episode over) nothing changes.
+    ///
+    /// The data flow: action → task command ([`CrawlEnv::task_command`]) → controller → joint
+    /// command ([`CrawlEnv::actuate`]) → physics → gait ([`CrawlEnv::advance_gait`]) →
+    /// episode end and reward ([`CrawlEnv::reward`]); the observation is read on demand
+    /// ([`CrawlEnv::observe`]).
     pub fn step(&mut self, action: &[f64]) -> Result<StepOutcome, Error> {
+        self.check_action(action)?;
+        let mut watch = Stopwatch::start();
+        // The clipped action, on the stack (no allocation per step).
+        let mut clipped = [0.0; NUM_JOINTS];
+        let a = &mut clipped[..action.len()];
+        for (c, x) in a.iter_mut().zip(action) {
+            *c = x.clamp(-1.0, 1.0);
+        }
+        let com_x_before = self.sim.state().com.x;
+        let actuation = self.actuate(a, &mut watch)?;
+        watch.begin();
+        self.sim.step(&self.command)?;
+        watch.end(Phase::Physics);
+        let swing_end = self.advance_gait();
+        let after = self.sim.state();
+        // A blow-up: non-finite or absurd state, or IK that could not be solved (degenerate
+        // stance or singular Jacobians).
+        let diverged = after.diverged || !state_is_sane(after) || actuation.ik_failed;
+        let fell = self.options.fall.fell(after) || actuation.ik_failed;
+        let terminated = fell || diverged;
+        self.last_margin = if diverged { 0.0 } else { self.margin() };
+        let terms = if diverged {
+            RewardTerms::default()
+        } else {
+            self.reward(a, com_x_before, terminated)
+        };
+        self.steps += 1;
+        self.done = terminated;
+        self.history.extend_from_slice(action);
+        let outcome = StepOutcome {
+            terms,
+            terminated,
+            diverged,
+            swing_end,
+            limit_activations: actuation.limit_activations,
+        };
+        self.last_outcome = Some(outcome);
+        #[cfg(feature = "profile")]
+        watch.finish(&mut self.timings);
+        Ok(outcome)
+    }
+
+    /// Refuses a step after the episode ended, or an action of the wrong length or with a NaN
+    /// or infinite value.
+    fn check_action(&self, action: &[f64]) -> Result<(), Error> {
         if self.done {
             return Err(Error::invalid(
                 "step",
@@ -276,155 +332,119 @@ impl CrawlEnv {
                 ),
             ));
         }
-        crate::error::ensure_finite("action", action.iter())?;
-        let started = Instant::now();
-        let mut physics = 0.0;
-        let mut control = 0.0;
-        // The clipped action, on the stack (no allocation per step).
-        let mut clipped = [0.0; NUM_JOINTS];
-        let a = &mut clipped[..action.len()];
-        for (c, x) in a.iter_mut().zip(action) {
-            *c = x.clamp(-1.0, 1.0);
-        }
-        let dt = self.options.sim.control_dt;
-        let before = self.sim.state().clone();
-        let mut limit_activations = 0;
-        let mut diverged = false;
-        let mut ik_failed = false;
-        match self.options.mode {
-            ActionMode::Joint => {
-                let home = self.model.home_pose();
-                let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
-                let scale = self.options.scale.joint_offset;
-                let target =
-                    JointVector::from_fn(|j, _| (home[j] + a[j] * scale).clamp(lo[j], hi[j]));
-                self.q_cmd = target;
-                let t = Instant::now();
-                self.sim.step(&target, &JointVector::zeros())?;
-                physics += t.elapsed().as_secs_f64();
-            }
-            ActionMode::Task(_) => {
-                let sc = self.options.scale;
-                let heading = self.heading();
-                let v_com = heading
-                    * Vector3::new(
-                        a[0] * sc.com_velocity[0],
-                        a[1] * sc.com_velocity[1],
-                        a[2] * sc.com_velocity[2],
-                    );
-                Self::advance(
-                    &mut self.com_target,
-                    &v_com,
-                    &before.com,
-                    dt,
-                    sc.target_lead,
-                );
-                let swing = if self.gait.swinging() {
-                    let v = heading
-                        * Vector3::new(
-                            a[3] * sc.swing_velocity[0],
-                            a[4] * sc.swing_velocity[1],
-                            a[5] * sc.swing_velocity[2],
-                        );
-                    let measured = before.feet[self.gait.leg().index()];
-                    Self::advance(&mut self.swing_target, &v, &measured, dt, sc.target_lead);
-                    Some(SwingTarget {
-                        position: self.swing_target,
-                        velocity: v,
-                    })
-                } else {
-                    None
-                };
-                let cmd = TaskCommand {
-                    stance: self.gait.stance(),
-                    com_position: self.com_target,
-                    com_velocity: v_com,
-                    swing,
-                    body_yaw: self.yaw0,
-                };
-                let measured = MeasuredState {
-                    q: before.q,
-                    base_position: before.base_position,
-                    base_orientation: before.base_orientation,
-                };
-                let controller = self
-                    .controller
-                    .as_ref()
-                    .expect("task mode has a controller");
-                let t = Instant::now();
-                let solved = controller.solve(&cmd, &measured);
-                control += t.elapsed().as_secs_f64();
-                let t = Instant::now();
-                match solved {
-                    Ok(sol) => {
-                        limit_activations = sol.limit_activations();
-                        let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
-                        self.q_cmd = (self.q_cmd + sol.qdot * dt)
-                            .zip_map(&lo, f64::max)
-                            .zip_map(&hi, f64::min);
-                        self.sim.step(&self.q_cmd, &sol.qdot)?;
-                    }
-                    Err(_) => {
-                        // Only a degenerate stance (robot on its side) or singular IK fails:
-                        // hold the targets, and end the episode below.
-                        ik_failed = true;
-                        self.sim.step(&self.q_cmd, &JointVector::zeros())?;
-                    }
-                }
-                physics += t.elapsed().as_secs_f64();
-            }
-        }
-        let after = self.sim.state().clone();
-        // A blow-up: non-finite or absurd state, or IK that could not be solved (degenerate
-        // stance or singular Jacobians).
-        if after.diverged || !state_is_sane(&after) || ik_failed {
-            diverged = true;
-        }
-        let prev_leg = self.gait.leg();
-        let swing_end = self.gait.update(dt, after.contacts);
-        if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {
-            // Anchor the next swing's target at its foot.
-            self.swing_target = after.feet[self.gait.leg().index()];
-        }
-        let fell = self.options.fall.fell(&after) || ik_failed;
-        let terminated = fell || diverged;
-        self.last_margin = if diverged { 0.0 } else { self.margin() };
-        let w = &self.options.reward;
-        let terms = if diverged {
-            RewardTerms::default()
-        } else {
-            RewardTerms {
-                forward: w.forward * ((after.com.x - before.com.x) / dt).min(w.forward_cap),
-                alive: if terminated { 0.0 } else { w.alive },
-                control: -w.control * a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64,
-                tilt: -w.tilt * after.tilt().powi(2),
-                stability: w.stability * self.last_margin.clamp(-0.05, 0.05),
-            }
-        };
-        self.steps += 1;
-        self.done = terminated;
-        self.history.extend_from_slice(action);
-        let outcome = StepOutcome {
-            terms,
-            terminated,
-            diverged,
-            swing_end,
-            limit_activations,
-        };
-        self.last_outcome = Some(outcome);
-        self.timings.steps += 1;
-        self.timings.physics += physics;
-        self.timings.controller += control;
-        self.timings.total += started.elapsed().as_secs_f64();
-        Ok(outcome)
+        crate::error::ensure_finite("action", action.iter())
     }
 
-    /// Time spent in each part of `step` since the last [`CrawlEnv::reset_timings`].
+    /// Turns the clipped action `a` into the joint command the servos track this step:
+    /// joint targets around the home pose (joint action), or the controller's q̇ for the task
+    /// command integrated into it (task action; on an IK failure the targets are held).
+    fn actuate(&mut self, a: &[f64], watch: &mut Stopwatch) -> Result<Actuation, Error> {
+        let ActionMode::Task(_) = self.options.mode else {
+            let home = self.model.home_pose();
+            let scale = self.options.scale.joint_offset;
+            self.command
+                .set_position(&JointVector::from_fn(|j, _| home[j] + a[j] * scale))?;
+            return Ok(Actuation::default());
+        };
+        let cmd = self.task_command(a);
+        let s = self.sim.state();
+        let measured = MeasuredState {
+            q: s.q,
+            base_position: s.base_position,
+            base_orientation: s.base_orientation,
+        };
+        let controller = self
+            .controller
+            .as_ref()
+            .expect("task mode has a controller");
+        watch.begin();
+        let solved = controller.solve_at(&cmd, &measured, &s.kinematics);
+        watch.end(Phase::Controller);
+        match solved {
+            Ok(sol) => {
+                self.command
+                    .integrate(&sol.qdot, self.options.sim.control_dt)?;
+                Ok(Actuation {
+                    limit_activations: sol.limit_activations(),
+                    ik_failed: false,
+                })
+            }
+            Err(_) => {
+                // Only a degenerate stance (robot on its side) or singular IK fails: hold the
+                // targets, and end the episode.
+                self.command.stop();
+                Ok(Actuation {
+                    limit_activations: 0,
+                    ik_failed: true,
+                })
+            }
+        }
+    }
+
+    /// Decodes the task action `a` (module doc): the COM velocity command and, during a
+    /// swing, the swing foot's, both scaled and turned from the body's heading frame to the
+    /// world, with the desired positions advanced by them.
+    fn task_command(&mut self, a: &[f64]) -> TaskCommand {
+        let sc = self.options.scale;
+        let dt = self.options.sim.control_dt;
+        let heading = self.heading();
+        let s = self.sim.state();
+        let scaled = |v: &[f64], k: &[f64; 3]| Vector3::new(v[0] * k[0], v[1] * k[1], v[2] * k[2]);
+        let v_com = heading * scaled(&a[0..3], &sc.com_velocity);
+        Self::advance(&mut self.com_target, &v_com, &s.com, dt, sc.target_lead);
+        let swing = self.gait.swinging().then(|| {
+            let v = heading * scaled(&a[3..6], &sc.swing_velocity);
+            let measured = s.feet[self.gait.leg().index()];
+            Self::advance(&mut self.swing_target, &v, &measured, dt, sc.target_lead);
+            SwingTarget {
+                position: self.swing_target,
+                velocity: v,
+            }
+        });
+        TaskCommand {
+            stance: self.gait.stance(),
+            com_position: self.com_target,
+            com_velocity: v_com,
+            swing,
+            body_yaw: self.yaw0,
+        }
+    }
+
+    /// Advances the gait scheduler on the new contacts; when a swing ends or the next one
+    /// starts, anchors the swing target at that foot.
+    fn advance_gait(&mut self) -> Option<SwingEnd> {
+        let s = self.sim.state();
+        let prev_leg = self.gait.leg();
+        let swing_end = self.gait.update(self.options.sim.control_dt, s.contacts);
+        if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {
+            self.swing_target = s.feet[self.gait.leg().index()];
+        }
+        swing_end
+    }
+
+    /// The reward terms of a step that did not diverge (`last_margin` already updated).
+    fn reward(&self, a: &[f64], com_x_before: f64, terminated: bool) -> RewardTerms {
+        let w = &self.options.reward;
+        let s = self.sim.state();
+        let dt = self.options.sim.control_dt;
+        RewardTerms {
+            forward: w.forward_reward_weight * ((s.com.x - com_x_before) / dt).min(w.forward_speed_cap),
+            survive: if terminated { 0.0 } else { w.healthy_reward },
+            ctrl: -w.ctrl_cost_weight * a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64,
+            tilt: -w.tilt_cost_weight * s.tilt().powi(2),
+            stability: w.stability_reward_weight * self.last_margin.clamp(-0.05, 0.05),
+        }
+    }
+
+    /// Time spent in each part of `step` since the last [`CrawlEnv::reset_timings`] (crate
+    /// feature `profile`).
+    #[cfg(feature = "profile")]
     pub fn timings(&self) -> StepTimings {
         self.timings
     }
 
-    /// Zeroes the step timings.
+    /// Zeroes the step timings (crate feature `profile`).
+    #[cfg(feature = "profile")]
     pub fn reset_timings(&mut self) {
         self.timings = StepTimings::default();
     }

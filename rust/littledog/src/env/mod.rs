@@ -7,9 +7,12 @@ pub mod crawl;
 pub mod gait;
 pub mod observation;
 pub mod options;
+mod profile;
 
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
-pub use crawl::{CrawlEnv, RewardTerms, StepOutcome, StepTimings};
+pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
+#[cfg(feature = "profile")]
+pub use profile::StepTimings;
 pub use gait::{GaitOptions, GaitScheduler, Phase, SwingEnd};
 pub use observation::{OBS_BOUND, OBS_DIM};
 pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};

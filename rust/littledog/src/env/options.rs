@@ -54,7 +54,9 @@ impl Default for ActionScale {
     }
 }
 
-/// Weights of the reward terms; the reward is their sum (see `RewardTerms`).
+/// Weights of the reward terms; the reward is their sum (see `RewardTerms`). Named as
+/// Gymnasium's MuJoCo environments name theirs (`forward_reward_weight`, `healthy_reward`,
+/// `ctrl_cost_weight`), the same names as the Python arguments.
 ///
 /// Project choices (the paper trains nothing). The first weights (forward 10 uncapped, alive
 /// 0.1, stability 2) taught PPO to dive forward: falling earned more forward reward in its
@@ -64,30 +66,30 @@ impl Default for ActionScale {
 pub struct RewardWeights {
     /// Per m/s of COM velocity along the world +x, per step. Default 10 (so walking at
     /// 10 cm/s earns 1 per step, twice the alive bonus).
-    pub forward: f64,
+    pub forward_reward_weight: f64,
     /// The forward velocity rewarded is at most this, m/s. Default 0.15: above the real
     /// robot's best crawl average (11.2 cm/s), below the speed of a body falling forward.
-    pub forward_cap: f64,
+    pub forward_speed_cap: f64,
     /// Per control step alive (not terminated). Default 0.5.
-    pub alive: f64,
+    pub healthy_reward: f64,
     /// Per unit mean squared action. Default 0.02.
-    pub control: f64,
+    pub ctrl_cost_weight: f64,
     /// Per rad² of body tilt. Default 2.
-    pub tilt: f64,
+    pub tilt_cost_weight: f64,
     /// Per metre of static stability margin, clipped to ±5 cm. Default 5 (at most 0.25 per
     /// step: shifting the COM into the coming support triangle pays before it is needed).
-    pub stability: f64,
+    pub stability_reward_weight: f64,
 }
 
 impl Default for RewardWeights {
     fn default() -> Self {
         RewardWeights {
-            forward: 10.0,
-            forward_cap: 0.15,
-            alive: 0.5,
-            control: 0.02,
-            tilt: 2.0,
-            stability: 5.0,
+            forward_reward_weight: 10.0,
+            forward_speed_cap: 0.15,
+            healthy_reward: 0.5,
+            ctrl_cost_weight: 0.02,
+            tilt_cost_weight: 2.0,
+            stability_reward_weight: 5.0,
         }
     }
 }
@@ -109,8 +111,9 @@ pub struct EnvOptions {
     pub reward: RewardWeights,
     /// Fall definition (the case table's).
     pub fall: FallCriteria,
-    /// Uniform noise added to every home-pose joint angle at reset, rad. Default 0.02.
-    pub reset_noise: f64,
+    /// Uniform noise added to every home-pose joint angle at reset, rad (Gymnasium's
+    /// `reset_noise_scale`). Default 0.02.
+    pub reset_noise_scale: f64,
 }
 
 impl Default for EnvOptions {
@@ -123,7 +126,7 @@ impl Default for EnvOptions {
             scale: ActionScale::default(),
             reward: RewardWeights::default(),
             fall: FallCriteria::default(),
-            reset_noise: 0.02,
+            reset_noise_scale: 0.02,
         }
     }
 }
@@ -156,12 +159,12 @@ impl EnvOptions {
         }
         let w = &self.reward;
         for (name, x) in [
-            ("reward.forward", w.forward),
-            ("reward.alive", w.alive),
-            ("reward.control", w.control),
-            ("reward.tilt", w.tilt),
-            ("reward.stability", w.stability),
-            ("reward.forward_cap", w.forward_cap),
+            ("forward_reward_weight", w.forward_reward_weight),
+            ("healthy_reward", w.healthy_reward),
+            ("ctrl_cost_weight", w.ctrl_cost_weight),
+            ("tilt_cost_weight", w.tilt_cost_weight),
+            ("stability_reward_weight", w.stability_reward_weight),
+            ("forward_speed_cap", w.forward_speed_cap),
         ] {
             if !x.is_finite() || x.abs() > 1e6 {
                 return Err(Error::invalid(
@@ -170,10 +173,10 @@ impl EnvOptions {
                 ));
             }
         }
-        if w.forward_cap <= 0.0 {
+        if w.forward_speed_cap <= 0.0 {
             return Err(Error::invalid(
-                "reward.forward_cap",
-                format!("must be positive, got {}", w.forward_cap),
+                "forward_speed_cap",
+                format!("must be positive, got {}", w.forward_speed_cap),
             ));
         }
         let f = &self.fall;
@@ -183,8 +186,12 @@ impl EnvOptions {
         if !(f.min_height.is_finite() && (0.0..0.2).contains(&f.min_height)) {
             return Err(Error::invalid("fall.min_height", "must be in [0, 0.2) m"));
         }
-        if !(self.reset_noise.is_finite() && (0.0..=0.2).contains(&self.reset_noise)) {
-            return Err(Error::invalid("reset_noise", "must be in [0, 0.2] rad"));
+        let noise = self.reset_noise_scale;
+        if !(noise.is_finite() && (0.0..=0.2).contains(&noise)) {
+            return Err(Error::invalid(
+                "reset_noise_scale",
+                format!("must be in [0, 0.2] rad, got {noise}"),
+            ));
         }
         Ok(())
     }

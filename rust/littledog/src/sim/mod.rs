@@ -1,10 +1,12 @@
 //! Physics simulation of LittleDog with rapier3d: the only module that touches the physics
 //! engine. [`Simulation`] steps the world at the control rate and reads out a [`SimState`].
 
+mod command;
 mod options;
 mod state;
 mod world;
 
+pub use command::JointCommand;
 pub use options::{JointModel, SimOptions};
 pub use state::SimState;
 pub use world::{Simulation, CONTACT_FORCE_THRESHOLD};

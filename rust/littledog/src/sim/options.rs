@@ -33,6 +33,12 @@ impl JointModel {
 
 crate::names::public_names!(JointModel, "joints");
 
+/// Smallest accepted physics step, s: below it a 10 ms control step takes more than a thousand
+/// physics steps, which no study here needs (the finest setting measured is 0.5 ms).
+pub const MIN_PHYSICS_DT: f64 = 1e-5;
+/// Largest accepted physics step, s.
+pub const MAX_PHYSICS_DT: f64 = 0.02;
+
 /// How the rapier3d world is stepped.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimOptions {
@@ -81,10 +87,11 @@ impl SimOptions {
 
     /// Fails on values out of their domain.
     pub fn validate(&self) -> Result<(), Error> {
-        if !(self.physics_dt.is_finite() && self.physics_dt > 0.0 && self.physics_dt <= 0.02) {
+        let dt = self.physics_dt;
+        if !(dt.is_finite() && (MIN_PHYSICS_DT..=MAX_PHYSICS_DT).contains(&dt)) {
             return Err(Error::invalid(
                 "physics_dt",
-                format!("must be in (0, 0.02] s, got {}", self.physics_dt),
+                format!("must be in [{MIN_PHYSICS_DT}, {MAX_PHYSICS_DT}] s, got {dt}"),
             ));
         }
         if !(self.control_dt.is_finite()

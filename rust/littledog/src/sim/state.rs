@@ -31,6 +31,10 @@ pub struct SimState {
     /// Servo torques implied by the PD law at the end of the step (clamped to the torque
     /// limit), N·m. rapier does not report motor torques; this is the law it applies.
     pub torques: JointVector,
+    /// Body-frame kinematics at `q` (feet, leg Jacobians, COM and its Jacobian): computed once
+    /// per control step here and handed to the controller (see
+    /// [`crate::controller::Controller::solve_at`]).
+    pub kinematics: Kinematics,
     /// Foot centres, m.
     pub feet: [Vector3<f64>; NUM_LEGS],
     /// Normal contact force on each foot from the ground, averaged over the control step, N.
@@ -63,6 +67,7 @@ impl Default for SimState {
             q_target: JointVector::zeros(),
             qdot_target: JointVector::zeros(),
             torques: JointVector::zeros(),
+            kinematics: Kinematics::new(&Model::littledog(), &JointVector::zeros()),
             feet: [Vector3::zeros(); NUM_LEGS],
             foot_forces: [Vector3::zeros(); NUM_LEGS],
             contacts: [false; NUM_LEGS],
@@ -77,8 +82,8 @@ impl Default for SimState {
 impl SimState {
     /// Recomputes feet, COM, contacts and ZMP from the base pose, joints and foot forces.
     pub(crate) fn update_derived(&mut self, model: &Model) {
-        let kin = Kinematics::new(model, &self.q);
-        let r = self.base_orientation;
+        self.kinematics = Kinematics::new(model, &self.q);
+        let (kin, r) = (&self.kinematics, self.base_orientation);
         self.feet = kin.feet.map(|p| self.base_position + r * p);
         self.com = self.base_position + r * kin.com;
         self.contacts = self.foot_forces.map(|f| f.z > CONTACT_FORCE_THRESHOLD);

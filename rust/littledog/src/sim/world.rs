@@ -29,6 +29,7 @@ use rapier3d::prelude::*;
 use super::options::{JointModel, SimOptions};
 use super::state::SimState;
 use crate::error::Error;
+use super::command::JointCommand;
 use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_JOINTS, NUM_LEGS};
 
@@ -469,13 +470,10 @@ impl Simulation {
         Ok(())
     }
 
-    /// One control period: the servos track `q_target` (with `qdot_target` as the velocity
-    /// reference of their damping term) for `control_dt / physics_dt` physics steps. The
-    /// targets must be finite; they are clamped to the joint limits.
-    pub fn step(&mut self, q_target: &JointVector, qdot_target: &JointVector) -> Result<(), Error> {
-        crate::error::ensure_finite("q_target", q_target.iter())?;
-        crate::error::ensure_finite("qdot_target", qdot_target.iter())?;
-        let (lo, hi) = (self.model.lower_limits(), self.model.upper_limits());
+    /// One control period: the servos track `command`'s position targets (with its velocity
+    /// reference in their damping term) for `control_dt / physics_dt` physics steps.
+    pub fn step(&mut self, command: &JointCommand) -> Result<(), Error> {
+        let (q_target, qdot_target) = (command.position(), command.velocity());
         for j in 0..NUM_JOINTS {
             let data = match &self.handles.joints {
                 Joints::Multibody(joints) => {
@@ -495,10 +493,9 @@ impl Simulation {
                         .data
                 }
             };
-            let target = q_target[j].clamp(lo[j], hi[j]);
             data.set_motor(
                 JointAxis::AngX,
-                target as f32,
+                q_target[j] as f32,
                 qdot_target[j] as f32,
                 self.kp[j] as f32,
                 self.kd[j] as f32,
@@ -549,7 +546,7 @@ impl Simulation {
         }
         let time = self.state.time + n as f64 * self.options.physics_dt;
         let mean = force_sum.map(|f| f / n as f64);
-        self.state.q_target = q_target.zip_map(&lo, f64::max).zip_map(&hi, f64::min);
+        self.state.q_target = *q_target;
         self.state.qdot_target = *qdot_target;
         self.read_state(time, mean, n);
         Ok(())
