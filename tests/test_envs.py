@@ -13,7 +13,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 from gymnasium.vector import AutoresetMode
 
-import littledog  # noqa: F401  (registers the environments)
+import littledog  # registers the environments
 from littledog.envs import CrawlEnv, CrawlVectorEnv, JointCrawlEnv
 
 IDS = ["littledog/Crawl-v0", "littledog/JointCrawl-v0"]
@@ -59,12 +59,10 @@ def test_info_holds_the_documented_entries_and_agrees_with_the_observation():
         obs, _, _, _, info = env.step(np.full(6, 0.3))
         assert set(info) == keys_after_reset | {
             "reward_forward",
-            "reward_alive",
-            "reward_control",
+            "reward_survive",
+            "reward_ctrl",
             "reward_tilt",
             "reward_stability",
-            "diverged",
-            "limit_activations",
         }
         assert info["com_position"].shape == (3,) and info["com_position"].dtype == np.float64
         assert info["feet"].shape == (4, 3) and info["feet"].dtype == np.float64
@@ -119,8 +117,8 @@ def test_reward_terms_add_up_exactly():
         _, r, term, trunc, info = env.step(act)
         terms = [
             "reward_forward",
-            "reward_alive",
-            "reward_control",
+            "reward_survive",
+            "reward_ctrl",
             "reward_tilt",
             "reward_stability",
         ]
@@ -152,32 +150,64 @@ def test_forward_reward_is_the_com_velocity_capped():
     assert capped > 0
 
 
+def _assert_info_row(single: dict, vector: dict, i: int, where: str):
+    """The single environment's info equals row i of the vector env's, key by key."""
+    assert set(vector) == set(single) | {f"_{k}" for k in single}, where
+    for key, value in single.items():
+        assert vector[f"_{key}"][i], (where, key)
+        got, want = np.asarray(vector[key][i]), np.asarray(value)
+        np.testing.assert_array_equal(got, want, f"{where} {key}")
+
+
 def test_vector_env_equals_single_envs():
+    """Observations, rewards, ends and every info entry of the vector env equal those of N
+    single environments stepped with the same seeds and actions."""
     n, steps, s = 3, 400, 10
     venv = gym.make_vec("littledog/Crawl-v0", num_envs=n)
     assert isinstance(venv, CrawlVectorEnv)
     assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
     actions = np.stack([random_actions(venv, steps, seed=i) for i in range(n)], axis=1)
-    vobs, _ = venv.reset(seed=s)
-    vtrace = [vobs]
+    vobs, vinfo = venv.reset(seed=s)
+    vtrace = [(vobs, vinfo)]
     for t in range(steps):
-        obs, rew, term, trunc, _ = venv.step(actions[t])
-        vtrace.append((obs, rew, term, trunc))
+        obs, rew, term, trunc, info = venv.step(actions[t])
+        vtrace.append((obs, rew, term, trunc, info))
     for i in range(n):
         env = gym.make("littledog/Crawl-v0")
-        obs, _ = env.reset(seed=s + i)
-        np.testing.assert_array_equal(obs, vtrace[0][i])
+        obs, info = env.reset(seed=s + i)
+        np.testing.assert_array_equal(obs, vtrace[0][0][i])
+        _assert_info_row(info, vtrace[0][1], i, f"env {i} reset")
         ended = False
         for t in range(steps):
+            vo, vr, vt, vu, vi = vtrace[t + 1]
             if ended:
-                obs, _ = env.reset()
+                obs, info = env.reset()
                 r, term, trunc = 0.0, False, False
+                # The autoreset step reports the new episode's facts and no reward terms.
+                info = {**info, **{k: 0.0 for k in littledog.envs.REWARD_TERMS}}
             else:
-                obs, r, term, trunc, _ = env.step(actions[t, i])
+                obs, r, term, trunc, info = env.step(actions[t, i])
             ended = term or trunc
-            vo, vr, vt, vu = vtrace[t + 1]
             np.testing.assert_array_equal(obs, vo[i], err_msg=f"env {i} step {t}")
             assert (r, term, trunc) == (vr[i], vt[i], vu[i])
+            _assert_info_row(info, vi, i, f"env {i} step {t}")
+
+
+def test_observation_table_is_the_cores():
+    """The docstring's observation table is a copy of the Rust core's (observation.rs): the
+    same index ranges with the same units, covering 0..OBS_DIM-1 once."""
+    root = Path(__file__).resolve().parents[1]
+    rust = (root / "rust/littledog/src/env/observation.rs").read_text()
+    core = re.findall(r"^//! \| ([\d–]+) \| \d+ \| [^|]+ \|\s*([^|]*?)\s*\|$", rust, re.M)
+    section = CrawlEnv.__doc__.split("## Observation Space")[1].split("##")[0]
+    doc = re.findall(r"^\s*\| ([\d-]+) \| [^|]+ \|\s*([^|]*?)\s*\|$", section, re.M)
+    unit = lambda u: u.strip().replace("–", "")  # noqa: E731
+    assert [(r.replace("–", "-"), unit(u)) for r, u in core] == [(r, unit(u)) for r, u in doc]
+    covered = []
+    for r, _ in doc:
+        a, _, b = r.partition("-")
+        covered += list(range(int(a), int(b or a) + 1))
+    assert covered == list(range(littledog.envs.OBS_DIM))
 
 
 def test_same_step_autoreset_reports_final_observation():
@@ -246,19 +276,23 @@ def test_step_before_reset_and_after_close():
         ({"control_hz": 300.0}, "control_hz"),
         ({"physics_dt": float("nan")}, "physics_dt"),
         ({"friction": -1.0}, "friction"),
-        ({"reset_noise": 1.0}, "reset_noise"),
+        ({"reset_noise_scale": 1.0}, "reset_noise_scale"),
+        ({"physics_dt": 1e-6}, "physics_dt"),
         ({"forward_reward_weight": "big"}, "forward_reward_weight"),
         ({"forward_speed_cap": 0.0}, "forward_speed_cap"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),
         ({"render_mode": "human"}, "render_mode"),
-        ({"width": 3}, "width"),
+        ({"width": 0}, "width"),
+        ({"height": 5000}, "height"),
     ],
 )
 def test_invalid_arguments_name_the_argument(kwargs, name):
-    with pytest.raises(ValueError, match=name):
+    with pytest.raises(littledog.InvalidArgument, match=name) as e:
         CrawlEnv(**kwargs)
+    assert e.value.argument == name
+    assert isinstance(e.value, ValueError)
 
 
 def test_reset_options_and_vector_arguments():
@@ -269,7 +303,7 @@ def test_reset_options_and_vector_arguments():
         CrawlVectorEnv(num_envs=0)
     with pytest.raises(ValueError, match="autoreset_mode"):
         CrawlVectorEnv(num_envs=2, autoreset_mode="sometimes")
-    with pytest.raises(ValueError, match="unknown arguments"):
+    with pytest.raises(ValueError, match="unknown argument"):
         CrawlVectorEnv(num_envs=2, bogus=1)
     venv = CrawlVectorEnv(num_envs=2)
     venv.reset(seed=0)
@@ -405,7 +439,8 @@ def test_docstring_argument_table_matches_the_signature_defaults():
         default = params[name].default
         shown = text.strip().strip("`").strip('"')
         assert shown == str(default), (name, shown, default)
-    for key, value in _core.SIM_DEFAULTS.items():
+    assert set(_core.ENV_DEFAULTS) <= set(params)
+    for key, value in _core.ENV_DEFAULTS.items():
         assert params[key].default == value, key
 
 

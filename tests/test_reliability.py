@@ -79,7 +79,7 @@ def test_any_action_either_steps_or_raises_and_a_failure_changes_nothing(pair, b
             "physics_dt",
             "solver_iterations",
             "friction",
-            "reset_noise",
+            "reset_noise_scale",
             "forward_reward_weight",
             "tilt_cost_weight",
             "width",
@@ -100,7 +100,7 @@ def test_constructor_arguments_are_accepted_or_rejected_by_name(name, value):
     try:
         CrawlEnv(**{name: value})
     except ValueError as e:
-        assert name in str(e) or "control_hz and physics_dt" in str(e)
+        assert name in str(e)
 
 
 @SETTINGS

@@ -7,11 +7,11 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
 from littledog.envs import CrawlEnv
-from littledog.sb3 import CrawlVecEnv
+from littledog.sb3 import SB3CrawlVecEnv
 
 
 def test_same_step_autoreset_with_terminal_observation_and_time_limit():
-    venv = CrawlVecEnv(num_envs=2, seed=0, max_episode_steps=25)
+    venv = SB3CrawlVecEnv(num_envs=2, seed=0, max_episode_steps=25)
     obs = venv.reset()
     assert obs.shape == (2, 60) and obs.dtype == np.float32
     for _ in range(25):
@@ -27,7 +27,7 @@ def test_same_step_autoreset_with_terminal_observation_and_time_limit():
 
 
 def test_adapter_matches_single_environments():
-    venv = CrawlVecEnv(num_envs=2, seed=7)
+    venv = SB3CrawlVecEnv(num_envs=2, seed=7)
     obs = venv.reset()
     rng = np.random.default_rng(1)
     acts = rng.uniform(-1, 1, (40, 2, 6))
@@ -46,7 +46,7 @@ def test_adapter_matches_single_environments():
 
 def test_ppo_trains_through_vec_normalize_and_vec_monitor():
     torch.set_num_threads(1)
-    venv = VecNormalize(VecMonitor(CrawlVecEnv(num_envs=2, seed=0, max_episode_steps=200)))
+    venv = VecNormalize(VecMonitor(SB3CrawlVecEnv(num_envs=2, seed=0, max_episode_steps=200)))
     model = PPO("MlpPolicy", venv, n_steps=256, batch_size=128, n_epochs=2, seed=0, device="cpu")
     model.learn(total_timesteps=2048)
     assert model.num_timesteps >= 2048

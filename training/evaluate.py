@@ -35,7 +35,7 @@ import yaml
 from stable_baselines3.common.vec_env import VecNormalize
 
 import littledog
-from littledog.sb3 import CrawlVecEnv
+from littledog.sb3 import SB3CrawlVecEnv
 
 BODY_LENGTH_M = 0.30
 LEGS = ["FL", "FR", "HL", "HR"]
@@ -51,7 +51,7 @@ def run_config(run: Path, overrides: dict | None = None) -> dict:
 def load_run(run: Path, overrides: dict | None = None):
     config = run_config(run, overrides)
     model = train.ALGOS[config["algo"]].load(run / "model.zip", device="cpu")
-    dummy = CrawlVecEnv(config["env_id"], num_envs=1, **config["env_kwargs"])
+    dummy = SB3CrawlVecEnv(config["env_id"], num_envs=1, **config["env_kwargs"])
     norm = VecNormalize.load(str(run / "vecnormalize.pkl"), dummy)
     norm.training = False
     norm.norm_reward = False

@@ -27,7 +27,7 @@ from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-from littledog.sb3 import CrawlVecEnv
+from littledog.sb3 import SB3CrawlVecEnv
 
 ALGOS = {"ppo": PPO, "sac": SAC}
 HERE = Path(__file__).resolve().parent
@@ -59,7 +59,7 @@ def env_kwargs(env_id: str, controller: str | None) -> dict[str, Any]:
 
 def make_venv(env_id, n_envs, seed, kwargs, max_episode_steps):
     return VecMonitor(
-        CrawlVecEnv(
+        SB3CrawlVecEnv(
             env_id, num_envs=n_envs, seed=seed, max_episode_steps=max_episode_steps, **kwargs
         )
     )
@@ -102,7 +102,7 @@ def train(args: argparse.Namespace) -> Path:
     (run / "config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
 
     venv = VecMonitor(
-        CrawlVecEnv(
+        SB3CrawlVecEnv(
             args.env,
             num_envs=n_envs,
             seed=args.seed,
@@ -194,7 +194,7 @@ def key_value(text: str) -> tuple[str, Any]:
 
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(CrawlVecEnvIds()))
+    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(env_ids()))
     p.add_argument("--algo", default="ppo", choices=sorted(ALGOS))
     p.add_argument("--controller", default=None, help="Crawl-v0 controller (default hybrid)")
     p.add_argument("--timesteps", type=float, default=None, help="override n_timesteps")
@@ -219,7 +219,7 @@ def parser() -> argparse.ArgumentParser:
         type=key_value,
         action="append",
         default=None,
-        help="an environment argument, KEY=VALUE (e.g. alive_reward=1.0)",
+        help="an environment argument, KEY=VALUE (e.g. healthy_reward=1.0)",
     )
     p.add_argument(
         "--init-from",
@@ -239,7 +239,8 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
-def CrawlVecEnvIds() -> list[str]:  # noqa: N802 - reads like the class it lists
+def env_ids() -> list[str]:
+    """The environment ids the SB3 adapter takes."""
     from littledog.sb3 import ENVS
 
     return list(ENVS)

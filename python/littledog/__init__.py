@@ -8,9 +8,9 @@ Conventions: SI units; world z up; body frame x forward, y left, z up; joints le
 the order FL, FR, HL, HR, each (hip_roll, hip_pitch, knee); quaternions (w, x, y, z).
 """
 
-from littledog._core import Controller, Robot, __version__, whole_body_jacobians
+from littledog._core import Controller, InvalidArgument, Robot, __version__, whole_body_jacobians
 from littledog._registration import register_envs
 
 register_envs()
 
-__all__ = ["Controller", "Robot", "__version__", "whole_body_jacobians"]
+__all__ = ["Controller", "InvalidArgument", "Robot", "__version__", "whole_body_jacobians"]

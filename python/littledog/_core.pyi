@@ -15,8 +15,18 @@ OBS_DIM: int
 OBS_BOUND: float
 #: The controller names, in the paper's order (ControllerName lists the same for type checkers).
 CONTROLLERS: tuple[str, str, str]
-#: physics_dt, control_hz, solver_iterations, pgs_iterations
-SIM_DEFAULTS: dict[str, float | int]
+#: Every keyword of CrawlEnv/CrawlBatch but ``mode``, with the core's default.
+ENV_DEFAULTS: dict[str, float | int | str]
+#: The reward terms' info keys and the gait and body facts' info keys.
+REWARD_TERMS: tuple[str, ...]
+INFO_KEYS: tuple[str, ...]
+#: Whether this build times its steps (the ``profile`` feature: CrawlEnv.timings()).
+PROFILE: bool
+
+class InvalidArgument(ValueError):
+    """An argument out of its documented domain; ``argument`` names it."""
+
+    argument: str
 
 class Robot:
     """The LittleDog robot model: parameters, URDF, body-frame kinematics."""
@@ -81,17 +91,10 @@ class Controller:
 class CrawlEnv:
     """One Rust crawl environment (wrapped by littledog.envs.CrawlEnv)."""
 
-    def __init__(
-        self,
-        mode: str,
-        physics_dt: float,
-        control_dt: float,
-        solver_iterations: int,
-        pgs_iterations: int,
-        friction: float,
-        reset_noise: float,
-        reward: tuple[float, float, float, float, float, float],
-    ) -> None: ...
+    def __init__(self, **kwargs: float | int | str) -> None:
+        """Keywords: ``mode`` ("task" or "joint") and those of ENV_DEFAULTS."""
+    @property
+    def dt(self) -> float: ...
     @property
     def action_dim(self) -> int: ...
     @property
@@ -100,11 +103,13 @@ class CrawlEnv:
     def observation(self) -> NDArray[np.float32]: ...
     def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], float, bool, dict]: ...
     def info(self) -> dict: ...
-    def render(self, width: int, height: int) -> NDArray[np.uint8]: ...
+    def render(self) -> NDArray[np.uint8]: ...
     def episode(self) -> tuple[int, NDArray[np.float64]]: ...
     def push(self, impulse: ArrayLike) -> None: ...
-    def timings(self) -> dict[str, float]: ...
-    def reset_timings(self) -> None: ...
+    def timings(self) -> dict[str, float]:
+        """Only when PROFILE."""
+    def reset_timings(self) -> None:
+        """Only when PROFILE."""
 
 class CrawlBatch:
     """Many Rust crawl environments stepped in one call (wrapped by littledog.envs)."""
@@ -112,22 +117,18 @@ class CrawlBatch:
     def __init__(
         self,
         num_envs: int,
-        mode: str,
-        physics_dt: float,
-        control_dt: float,
-        solver_iterations: int,
-        pgs_iterations: int,
-        friction: float,
-        reset_noise: float,
-        reward: tuple[float, float, float, float, float, float],
         same_step_autoreset: bool,
         max_episode_steps: int | None,
         threads: int,
-    ) -> None: ...
+        **kwargs: float | int | str,
+    ) -> None:
+        """Keywords: as CrawlEnv's, without width and height."""
+    @property
+    def dt(self) -> float: ...
     @property
     def num_envs(self) -> int: ...
     @property
     def action_dim(self) -> int: ...
-    def reset(self, seeds: list[int | None]) -> NDArray[np.float32]: ...
+    def reset(self, seeds: list[int | None]) -> tuple[NDArray[np.float32], dict]: ...
     def step(self, actions: ArrayLike) -> dict[str, NDArray]: ...
     def push(self, index: int, impulse: ArrayLike) -> None: ...

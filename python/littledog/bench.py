@@ -16,7 +16,7 @@ Measures (medians of ``--repeats`` runs, one process, same machine):
   run ``python python/littledog/bench.py --overhead-only`` with ``PYTHONPATH`` at the other);
 - the vector environment (``gymnasium.make_vec``) on 1 thread and on all threads, in
   interleaved rounds: steps/s and the median of the rounds' ratios;
-- the SB3 adapter (``littledog.sb3.CrawlVecEnv``): steps/s;
+- the SB3 adapter (``littledog.sb3.SB3CrawlVecEnv``): steps/s;
 - when ``gymnasium[mujoco]`` is installed, Ant-v5 through ``gymnasium.make`` and ``make_vec``
   in the same process, its Python overhead measured the same way, and the ratios
   (littledog / Ant) in steps/s and simulated s/s.
@@ -33,6 +33,7 @@ import gymnasium as gym
 import numpy as np
 
 import littledog  # noqa: F401  (registers the environments)
+from littledog import _core
 
 
 def _median_rate(fn, repeats: int) -> float:
@@ -59,13 +60,17 @@ def python_overhead_us(steps: int, actions: np.ndarray, **kwargs) -> dict:
     """Median Python overhead per step, in µs, of the three layers a step goes through: the
     binding (``_core.CrawlEnv.step``: converting the action, building the observation and
     ``info``), the Gymnasium class (``CrawlEnv.step``) and ``gymnasium.make``'s wrappers
-    (TimeLimit, OrderEnforcing, PassiveEnvChecker). Each is the step's wall time minus the
-    time the core spent inside its Rust step (timed by the core itself). The layers take
-    turns step by step on one running episode (``steps`` steps each), so a change in the
-    machine's load hits all three alike; the action is picked before the clock starts.
-    ``kwargs`` go to ``gymnasium.make`` (see ``SHORT_PHYSICS``)."""
+    (TimeLimit, OrderEnforcing, PassiveEnvChecker). In a build with the core's ``profile``
+    feature (``_core.PROFILE``) each is the step's wall time minus the time the core spent
+    inside its Rust step (timed by the core itself); the installed package's step reads no
+    clock, and then the binding's share is NaN and the other two are their median wall time
+    minus the binding's (the Python layers alone). The layers take turns step by step on one
+    running episode (``steps`` steps each), so a change in the machine's load hits all three
+    alike; the action is picked before the clock starts. ``kwargs`` go to ``gymnasium.make``
+    (see ``SHORT_PHYSICS``)."""
     env = gym.make("littledog/Crawl-v0", **kwargs)
     core = env.unwrapped._env
+    profiled = _core.PROFILE
     layers = [
         ("binding", core.step),
         ("CrawlEnv", env.unwrapped.step),
@@ -77,14 +82,19 @@ def python_overhead_us(steps: int, actions: np.ndarray, **kwargs) -> dict:
     for k in range(steps * len(layers)):
         name, step = layers[k % len(layers)]
         a = actions[k % len(actions)]
-        core.reset_timings()
+        if profiled:
+            core.reset_timings()
         t = pc()
         r = step(a)
         wall = pc() - t
-        samples[name].append(wall - core.timings()["total"])
+        samples[name].append(wall - core.timings()["total"] if profiled else wall)
         if r[2] or (len(r) == 5 and r[3]):
             env.reset()
-    return {name: 1e6 * statistics.median(v) for name, v in samples.items()}
+    medians = {name: 1e6 * statistics.median(v) for name, v in samples.items()}
+    if not profiled:
+        below = medians["binding"]
+        medians = {k: (float("nan") if k == "binding" else v - below) for k, v in medians.items()}
+    return medians
 
 
 def ant_overhead_us(steps: int, actions: np.ndarray) -> float:
@@ -173,9 +183,9 @@ def vector_rate(venv, steps: int, n: int, actions: np.ndarray) -> float:
 
 
 def sb3_rate(steps: int, n: int, actions: np.ndarray) -> float:
-    from littledog.sb3 import CrawlVecEnv
+    from littledog.sb3 import SB3CrawlVecEnv
 
-    venv = CrawlVecEnv(num_envs=n, seed=0)
+    venv = SB3CrawlVecEnv(num_envs=n, seed=0)
     venv.reset()
     batched = max(1, steps // n)
     t = time.perf_counter()
@@ -229,7 +239,11 @@ def main(argv: list[str] | None = None) -> int:
     print(f"machine: {cpus} CPUs; medians of {args.repeats} runs of {args.steps} steps")
     print(f"core CrawlEnv.step          {core:9.0f} steps/s  {core * dt:7.2f} sim s/s")
     print(f"gymnasium.make Crawl-v0     {single:9.0f} steps/s")
-    print("Python overhead per step (µs; wall time minus the Rust step), through each layer:")
+    what = "wall time minus the Rust step" if _core.PROFILE else "above the binding's step"
+    print(f"Python overhead per step (µs; {what}), through each layer:")
+    if not _core.PROFILE:
+        print("  (the binding's own share needs a build with the core's 'profile' feature:")
+        print("   maturin develop --release --features profile, in rust/littledog-py)")
     print(f"  {'':34s}" + "".join(f"{k:>16s}" for k in overhead))
     print(f"  {'default physics':34s}" + "".join(f"{v:16.1f}" for v in overhead.values()))
     print(f"  {'short physics step':34s}" + "".join(f"{v:16.1f}" for v in overhead_short.values()))
@@ -239,7 +253,7 @@ def main(argv: list[str] | None = None) -> int:
         f"make_vec x{n}, {min(n, cpus)} threads     {rn:9.0f} steps/s  ({ratio:.2f}x one thread; "
         f"rounds {' '.join(f'{b / a:.2f}' for a, b in rounds)})"
     )
-    print(f"SB3 CrawlVecEnv x{n}         {sb3:9.0f} steps/s")
+    print(f"SB3CrawlVecEnv x{n}           {sb3:9.0f} steps/s")
     try:
         ant = gym.make("Ant-v5")
     except Exception as e:  # noqa: BLE001 - mujoco missing or broken: say so and stop

@@ -54,9 +54,9 @@ def vector(steps: int, seed: int, num_envs: int = 4) -> str:
 
 
 def sb3(steps: int, seed: int, num_envs: int = 4) -> str:
-    from littledog.sb3 import CrawlVecEnv
+    from littledog.sb3 import SB3CrawlVecEnv
 
-    venv = CrawlVecEnv(num_envs=num_envs, seed=seed)
+    venv = SB3CrawlVecEnv(num_envs=num_envs, seed=seed)
     rng = np.random.default_rng(seed)
     h = hashlib.sha256()
     _update(h, venv.reset())

@@ -9,8 +9,6 @@ vector-env protocol.
 
 from __future__ import annotations
 
-import inspect
-import math
 import os
 from typing import Any
 
@@ -27,113 +25,33 @@ from littledog import _core
 OBS_DIM = _core.OBS_DIM
 OBS_BOUND = _core.OBS_BOUND
 CONTROLLERS = tuple(_core.CONTROLLERS)
-#: The simulation defaults the Rust core owns (physics_dt, control_hz, solver_iterations,
-#: pgs_iterations); the environments' signatures take them from here.
-_SIM = _core.SIM_DEFAULTS
-_NO_CONTROLLER = "controller: JointCrawl-v0 takes no controller (its actions are joints)"
+#: The ``info`` keys of the reward terms and of the gait and body facts (the core's names).
+REWARD_TERMS = tuple(_core.REWARD_TERMS)
+INFO_KEYS = tuple(_core.INFO_KEYS)
+#: What every invalid argument raises: a ``ValueError`` whose ``argument`` names it.
+InvalidArgument = _core.InvalidArgument
+#: The environments' arguments with the Rust core's defaults (physics, reward weights, frame
+#: size); the signatures below take them from here, and the core checks every range.
+_D = _core.ENV_DEFAULTS
 #: Episode length at registration: 20 s at the default 100 Hz.
 MAX_EPISODE_STEPS = 2000
 
-# Rust option names -> the Python arguments that set them, for error messages.
-_ARG_NAMES = {
-    "physics_dt": "physics_dt",
-    "control_dt": "control_hz",
-    "solver_iterations": "solver_iterations",
-    "pgs_iterations": "pgs_iterations",
-    "friction": "friction",
-    "reset_noise": "reset_noise",
-    "reward.forward": "forward_reward_weight",
-    "reward.forward_cap": "forward_speed_cap",
-    "reward.alive": "alive_reward",
-    "reward.control": "ctrl_cost_weight",
-    "reward.tilt": "tilt_cost_weight",
-    "reward.stability": "stability_reward_weight",
-    "num_envs": "num_envs",
-    "threads": "threads",
-    "max_episode_steps": "max_episode_steps",
-}
-
 
 def _int(name: str, value: Any, low: int, high: int | None = None) -> int:
-    """An int (not a bool) in [low, high], or ValueError naming the argument."""
+    """An int (not a bool) in [low, high], or InvalidArgument naming the argument (for the
+    vector environment's own arguments, which the core does not see)."""
     if isinstance(value, bool) or not isinstance(value, int | np.integer):
-        raise ValueError(f"{name} must be an int, got {value!r}")
+        raise _invalid(name, f"{name} must be an int, got {value!r}")
     if int(value) < low or (high is not None and int(value) > high):
         bounds = f"[{low}, {high}]" if high is not None else f">= {low}"
-        raise ValueError(f"{name} must be an int {bounds}, got {value!r}")
+        raise _invalid(name, f"{name} must be an int {bounds}, got {value!r}")
     return int(value)
 
 
-def _real(name: str, value: Any, low: float | None = None, high: float | None = None) -> float:
-    """A finite real number in [low, high], or ValueError naming the argument."""
-    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    x = float(value)
-    if not math.isfinite(x):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    if (low is not None and x < low) or (high is not None and x > high):
-        raise ValueError(f"{name} must be in [{low}, {high}], got {value!r}")
-    return x
-
-
-def _core_args(
-    mode: str,
-    control_hz: float,
-    physics_dt: float,
-    solver_iterations: int,
-    pgs_iterations: int,
-    friction: float,
-    reset_noise: float,
-    forward_reward_weight: float,
-    forward_speed_cap: float,
-    alive_reward: float,
-    ctrl_cost_weight: float,
-    tilt_cost_weight: float,
-    stability_reward_weight: float,
-) -> tuple:
-    """Checks the arguments and returns the positional arguments of the Rust constructors.
-    The defaults live in one place, :class:`CrawlEnv`'s signature (see ``_env_defaults``)."""
-    control_hz = _real("control_hz", control_hz, 1.0, 1000.0)
-    physics_dt = _real("physics_dt", physics_dt, 1e-5, 0.02)
-    solver_iterations = _int("solver_iterations", solver_iterations, 1, 64)
-    pgs_iterations = _int("pgs_iterations", pgs_iterations, 1, 64)
-    control_dt = 1.0 / control_hz
-    ratio = control_dt / physics_dt
-    if abs(ratio - round(ratio)) > 1e-6 * ratio:
-        raise ValueError(
-            f"control_hz and physics_dt must fit: 1/control_hz = {control_dt} s is not a "
-            f"whole multiple of physics_dt = {physics_dt} s"
-        )
-    weights = tuple(
-        _real(n, v, -1e6, 1e6)
-        for n, v in [
-            ("forward_reward_weight", forward_reward_weight),
-            ("forward_speed_cap", forward_speed_cap),
-            ("alive_reward", alive_reward),
-            ("ctrl_cost_weight", ctrl_cost_weight),
-            ("tilt_cost_weight", tilt_cost_weight),
-            ("stability_reward_weight", stability_reward_weight),
-        ]
-    )
-    return (
-        mode,
-        physics_dt,
-        control_dt,
-        solver_iterations,
-        pgs_iterations,
-        _real("friction", friction, 0.0, 10.0),
-        _real("reset_noise", reset_noise, 0.0, 0.2),
-        weights,
-    )
-
-
-def _renamed(err: ValueError) -> ValueError:
-    """A core ValueError with the Rust option name replaced by the Python argument's."""
-    msg = str(err)
-    for rust, py in _ARG_NAMES.items():
-        if msg.startswith(f"invalid {rust}:"):
-            return ValueError(msg.replace(f"invalid {rust}:", f"invalid {py}:", 1))
-    return ValueError(msg)
+def _invalid(name: str, message: str) -> InvalidArgument:
+    err = InvalidArgument(message)
+    err.argument = name
+    return err
 
 
 class CrawlEnv(gym.Env):
@@ -188,24 +106,23 @@ class CrawlEnv(gym.Env):
     | 59 | static stability margin of the COM over the stance feet | m |
 
     ## Rewards
-    ``reward = forward + alive + control + tilt + stability``, each in ``info``
-    (``reward_forward`` …) and adding up to the reward exactly:
+    ``reward = forward + survive + ctrl + tilt + stability``, each in ``info``
+    (``reward_forward``, ``reward_survive``, ``reward_ctrl``, ``reward_tilt``,
+    ``reward_stability``, as Ant-v5 names its terms) and adding up to the reward exactly:
 
     - ``forward``: ``forward_reward_weight`` × COM velocity along world +x (m/s), at most
       ``forward_speed_cap`` (a fall forward earns no more than walking at that speed);
-    - ``alive``: ``alive_reward`` per step that does not terminate;
-    - ``control``: −``ctrl_cost_weight`` × mean squared action;
+    - ``survive``: ``healthy_reward`` per step that does not terminate;
+    - ``ctrl``: −``ctrl_cost_weight`` × mean squared action;
     - ``tilt``: −``tilt_cost_weight`` × tilt² (rad², angle between body and world z);
     - ``stability``: ``stability_reward_weight`` × stability margin clipped to ±5 cm.
 
     ## Info
-    ``step`` returns, and ``reset`` returns the entries from ``swing_leg`` on:
+    ``step`` returns, and ``reset`` returns all but the reward terms:
 
     | Key | Type | Meaning |
     |---|---|---|
     | ``reward_forward`` … ``reward_stability`` | float | the reward terms above |
-    | ``diverged`` | bool | the simulation blew up (the episode ends) |
-    | ``limit_activations`` | int | joints whose position-limit task was active this step |
     | ``swing_leg`` | str | ``"FL"``, ``"FR"``, ``"HL"`` or ``"HR"``: swinging or next |
     | ``swinging`` | bool | a foot is in the air (not a four-foot phase) |
     | ``phase_progress`` | float | progress of the current phase in [0, 1] |
@@ -217,11 +134,13 @@ class CrawlEnv(gym.Env):
     | ``time`` | float | simulated time since reset, s |
     | ``mechanical_power`` | float | sum over the 12 joints of abs(torque × joint rate), W |
     | ``feet`` | ndarray (4, 3) float64 | foot positions, world frame, m |
+    | ``limit_activations`` | int | joints whose position-limit task was active this step |
+    | ``diverged`` | bool | the simulation blew up (the episode ends) |
 
     ## Starting State
-    The home standing pose plus uniform noise of ±``reset_noise`` rad on every joint, level,
-    facing +x at the origin, settled for 50 ms; the gait starts in a four-foot phase before
-    the HR swing.
+    The home standing pose plus uniform noise of ±``reset_noise_scale`` rad on every joint,
+    level, facing +x at the origin, settled for 50 ms; the gait starts in a four-foot phase
+    before the HR swing.
 
     ## Episode End
     Terminates when the robot falls (tilt above 40°, body below 7 cm, or the body or a knee
@@ -237,18 +156,20 @@ class CrawlEnv(gym.Env):
     | ``solver_iterations`` | 1 | rapier solver iterations (substeps per physics step) |
     | ``pgs_iterations`` | 4 | PGS sweeps over the constraints inside each substep |
     | ``friction`` | 1.0 | foot-ground friction coefficient |
-    | ``reset_noise`` | 0.02 | joint noise at reset, rad |
+    | ``reset_noise_scale`` | 0.02 | joint noise at reset, rad |
     | ``forward_reward_weight`` | 10.0 | per m/s forward |
     | ``forward_speed_cap`` | 0.15 | largest rewarded forward speed, m/s (> 0) |
-    | ``alive_reward`` | 0.5 | per step |
+    | ``healthy_reward`` | 0.5 | per step |
     | ``ctrl_cost_weight`` | 0.02 | per mean squared action |
     | ``tilt_cost_weight`` | 2.0 | per rad² of tilt |
     | ``stability_reward_weight`` | 5.0 | per m of margin |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
-    Invalid values raise ``ValueError`` naming the argument. ``reset(options=...)`` takes no
-    options (``None`` or ``{}``); any key raises ``ValueError``. ``reset(seed=None)`` continues
+    Invalid values raise ``littledog.InvalidArgument`` (a ``ValueError``) naming the argument
+    in its message and its ``argument`` attribute; the Rust core checks every range.
+    ``reset(options=...)`` takes no options (``None`` or ``{}``); any key raises
+    ``ValueError``. ``reset(seed=None)`` continues
     the environment's own seed sequence, so a run is reproducible from its first seed. The
     ``dt`` property is the simulated time per step, 1/``control_hz`` s, as MujocoEnv's.
 
@@ -261,80 +182,68 @@ class CrawlEnv(gym.Env):
       one substep of 4 PGS sweeps per 1 ms step (was 4 substeps of 1 sweep: the same case
       table, about 3× faster; ``solver_iterations=4, pgs_iterations=1`` gives the old
       dynamics), and rapier's multibody became tree-sparse (the same dynamics to f32
-      rounding).
+      rounding). Its arguments and ``info`` keys were renamed to Gymnasium's MuJoCo names
+      (``reset_noise`` → ``reset_noise_scale``, ``alive_reward`` → ``healthy_reward``,
+      ``reward_alive`` → ``reward_survive``, ``reward_control`` → ``reward_ctrl``).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
-    _mode_arg = "controller"
 
     def __init__(
         self,
-        controller: str = "hybrid",
-        control_hz: float = _SIM["control_hz"],
-        physics_dt: float = _SIM["physics_dt"],
-        solver_iterations: int = _SIM["solver_iterations"],
-        pgs_iterations: int = _SIM["pgs_iterations"],
-        friction: float = 1.0,
-        reset_noise: float = 0.02,
-        forward_reward_weight: float = 10.0,
-        forward_speed_cap: float = 0.15,
-        alive_reward: float = 0.5,
-        ctrl_cost_weight: float = 0.02,
-        tilt_cost_weight: float = 2.0,
-        stability_reward_weight: float = 5.0,
+        controller: str | None = _D["controller"],
+        control_hz: float = _D["control_hz"],
+        physics_dt: float = _D["physics_dt"],
+        solver_iterations: int = _D["solver_iterations"],
+        pgs_iterations: int = _D["pgs_iterations"],
+        friction: float = _D["friction"],
+        reset_noise_scale: float = _D["reset_noise_scale"],
+        forward_reward_weight: float = _D["forward_reward_weight"],
+        forward_speed_cap: float = _D["forward_speed_cap"],
+        healthy_reward: float = _D["healthy_reward"],
+        ctrl_cost_weight: float = _D["ctrl_cost_weight"],
+        tilt_cost_weight: float = _D["tilt_cost_weight"],
+        stability_reward_weight: float = _D["stability_reward_weight"],
         render_mode: str | None = None,
-        width: int = 480,
-        height: int = 360,
+        width: int = _D["width"],
+        height: int = _D["height"],
     ):
-        mode = self._mode(controller)
         if render_mode not in (None, "rgb_array"):
-            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
-        width, height = _int("width", width, 16, 4096), _int("height", height, 16, 4096)
-        self._args = _core_args(
-            mode,
-            control_hz,
-            physics_dt,
-            solver_iterations,
-            pgs_iterations,
-            friction,
-            reset_noise,
-            forward_reward_weight,
-            forward_speed_cap,
-            alive_reward,
-            ctrl_cost_weight,
-            tilt_cost_weight,
-            stability_reward_weight,
-        )
-        try:
-            self._env = _core.CrawlEnv(*self._args)
-        except ValueError as e:
-            raise _renamed(e) from None
+            raise _invalid(
+                "render_mode", f"render_mode must be None or 'rgb_array', got {render_mode!r}"
+            )
+        # Every other argument goes to the core as it was given (the core owns the checks).
+        args = dict(locals())
+        for name in ("self", "render_mode", "__class__"):
+            args.pop(name, None)
+        self._env = _core.CrawlEnv(**self._core_kwargs(args))
         self._dim = self._env.action_dim
         self.action_space = spaces.Box(-1.0, 1.0, (self._dim,), np.float32)
         self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_DIM,), np.float32)
         self.render_mode = render_mode
-        self.width, self.height = width, height
-        self.metadata = {**type(self).metadata, "render_fps": int(round(float(control_hz)))}
+        self.width, self.height = int(width), int(height)
+        self.metadata = {**type(self).metadata, "render_fps": int(round(1.0 / self.dt))}
         self._closed = False
 
     @property
     def dt(self) -> float:
         """Simulated seconds per environment step, 1/``control_hz`` (as MujocoEnv's ``dt``)."""
-        return self._args[2]
+        return self._env.dt
 
-    @classmethod
-    def _mode(cls, controller: str) -> str:
-        if controller not in CONTROLLERS:
-            raise ValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")
-        return controller
+    @staticmethod
+    def _core_kwargs(args: dict[str, Any]) -> dict[str, Any]:
+        """The core's keywords for these arguments (``mode`` says which action)."""
+        return {"mode": "task", **args}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         self._check_open()
         if options:
-            raise ValueError(f"options: no reset options are accepted, got {sorted(options)}")
+            raise _invalid(
+                "options", f"options: no reset options are accepted, got {sorted(options)}"
+            )
         if seed is not None and (isinstance(seed, bool) or not 0 <= int(seed) < 2**64):
-            raise ValueError(f"seed must be an int in [0, 2**64), got {seed!r}")
+            raise _invalid("seed", f"seed must be an int in [0, 2**64), got {seed!r}")
         obs = self._env.reset(None if seed is None else int(seed))
         return obs, self._env.info()
 
@@ -357,7 +266,7 @@ class CrawlEnv(gym.Env):
         if self.render_mode != "rgb_array":
             return None
         self._check_open()
-        return self._env.render(self.width, self.height)
+        return self._env.render()
 
     def close(self):
         self._closed = True
@@ -388,22 +297,14 @@ class JointCrawlEnv(CrawlEnv):
     """
 
     def __init__(self, **kwargs):
-        if "controller" in kwargs:
-            raise ValueError(
-                "controller: JointCrawl-v0 takes no controller (its actions are joints)"
-            )
-        super().__init__(controller="joint", **kwargs)
+        super().__init__(controller=kwargs.pop("controller", None), **kwargs)
 
-    @classmethod
-    def _mode(cls, controller: str) -> str:
-        return "joint"
-
-
-def _env_defaults() -> dict[str, Any]:
-    """The simulation and reward arguments of :class:`CrawlEnv` with their defaults."""
-    params = inspect.signature(CrawlEnv.__init__).parameters
-    core = list(inspect.signature(_core_args).parameters)[1:]
-    return {name: params[name].default for name in core}
+    @staticmethod
+    def _core_kwargs(args: dict[str, Any]) -> dict[str, Any]:
+        controller = args.pop("controller")
+        # A controller given with joint actions goes to the core, which refuses it.
+        given = {} if controller is None else {"controller": controller}
+        return {"mode": "joint", **args, **given}
 
 
 def _autoreset_mode(mode: Any) -> AutoresetMode:
@@ -414,9 +315,10 @@ def _autoreset_mode(mode: Any) -> AutoresetMode:
         for m in AutoresetMode:
             if key in (m.value.lower(), m.name.replace("_", "").lower()):
                 return m
-    raise ValueError(
+    raise _invalid(
+        "autoreset_mode",
         "autoreset_mode must be AutoresetMode.NEXT_STEP or SAME_STEP (or their names), "
-        f"got {mode!r}"
+        f"got {mode!r}",
     )
 
 
@@ -424,12 +326,20 @@ class CrawlVectorEnv(VectorEnv):
     """``num_envs`` crawl environments stepped in one Rust call on threads the batch owns.
 
     What ``gymnasium.make_vec("littledog/Crawl-v0", num_envs=N)`` returns. Same arguments as
-    :class:`CrawlEnv` (``render_mode`` excepted), plus ``num_envs``, ``max_episode_steps``
-    (truncation; ``make_vec`` passes the registered 2000), ``autoreset_mode`` (NEXT_STEP,
-    gymnasium's default, or SAME_STEP, whose ``info["final_obs"]`` holds the last observations
-    of the episodes that ended) and ``threads`` (default: the CPU count, at most ``num_envs``).
-    ``reset(seed=s)`` seeds the environments with s, s+1, …, s+N−1, so the vector env equals
-    N single environments with those seeds.
+    :class:`CrawlEnv` (``render_mode`` excepted; ``width`` and ``height`` are ignored), plus
+    ``num_envs``, ``max_episode_steps`` (truncation; ``make_vec`` passes the registered 2000),
+    ``autoreset_mode`` (NEXT_STEP, gymnasium's default, or SAME_STEP, whose
+    ``info["final_obs"]`` holds the last observations of the episodes that ended) and
+    ``threads`` (default: the CPU count, at most ``num_envs``). ``reset(seed=s)`` seeds the
+    environments with s, s+1, …, s+N−1, so the vector env equals N single environments with
+    those seeds.
+
+    ``info`` has every key of :class:`CrawlEnv`'s, one array entry per environment (``feet``
+    (N, 4, 3), ``com_position`` (N, 3), ``contacts`` (N, 4), ``swing_leg`` an array of str),
+    each with gymnasium's ``_key`` mask (all True: every environment reports every key);
+    ``reset`` gives the facts without the reward terms. The facts are those of the step taken,
+    like the rewards: in SAME_STEP mode, of the episode that ended (the observation is the new
+    episode's); after a NEXT_STEP autoreset, of the new episode.
     """
 
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
@@ -441,44 +351,32 @@ class CrawlVectorEnv(VectorEnv):
         max_episode_steps: int | None = MAX_EPISODE_STEPS,
         autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
         threads: int | None = None,
-        controller: str = "hybrid",
         **kwargs,
     ):
         num_envs = _int("num_envs", num_envs, 1)
         if kwargs.get("render_mode") is not None:
-            raise ValueError("render_mode: the vector environment does not render")
-        kwargs.pop("render_mode", None)
-        mode = self._single._mode(controller)
+            raise _invalid("render_mode", "render_mode: the vector environment does not render")
+        for ignored in ("render_mode", "width", "height"):
+            kwargs.pop(ignored, None)
         self._autoreset = _autoreset_mode(autoreset_mode)
         if self._autoreset not in (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP):
-            raise ValueError(f"autoreset_mode {self._autoreset} is not supported")
+            raise _invalid("autoreset_mode", f"autoreset_mode {self._autoreset} is not supported")
         if threads is None:
-            threads = min(int(num_envs), os.cpu_count() or 1)
+            threads = min(num_envs, os.cpu_count() or 1)
         threads = _int("threads", threads, 1)
-        if max_episode_steps is not None and (
-            isinstance(max_episode_steps, bool) or int(max_episode_steps) < 1
-        ):
-            raise ValueError(
-                f"max_episode_steps must be a positive int or None, got {max_episode_steps!r}"
-            )
-        defaults = _env_defaults()
-        unknown = set(kwargs) - set(defaults) - {"width", "height"}
-        if unknown:
-            raise ValueError(f"unknown arguments: {sorted(unknown)}")
-        settings = {**defaults, **{k: v for k, v in kwargs.items() if k in defaults}}
-        control_hz = settings["control_hz"]
-        args = _core_args(mode, **settings)
-        try:
-            self._batch = _core.CrawlBatch(
-                int(num_envs),
-                *args,
-                self._autoreset == AutoresetMode.SAME_STEP,
-                None if max_episode_steps is None else int(max_episode_steps),
-                int(threads),
-            )
-        except ValueError as e:
-            raise _renamed(e) from None
-        self.num_envs = int(num_envs)
+        if max_episode_steps is not None:
+            max_episode_steps = _int("max_episode_steps", max_episode_steps, 1)
+        core = self._single._core_kwargs(
+            {"controller": kwargs.pop("controller", self._single_controller()), **kwargs}
+        )
+        self._batch = _core.CrawlBatch(
+            num_envs,
+            self._autoreset == AutoresetMode.SAME_STEP,
+            max_episode_steps,
+            threads,
+            **core,
+        )
+        self.num_envs = num_envs
         dim = self._batch.action_dim
         self.single_action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
         self.single_observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_DIM,), np.float32)
@@ -487,18 +385,34 @@ class CrawlVectorEnv(VectorEnv):
         self.metadata = {
             **type(self).metadata,
             "autoreset_mode": self._autoreset,
-            "render_fps": int(round(float(control_hz))),
+            "render_fps": int(round(1.0 / self._batch.dt)),
         }
         self._dim = dim
         self.render_mode = None
         self._closed = False
+
+    @staticmethod
+    def _single_controller() -> str | None:
+        return _D["controller"]
+
+    def _infos(self, out: dict[str, Any], keys: tuple[str, ...]) -> dict[str, Any]:
+        """Gymnasium's vector ``info``: each key's per-environment array and its ``_key`` mask."""
+        infos: dict[str, Any] = {}
+        every = np.ones(self.num_envs, dtype=bool)
+        for key in keys:
+            value = out[key]
+            infos[key] = np.asarray(value) if key == "swing_leg" else value
+            infos[f"_{key}"] = every.copy()
+        return infos
 
     def reset(self, *, seed: int | list[int | None] | None = None, options: dict | None = None):
         super().reset(seed=seed if seed is None or isinstance(seed, int | np.integer) else None)
         if self._closed:
             raise RuntimeError("the environment is closed")
         if options:
-            raise ValueError(f"options: no reset options are accepted, got {sorted(options)}")
+            raise _invalid(
+                "options", f"options: no reset options are accepted, got {sorted(options)}"
+            )
         if seed is None:
             seeds = [None] * self.num_envs
         elif isinstance(seed, int | np.integer) and not isinstance(seed, bool):
@@ -506,39 +420,17 @@ class CrawlVectorEnv(VectorEnv):
         else:
             seeds = list(seed)
             if len(seeds) != self.num_envs:
-                raise ValueError(f"seed: expected {self.num_envs} seeds, got {len(seeds)}")
-        return self._batch.reset(seeds), {}
+                raise _invalid("seed", f"seed: expected {self.num_envs} seeds, got {len(seeds)}")
+        obs, facts = self._batch.reset(seeds)
+        return obs, self._infos(facts, INFO_KEYS)
 
     def step(self, actions):
         if self._closed:
             raise RuntimeError("the environment is closed")
-        a = actions
-        if not (
-            type(a) is np.ndarray and a.dtype.char in "fd" and a.shape == (self.num_envs, self._dim)
-        ):
-            if np.iscomplexobj(actions):
-                raise ValueError("actions must be real-valued, got complex values")
-            try:
-                a = np.asarray(actions, dtype=np.float64)
-            except (TypeError, ValueError) as e:
-                raise ValueError(f"actions must be a real-valued array: {e}") from e
-            if a.shape != (self.num_envs, self._dim):
-                raise ValueError(
-                    f"actions must have shape ({self.num_envs}, {self._dim}), got {a.shape}"
-                )
-        # The core rejects NaN or infinite values (ValueError, nothing changes) and clips.
-        out = self._batch.step(a)
-        infos: dict[str, Any] = {}
-        for key in (
-            "reward_forward",
-            "reward_alive",
-            "reward_control",
-            "reward_tilt",
-            "reward_stability",
-            "diverged",
-        ):
-            infos[key] = out[key]
-            infos[f"_{key}"] = np.ones(self.num_envs, dtype=bool)
+        # The core takes any real array-like of shape (num_envs, dim), rejects other shapes,
+        # complex, NaN or infinite values (InvalidArgument, nothing changes) and clips.
+        out = self._batch.step(actions)
+        infos = self._infos(out, REWARD_TERMS + INFO_KEYS)
         if self._autoreset == AutoresetMode.SAME_STEP:
             ended = out["terminated"] | out["truncated"]
             if ended.any():
@@ -565,9 +457,6 @@ class JointCrawlVectorEnv(CrawlVectorEnv):
 
     _single = JointCrawlEnv
 
-    def __init__(self, num_envs: int = 1, **kwargs):
-        if "controller" in kwargs:
-            raise ValueError(
-                "controller: JointCrawl-v0 takes no controller (its actions are joints)"
-            )
-        super().__init__(num_envs=num_envs, controller="joint", **kwargs)
+    @staticmethod
+    def _single_controller() -> str | None:
+        return None

@@ -1,15 +1,15 @@
 """A stable-baselines3 ``VecEnv`` over the native Rust batch.
 
-SB3 does not accept Gymnasium vector environments; :class:`CrawlVecEnv` speaks SB3's protocol
+SB3 does not accept Gymnasium vector environments; :class:`SB3CrawlVecEnv` speaks SB3's protocol
 directly: same-step autoreset, ``infos[i]["terminal_observation"]`` holding the last
 observation of an episode that ended, and ``infos[i]["TimeLimit.truncated"]`` set when it ended
 by the step limit rather than by a fall. Use it like any VecEnv::
 
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
-    from littledog.sb3 import CrawlVecEnv
+    from littledog.sb3 import SB3CrawlVecEnv
 
-    venv = VecNormalize(VecMonitor(CrawlVecEnv(num_envs=4, seed=0)))
+    venv = VecNormalize(VecMonitor(SB3CrawlVecEnv(num_envs=4, seed=0)))
     PPO("MlpPolicy", venv).learn(10_000)
 """
 
@@ -30,7 +30,7 @@ ENVS = {
 }
 
 
-class CrawlVecEnv(VecEnv):
+class SB3CrawlVecEnv(VecEnv):
     """``num_envs`` littledog environments as one SB3 ``VecEnv``.
 
     Arguments: ``env_id`` (``"littledog/Crawl-v0"`` or ``"littledog/JointCrawl-v0"``),
@@ -105,12 +105,14 @@ class CrawlVecEnv(VecEnv):
         return [getattr(self, attr_name) for _ in self._indices(indices)]
 
     def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
-        raise AttributeError(f"CrawlVecEnv has no settable per-environment attribute {attr_name!r}")
+        raise AttributeError(
+            f"SB3CrawlVecEnv has no settable per-environment attribute {attr_name!r}"
+        )
 
     def env_method(
         self, method_name: str, *method_args, indices=None, **method_kwargs
     ) -> list[Any]:
-        raise AttributeError(f"CrawlVecEnv environments have no method {method_name!r}")
+        raise AttributeError(f"SB3CrawlVecEnv environments have no method {method_name!r}")
 
     def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
         return [False for _ in self._indices(indices)]

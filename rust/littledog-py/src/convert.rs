@@ -14,9 +14,31 @@ use pyo3::types::PyBool;
 /// quaternion is rejected as not a rotation.
 const QUATERNION_NORM_TOLERANCE: f64 = 1e-6;
 
-/// A core error as a Python `ValueError`.
+pyo3::create_exception!(
+    littledog,
+    InvalidArgument,
+    PyValueError,
+    "An argument out of its documented domain (wrong type, shape or size, NaN, out of range, \
+     unknown name); `argument` names it. A ValueError: nothing was changed."
+);
+
+/// A core error as a Python exception: [`Error::Invalid`] as `InvalidArgument` (a
+/// `ValueError`) with the argument's name in its `argument` attribute, the others as
+/// `ValueError`.
 pub fn to_py(e: Error) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    match &e {
+        Error::Invalid { what, .. } => argument_error(what, e.to_string()),
+        _ => PyValueError::new_err(e.to_string()),
+    }
+}
+
+/// An `InvalidArgument` for argument `name` with message `msg`.
+pub fn argument_error(name: &str, msg: String) -> PyErr {
+    let err = InvalidArgument::new_err(msg);
+    Python::attach(|py| {
+        let _ = err.value(py).setattr("argument", name);
+    });
+    err
 }
 
 /// `obj` as a flat float64 vector of `shape`, or a `ValueError` naming `name`.
@@ -42,35 +64,38 @@ pub fn real_array(obj: &Bound<'_, PyAny>, name: &str, shape: &[usize]) -> PyResu
     };
     if let Some(values) = fast {
         if values.iter().any(|x| !x.is_finite()) {
-            return Err(PyValueError::new_err(format!(
-                "{name} contains NaN or infinite values"
-            )));
+            return Err(argument_error(
+                name,
+                format!("{name} contains NaN or infinite values"),
+            ));
         }
         return Ok(values);
     }
     let np = obj.py().import("numpy")?;
     if np.call_method1("iscomplexobj", (obj,))?.is_truthy()? {
-        return Err(PyValueError::new_err(format!(
-            "{name} must be real-valued, got complex values"
-        )));
+        return Err(argument_error(
+            name,
+            format!("{name} must be real-valued, got complex values"),
+        ));
     }
     let converted = np
         .call_method1("asarray", (obj, "float64"))
-        .map_err(|e| PyValueError::new_err(format!("{name} must be a real-valued array: {e}")))?;
+        .map_err(|e| argument_error(name, format!("{name} must be a real-valued array: {e}")))?;
     let array = converted
         .cast_into::<PyArrayDyn<f64>>()
-        .map_err(|_| PyValueError::new_err(format!("{name} must be a real-valued array")))?;
+        .map_err(|_| argument_error(name, format!("{name} must be a real-valued array")))?;
     if array.shape() != shape {
-        return Err(PyValueError::new_err(format!(
-            "{name} must have shape {shape:?}, got {:?}",
-            array.shape()
-        )));
+        return Err(argument_error(
+            name,
+            format!("{name} must have shape {shape:?}, got {:?}", array.shape()),
+        ));
     }
     let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
     if values.iter().any(|x| !x.is_finite()) {
-        return Err(PyValueError::new_err(format!(
-            "{name} contains NaN or infinite values"
-        )));
+        return Err(argument_error(
+            name,
+            format!("{name} contains NaN or infinite values"),
+        ));
     }
     Ok(values)
 }
@@ -95,9 +120,10 @@ pub fn quaternion_wxyz(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<UnitQuate
     let q = Quaternion::new(v[0], v[1], v[2], v[3]);
     let norm = q.norm();
     if (norm - 1.0).abs() > QUATERNION_NORM_TOLERANCE {
-        return Err(PyValueError::new_err(format!(
-            "{name} must be a unit quaternion (w, x, y, z), got norm {norm}"
-        )));
+        return Err(argument_error(
+            name,
+            format!("{name} must be a unit quaternion (w, x, y, z), got norm {norm}"),
+        ));
     }
     Ok(UnitQuaternion::new_normalize(q))
 }
@@ -105,9 +131,10 @@ pub fn quaternion_wxyz(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<UnitQuate
 /// A stance set from a sequence of 4 bools in FL, FR, HL, HR order.
 pub fn stance(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<StanceSet> {
     let err = || {
-        PyValueError::new_err(format!(
-            "{name} must be a sequence of 4 bools (FL, FR, HL, HR)"
-        ))
+        argument_error(
+            name,
+            format!("{name} must be a sequence of 4 bools (FL, FR, HL, HR)"),
+        )
     };
     if obj.is_instance_of::<pyo3::types::PyString>() {
         return Err(err());
@@ -117,10 +144,13 @@ pub fn stance(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<StanceSet> {
         .map_err(|_| err())?
         .collect::<PyResult<_>>()?;
     if items.len() != NUM_LEGS {
-        return Err(PyValueError::new_err(format!(
-            "{name} must have 4 entries (FL, FR, HL, HR), got {}",
-            items.len()
-        )));
+        return Err(argument_error(
+            name,
+            format!(
+                "{name} must have 4 entries (FL, FR, HL, HR), got {}",
+                items.len()
+            ),
+        ));
     }
     let mut flags = [false; NUM_LEGS];
     for (i, item) in items.iter().enumerate() {

@@ -2,58 +2,32 @@
 //! for the Python wrappers in `littledog.envs` and `littledog.sb3`. Conversions and errors only;
 //! batched steps release the GIL.
 
-use littledog::controller::ControllerKind;
-use littledog::env::{
-    ActionMode, AutoReset, CrawlBatch, CrawlEnv, EnvOptions, RewardTerms, OBS_DIM,
-};
+use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, RewardTerms, StepInfo, OBS_DIM};
 use littledog::model::Leg;
 use littledog::render::{RenderOptions, Renderer};
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
-use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyString, PyTuple};
 
+use crate::args::EnvArgs;
 use crate::convert::{real_array, to_py};
 
-/// Options shared by the single and batched environments, from the constructor arguments.
-fn env_options(args: &CtorArgs) -> PyResult<EnvOptions> {
-    let (
-        mode,
-        physics_dt,
-        control_dt,
-        solver_iterations,
-        pgs_iterations,
-        friction,
-        reset_noise,
-        reward,
-    ) = args.clone();
-    let mode = if mode == "joint" {
-        ActionMode::Joint
-    } else {
-        ActionMode::Task(mode.parse::<ControllerKind>().map_err(to_py)?)
-    };
-    let mut o = EnvOptions {
-        mode,
-        reset_noise,
-        ..EnvOptions::default()
-    };
-    o.sim.physics_dt = physics_dt;
-    o.sim.control_dt = control_dt;
-    o.sim.solver_iterations = solver_iterations;
-    o.sim.pgs_iterations = pgs_iterations;
-    o.sim.friction = Some(friction);
-    (
-        o.reward.forward,
-        o.reward.forward_cap,
-        o.reward.alive,
-        o.reward.control,
-        o.reward.tilt,
-        o.reward.stability,
-    ) = reward;
-    o.validate().map_err(to_py)?;
-    Ok(o)
+/// The `info` keys, interned once: the reward terms' ([`RewardTerms::NAMES`]) and the gait and
+/// body facts' ([`StepInfo::NAMES`]), which the core owns.
+struct InfoKeys {
+    terms: [Py<PyString>; 5],
+    facts: [Py<PyString>; 13],
+}
+
+static INFO_KEYS: PyOnceLock<InfoKeys> = PyOnceLock::new();
+
+fn info_keys(py: Python<'_>) -> &InfoKeys {
+    INFO_KEYS.get_or_init(py, || InfoKeys {
+        terms: RewardTerms::NAMES.map(|k| PyString::intern(py, k).unbind()),
+        facts: StepInfo::NAMES.map(|k| PyString::intern(py, k).unbind()),
+    })
 }
 
 /// A dict with every key of a step's `info` (values None), made from the first step's `info`
@@ -80,28 +54,13 @@ impl<'py> InfoArrays<'py> {
 }
 
 fn set_terms(d: &Bound<'_, PyDict>, t: &RewardTerms) -> PyResult<()> {
-    let py = d.py();
-    d.set_item(intern!(py, "reward_forward"), t.forward)?;
-    d.set_item(intern!(py, "reward_alive"), t.alive)?;
-    d.set_item(intern!(py, "reward_control"), t.control)?;
-    d.set_item(intern!(py, "reward_tilt"), t.tilt)?;
-    d.set_item(intern!(py, "reward_stability"), t.stability)?;
+    let keys = info_keys(d.py());
+    for (k, v) in keys.terms.iter().zip(t.values()) {
+        d.set_item(k, v)?;
+    }
     Ok(())
 }
 
-/// The constructor's positional arguments (mode, physics_dt, control_dt, solver_iterations,
-/// pgs_iterations, friction, reset_noise, reward weights: forward, forward_cap, alive, control,
-/// tilt, stability).
-type CtorArgs = (
-    String,
-    f64,
-    f64,
-    usize,
-    usize,
-    f64,
-    f64,
-    (f64, f64, f64, f64, f64, f64),
-);
 /// What `step` returns: (observation, reward, terminated, info).
 type StepReturn<'py> = (Bound<'py, PyArray1<f32>>, f64, bool, Bound<'py, PyDict>);
 
@@ -109,36 +68,29 @@ type StepReturn<'py> = (Bound<'py, PyArray1<f32>>, f64, bool, Bound<'py, PyDict>
 #[pyclass(module = "littledog._core", name = "CrawlEnv")]
 pub struct PyCrawlEnv {
     inner: CrawlEnv,
-    args: CtorArgs,
+    /// The keywords it was made with (for pickling).
+    kwargs: Py<PyDict>,
+    render: RenderOptions,
     renderer: Option<Renderer>,
 }
 
 #[pymethods]
 impl PyCrawlEnv {
+    /// Keywords: `littledog._core.ENV_DEFAULTS`'s, plus `mode` (`"task"` or `"joint"`).
     #[new]
-    #[pyo3(signature = (mode, physics_dt, control_dt, solver_iterations, pgs_iterations, friction, reset_noise, reward))]
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        mode: String,
-        physics_dt: f64,
-        control_dt: f64,
-        solver_iterations: usize,
-        pgs_iterations: usize,
-        friction: f64,
-        reset_noise: f64,
-        reward: (f64, f64, f64, f64, f64, f64),
-    ) -> PyResult<Self> {
-        PyCrawlEnv::from_args((
-            mode,
-            physics_dt,
-            control_dt,
-            solver_iterations,
-            pgs_iterations,
-            friction,
-            reset_noise,
-            reward,
-        ))
+    #[pyo3(signature = (**kwargs))]
+    fn new(py: Python<'_>, kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let args = EnvArgs::parse(kwargs, true)?;
+        Ok(PyCrawlEnv {
+            inner: CrawlEnv::new(args.options).map_err(to_py)?,
+            kwargs: kwargs
+                .map_or_else(|| Ok(PyDict::new(py)), |k| k.copy())?
+                .unbind(),
+            render: args.render,
+            renderer: None,
+        })
     }
+
     /// Action dimension.
     #[getter]
     fn action_dim(&self) -> usize {
@@ -149,6 +101,12 @@ impl PyCrawlEnv {
     #[getter]
     fn obs_dim(&self) -> usize {
         OBS_DIM
+    }
+
+    /// Simulated seconds per step (the control period).
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.inner.options().sim.control_dt
     }
 
     /// Starts an episode; returns the first observation (float32, fresh array).
@@ -195,8 +153,6 @@ impl PyCrawlEnv {
         let out = self.inner.step(&a).map_err(to_py)?;
         self.observe_into(&obs);
         set_terms(&info, &out.terms)?;
-        info.set_item(intern!(py, "diverged"), out.diverged)?;
-        info.set_item(intern!(py, "limit_activations"), out.limit_activations)?;
         self.fill_info(&info, arrays)?;
         if template.is_none() {
             let keys = PyDict::new(py);
@@ -216,32 +172,22 @@ impl PyCrawlEnv {
         Ok(d)
     }
 
-    /// A fresh (height, width, 3) uint8 frame of the current state (camera follows the body).
-    fn render<'py>(
-        &mut self,
-        py: Python<'py>,
-        width: u32,
-        height: u32,
-    ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-        let stale = self
-            .renderer
-            .as_ref()
-            .is_none_or(|r| r.options().width != width || r.options().height != height);
-        if stale {
-            let options = RenderOptions {
-                width,
-                height,
-                ..RenderOptions::default()
-            };
-            self.renderer = Some(Renderer::new(options).map_err(to_py)?);
+    /// A fresh (height, width, 3) uint8 frame of the current state (camera follows the body),
+    /// of the `width` × `height` the environment was made with.
+    fn render<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyArray3<u8>>> {
+        if self.renderer.is_none() {
+            self.renderer = Some(Renderer::new(self.render.clone()).map_err(to_py)?);
         }
         let renderer = self.renderer.as_mut().expect("renderer just built");
         let frame = renderer.render(self.inner.model(), self.inner.state());
-        PyArray1::from_vec(py, frame).reshape([height as usize, width as usize, 3])
+        let (w, h) = (self.render.width as usize, self.render.height as usize);
+        PyArray1::from_vec(py, frame).reshape([h, w, 3])
     }
 
     /// Wall time inside the Rust step since the last `reset_timings()`: a dict with `steps`,
-    /// `physics`, `controller` and `total` (seconds).
+    /// `physics`, `controller` and `total` (seconds). Only in a build with the `profile`
+    /// feature (`littledog._core.PROFILE`).
+    #[cfg(feature = "profile")]
     fn timings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let t = self.inner.timings();
         let d = PyDict::new(py);
@@ -252,7 +198,8 @@ impl PyCrawlEnv {
         Ok(d)
     }
 
-    /// Zeroes the step timings.
+    /// Zeroes the step timings (`profile` builds only).
+    #[cfg(feature = "profile")]
     fn reset_timings(&mut self) {
         self.inner.reset_timings();
     }
@@ -271,7 +218,6 @@ impl PyCrawlEnv {
 
     fn __getstate__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
-        d.set_item("args", self.args.clone())?;
         let (seed, actions) = self.inner.episode();
         d.set_item("seed", seed)?;
         d.set_item("actions", actions.to_vec())?;
@@ -279,36 +225,24 @@ impl PyCrawlEnv {
         Ok(d)
     }
 
+    /// Replays the pickled episode on this environment (made with the pickled keywords).
     fn __setstate__(&mut self, state: &Bound<'_, PyDict>) -> PyResult<()> {
         let get = |k: &str| {
             state
                 .get_item(k)?
                 .ok_or_else(|| PyValueError::new_err(format!("pickled CrawlEnv lacks {k:?}")))
         };
-        let args: CtorArgs = get("args")?.extract()?;
-        let mut fresh = PyCrawlEnv::from_args(args)?;
         let seed: u64 = get("seed")?.extract()?;
         let actions: Vec<f64> = get("actions")?.extract()?;
-        fresh.inner.replay(seed, &actions).map_err(to_py)?;
-        *self = fresh;
-        Ok(())
+        self.inner.replay(seed, &actions).map_err(to_py)
     }
 
-    fn __getnewargs__(&self) -> CtorArgs {
-        self.args.clone()
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> (Bound<'py, PyTuple>, Bound<'py, PyDict>) {
+        (PyTuple::empty(py), self.kwargs.bind(py).clone())
     }
 }
 
 impl PyCrawlEnv {
-    fn from_args(args: CtorArgs) -> PyResult<Self> {
-        let o = env_options(&args)?;
-        Ok(PyCrawlEnv {
-            inner: CrawlEnv::new(o).map_err(to_py)?,
-            args,
-            renderer: None,
-        })
-    }
-
     /// Writes the current observation in place into `obs`, a 1-D float32 array of `OBS_DIM`
     /// this binding has just created (no Rust Vec and no owner object behind it).
     fn observe_into(&self, obs: &Bound<'_, PyArray1<f32>>) {
@@ -318,50 +252,38 @@ impl PyCrawlEnv {
         self.inner.observe(buf);
     }
 
-    /// Writes the gait and body facts of `info` into `d`; the array-valued ones go into
-    /// `arrays` (allocated by the caller, before the physics step when stepping).
+    /// Writes the gait and body facts of `info` ([`StepInfo`]) into `d`; the array-valued
+    /// ones go into `arrays` (allocated by the caller, before the physics step when stepping).
     fn fill_info(&self, d: &Bound<'_, PyDict>, arrays: InfoArrays<'_>) -> PyResult<()> {
         let py = d.py();
-        let s = self.inner.state();
-        let g = self.inner.gait();
-        let leg = match g.leg() {
-            Leg::FL => intern!(py, "FL"),
-            Leg::FR => intern!(py, "FR"),
-            Leg::HL => intern!(py, "HL"),
-            Leg::HR => intern!(py, "HR"),
-        };
-        d.set_item(intern!(py, "swing_leg"), leg)?;
-        d.set_item(intern!(py, "swinging"), g.swinging())?;
-        d.set_item(intern!(py, "phase_progress"), g.progress())?;
-        d.set_item(intern!(py, "steps_taken"), g.steps_taken())?;
-        d.set_item(
-            intern!(py, "stability_margin"),
-            self.inner.stability_margin(),
-        )?;
-        d.set_item(intern!(py, "x_position"), s.com.x)?;
-        d.set_item(intern!(py, "time"), s.time)?;
-        let power: f64 = s
-            .torques
-            .iter()
-            .zip(s.qdot.iter())
-            .map(|(t, w)| (t * w).abs())
-            .sum();
-        d.set_item(intern!(py, "mechanical_power"), power)?;
+        let i = self.inner.info();
+        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged] =
+            &info_keys(py).facts;
+        d.set_item(swing_leg, leg_name(py, i.swing_leg))?;
+        d.set_item(swinging, i.swinging)?;
+        d.set_item(progress, i.phase_progress)?;
+        d.set_item(steps_taken, i.steps_taken)?;
+        d.set_item(margin, i.stability_margin)?;
+        d.set_item(x, i.com_position.x)?;
+        d.set_item(time, i.time)?;
+        d.set_item(power, i.mechanical_power)?;
+        d.set_item(limits, i.limit_activations)?;
+        d.set_item(diverged, i.diverged)?;
         // SAFETY: the arrays were created by `InfoArrays::new`, are contiguous, and nothing
         // else refers to them yet.
         unsafe {
-            let com = arrays.com.as_slice_mut().expect("contiguous");
-            com.copy_from_slice(s.com.as_slice());
-            let contacts = arrays.contacts.as_slice_mut().expect("contiguous");
-            contacts.copy_from_slice(&s.contacts);
-            let feet = arrays.feet.as_slice_mut().expect("contiguous");
-            for (row, f) in feet.chunks_exact_mut(3).zip(&s.feet) {
-                row.copy_from_slice(f.as_slice());
+            let c = arrays.com.as_slice_mut().expect("contiguous");
+            c.copy_from_slice(i.com_position.as_slice());
+            let f = arrays.contacts.as_slice_mut().expect("contiguous");
+            f.copy_from_slice(&i.contacts);
+            let p = arrays.feet.as_slice_mut().expect("contiguous");
+            for (row, foot) in p.chunks_exact_mut(3).zip(&i.feet) {
+                row.copy_from_slice(foot.as_slice());
             }
         }
-        d.set_item(intern!(py, "com_position"), arrays.com)?;
-        d.set_item(intern!(py, "contacts"), arrays.contacts)?;
-        d.set_item(intern!(py, "feet"), arrays.feet)?;
+        d.set_item(com, arrays.com)?;
+        d.set_item(contacts, arrays.contacts)?;
+        d.set_item(feet, arrays.feet)?;
         Ok(())
     }
 
@@ -369,6 +291,15 @@ impl PyCrawlEnv {
     pub fn env(&self) -> &CrawlEnv {
         &self.inner
     }
+}
+
+/// A leg's name as an interned Python string.
+fn leg_name(py: Python<'_>, leg: Leg) -> &Bound<'_, PyString> {
+    static NAMES: PyOnceLock<[Py<PyString>; 4]> = PyOnceLock::new();
+    NAMES.get_or_init(py, || {
+        Leg::ALL.map(|l| PyString::intern(py, l.name()).unbind())
+    })[leg.index()]
+    .bind(py)
 }
 
 /// Many crawl environments stepped in one call on threads the batch owns (GIL released).
@@ -383,34 +314,19 @@ fn flags<'py>(py: Python<'py>, v: &[bool]) -> Bound<'py, PyArray1<bool>> {
 
 #[pymethods]
 impl PyCrawlBatch {
+    /// `num_envs` environments made with the keywords of `CrawlEnv` (`width` and `height`
+    /// excepted), autoreset in the same step or the next, truncated after
+    /// `max_episode_steps`, stepped on `threads` threads.
     #[new]
-    #[pyo3(signature = (num_envs, mode, physics_dt, control_dt, solver_iterations, pgs_iterations, friction, reset_noise, reward,
-        same_step_autoreset, max_episode_steps, threads))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (num_envs, same_step_autoreset, max_episode_steps, threads, **kwargs))]
     fn new(
         num_envs: usize,
-        mode: String,
-        physics_dt: f64,
-        control_dt: f64,
-        solver_iterations: usize,
-        pgs_iterations: usize,
-        friction: f64,
-        reset_noise: f64,
-        reward: (f64, f64, f64, f64, f64, f64),
         same_step_autoreset: bool,
         max_episode_steps: Option<u64>,
         threads: usize,
+        kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let o = env_options(&(
-            mode,
-            physics_dt,
-            control_dt,
-            solver_iterations,
-            pgs_iterations,
-            friction,
-            reset_noise,
-            reward,
-        ))?;
+        let o = EnvArgs::parse(kwargs, false)?.options;
         let auto = if same_step_autoreset {
             AutoReset::SameStep
         } else {
@@ -427,6 +343,12 @@ impl PyCrawlBatch {
         self.inner.len()
     }
 
+    /// Simulated seconds per step (the control period).
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.inner.envs()[0].options().sim.control_dt
+    }
+
     /// Action dimension.
     #[getter]
     fn action_dim(&self) -> usize {
@@ -439,20 +361,23 @@ impl PyCrawlBatch {
         self.inner.push(index, &v).map_err(to_py)
     }
 
-    /// Resets all; `seeds` a list of `num_envs` ints or Nones. Returns (num_envs, 60) float32.
+    /// Resets all; `seeds` a list of `num_envs` ints or Nones. Returns the observations,
+    /// (num_envs, 60) float32, and a dict of the gait and body facts, one array per key.
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
         seeds: Vec<Option<u64>>,
-    ) -> PyResult<Bound<'py, PyArray2<f32>>> {
+    ) -> PyResult<(Bound<'py, PyArray2<f32>>, Bound<'py, PyDict>)> {
         let obs = self.inner.reset(&seeds).map_err(to_py)?;
         let n = self.inner.len();
-        PyArray1::from_vec(py, obs).reshape([n, OBS_DIM])
+        let d = PyDict::new(py);
+        set_infos(&d, &self.inner.infos())?;
+        Ok((PyArray1::from_vec(py, obs).reshape([n, OBS_DIM])?, d))
     }
 
     /// One step of every environment with `actions` (num_envs, action_dim). Returns a dict of
-    /// fresh arrays: obs, rewards, terminated, truncated, diverged, reset, final_obs, and the
-    /// reward terms.
+    /// fresh arrays: obs, rewards, terminated, truncated, diverged, reset, final_obs, the
+    /// reward terms and the gait and body facts (`swing_leg` a list of str).
     fn step<'py>(
         &mut self,
         py: Python<'py>,
@@ -479,34 +404,49 @@ impl PyCrawlBatch {
             "final_obs",
             PyArray1::from_vec(py, out.final_obs).reshape([n, OBS_DIM])?,
         )?;
-        for (name, f) in [
-            (
-                "reward_forward",
-                (|t: &RewardTerms| t.forward) as fn(&RewardTerms) -> f64,
-            ),
-            ("reward_alive", |t| t.alive),
-            ("reward_control", |t| t.control),
-            ("reward_tilt", |t| t.tilt),
-            ("reward_stability", |t| t.stability),
-        ] {
-            d.set_item(
-                name,
-                PyArray1::from_vec(py, out.terms.iter().map(f).collect()),
-            )?;
+        for (k, name) in RewardTerms::NAMES.iter().enumerate() {
+            let v: Vec<f64> = out.terms.iter().map(|t| t.values()[k]).collect();
+            d.set_item(name, PyArray1::from_vec(py, v))?;
         }
+        set_infos(&d, &out.info)?;
         Ok(d)
     }
 }
 
-/// The simulation's defaults (`littledog::sim::SimOptions::default()`), which the Python
-/// environments' signatures take: `physics_dt` (s), `control_hz`, `solver_iterations`,
-/// `pgs_iterations`.
-pub fn sim_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
-    let o = littledog::sim::SimOptions::default();
-    let d = PyDict::new(py);
-    d.set_item("physics_dt", o.physics_dt)?;
-    d.set_item("control_hz", 1.0 / o.control_dt)?;
-    d.set_item("solver_iterations", o.solver_iterations)?;
-    d.set_item("pgs_iterations", o.pgs_iterations)?;
-    Ok(d)
+/// The gait and body facts of every environment into `d`, one array (or list, for
+/// `swing_leg`) per [`StepInfo::NAMES`] key.
+fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
+    let py = d.py();
+    let n = infos.len();
+    let reals = |f: fn(&StepInfo) -> f64| PyArray1::from_vec(py, infos.iter().map(f).collect());
+    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged] =
+        StepInfo::NAMES;
+    let legs: Vec<&str> = infos.iter().map(|i| i.swing_leg.name()).collect();
+    d.set_item(swing_leg, legs)?;
+    let swings: Vec<bool> = infos.iter().map(|i| i.swinging).collect();
+    d.set_item(swinging, flags(py, &swings))?;
+    d.set_item(progress, reals(|i| i.phase_progress))?;
+    let taken: Vec<u64> = infos.iter().map(|i| i.steps_taken).collect();
+    d.set_item(steps_taken, PyArray1::from_vec(py, taken))?;
+    d.set_item(margin, reals(|i| i.stability_margin))?;
+    let c: Vec<f64> = infos
+        .iter()
+        .flat_map(|i| i.com_position.iter().copied())
+        .collect();
+    d.set_item(com, PyArray1::from_vec(py, c).reshape([n, 3])?)?;
+    d.set_item(x, reals(|i| i.com_position.x))?;
+    let touch: Vec<bool> = infos.iter().flat_map(|i| i.contacts).collect();
+    d.set_item(contacts, PyArray1::from_vec(py, touch).reshape([n, 4])?)?;
+    d.set_item(time, reals(|i| i.time))?;
+    d.set_item(power, reals(|i| i.mechanical_power))?;
+    let f: Vec<f64> = infos
+        .iter()
+        .flat_map(|i| i.feet.iter().flat_map(|p| p.iter().copied()))
+        .collect();
+    d.set_item(feet, PyArray1::from_vec(py, f).reshape([n, 4, 3])?)?;
+    let l: Vec<u64> = infos.iter().map(|i| i.limit_activations as u64).collect();
+    d.set_item(limits, PyArray1::from_vec(py, l))?;
+    let dv: Vec<bool> = infos.iter().map(|i| i.diverged).collect();
+    d.set_item(diverged, flags(py, &dv))?;
+    Ok(())
 }

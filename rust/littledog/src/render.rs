@@ -1128,10 +1128,9 @@ mod tests {
     fn settled() -> (Model, SimState) {
         let model = Model::littledog();
         let mut sim = Simulation::new(&model, SimOptions::default()).unwrap();
-        let home = model.home_pose();
-        let zero = crate::model::JointVector::zeros();
+        let hold = crate::sim::JointCommand::hold(&model, &model.home_pose()).unwrap();
         for _ in 0..100 {
-            sim.step(&home, &zero).unwrap();
+            sim.step(&hold).unwrap();
         }
         (model, sim.state().clone())
     }

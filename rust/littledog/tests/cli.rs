@@ -27,13 +27,14 @@ fn bench_prints_the_step_table_and_the_batch_beside_its_ceiling() {
     ]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{text}");
-    // One row of eight figures per physics time step (dt, iterations, PGS sweeps, steps/s,
-    // simulated s/s and three shares), then the three batch rows.
+    // One row per physics time step (dt, iterations, PGS sweeps, steps/s, simulated s/s, and
+    // with the `profile` feature three shares), then the three batch rows.
+    let figures = if cfg!(feature = "profile") { 8 } else { 5 };
     let rows = text
         .lines()
         .filter(|l| {
             let f: Vec<&str> = l.split_whitespace().collect();
-            f.len() == 8 && f[..5].iter().all(|x| x.parse::<f64>().is_ok())
+            f.len() == figures && f[..5].iter().all(|x| x.parse::<f64>().is_ok())
         })
         .count();
     assert_eq!(rows, 2, "{text}");

@@ -379,3 +379,35 @@ fn bad_input_is_a_clear_error() {
         assert_eq!(kind.to_string().parse::<ControllerKind>().unwrap(), kind);
     }
 }
+
+#[test]
+fn kinematics_handed_in_must_be_those_of_the_measured_q() {
+    let model = Model::littledog();
+    let mut rng = rng(31);
+    let base = TaskCommand {
+        stance: StanceSet::ALL,
+        com_position: Vector3::new(0.01, 0.0, 0.14),
+        com_velocity: Vector3::new(0.03, 0.0, 0.0),
+        swing: None,
+        body_yaw: 0.0,
+    };
+    for kind in ControllerKind::ALL {
+        let ctrl = kind.build(&model, ControllerOptions::default()).unwrap();
+        for _ in 0..20 {
+            let q = random_pose(&model, &mut rng, 0.2);
+            let state = standing_state(&model, q, UnitQuaternion::identity());
+            let kin = Kinematics::new(&model, &q);
+            // Handed the kinematics of q, the controller gives what it computes on its own.
+            let own = ctrl.solve(&base, &state).unwrap();
+            assert_eq!(ctrl.solve_at(&base, &state, &kin).unwrap(), own);
+            // Kinematics of another configuration are refused, not silently used.
+            let mut other = q;
+            other[7] += 1e-9;
+            let stale = Kinematics::new(&model, &other);
+            assert!(matches!(
+                ctrl.solve_at(&base, &state, &stale),
+                Err(Error::Invalid { what, .. }) if what == "kinematics"
+            ));
+        }
+    }
+}

@@ -71,8 +71,17 @@ fn reward_terms_follow_their_formulas() {
             continue;
         }
         let speed = (s.com.x - x_before) / dt;
-        assert!((t.forward - w.forward_reward_weight * speed.min(w.forward_speed_cap)).abs() < 1e-9);
-        assert_eq!(t.survive, if out.terminated { 0.0 } else { w.healthy_reward });
+        assert!(
+            (t.forward - w.forward_reward_weight * speed.min(w.forward_speed_cap)).abs() < 1e-9
+        );
+        assert_eq!(
+            t.survive,
+            if out.terminated {
+                0.0
+            } else {
+                w.healthy_reward
+            }
+        );
         let mean_sq = a.iter().map(|x| x.clamp(-1.0, 1.0).powi(2)).sum::<f64>() / 6.0;
         assert!((t.ctrl + w.ctrl_cost_weight * mean_sq).abs() < 1e-12);
         let q = s.base_orientation.quaternion();

@@ -382,7 +382,10 @@ fn bench(
             split.row(&env, wall)
         );
     }
-    println!("(one hybrid Crawl-v0 environment on one thread{})", Split::NOTE);
+    println!(
+        "(one hybrid Crawl-v0 environment on one thread{})",
+        Split::NOTE
+    );
     Ok(())
 }
 

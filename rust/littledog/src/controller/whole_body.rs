@@ -96,7 +96,7 @@ impl Controller for WholeBodyController {
     ) -> Result<Solution, Error> {
         let opts = *self.options();
         let ctx = StepContext::new(&opts.gains, cmd, state, kin)?;
-        let jac = whole_body_jacobians(&ctx.kin, &ctx.r_b, cmd.stance)?;
+        let jac = whole_body_jacobians(ctx.kin, &ctx.r_b, cmd.stance)?;
         let reference = match self.redundancy {
             Redundancy::WorkspaceCentering => -opts.gains.centering * (state.q - self.home),
             Redundancy::Hybrid => self.single_leg.reference(&ctx, cmd, state),

@@ -19,6 +19,7 @@
 //! `gymnasium.make_vec` applies no `TimeLimit` to a vector entry point.
 
 use super::crawl::{CrawlEnv, RewardTerms};
+use super::info::StepInfo;
 use super::observation::OBS_DIM;
 use super::options::EnvOptions;
 use crate::error::Error;
@@ -53,6 +54,10 @@ pub struct BatchStep {
     /// Same-step mode: last observations of episodes that ended this step, `n × OBS_DIM`
     /// (zeros where nothing ended).
     pub final_obs: Vec<f32>,
+    /// Gait and body facts after the step, as the rewards: of the step taken (in same-step
+    /// mode, of the episode that ended, before its reset), or after a next-step autoreset, of
+    /// the new episode.
+    pub info: Vec<StepInfo>,
 }
 
 /// A batch of crawl environments.
@@ -175,6 +180,11 @@ impl CrawlBatch {
         Ok(obs)
     }
 
+    /// Each environment's gait and body facts (after a reset: the new episode's).
+    pub fn infos(&self) -> Vec<StepInfo> {
+        self.envs.iter().map(CrawlEnv::info).collect()
+    }
+
     /// Steps every environment with its row of `actions` (`n × action_dim`, finite). Invalid
     /// actions fail before anything is stepped.
     pub fn step(&mut self, actions: &[f64]) -> Result<BatchStep, Error> {
@@ -200,6 +210,7 @@ impl CrawlBatch {
             terms: vec![RewardTerms::default(); n],
             reset: vec![false; n],
             final_obs: vec![0.0; n * OBS_DIM],
+            info: vec![StepInfo::default(); n],
         };
         let (mode, limit) = (self.mode, self.max_episode_steps);
         let slots = Slot::all(&mut self.envs, &mut self.ended, actions, &mut out);
@@ -262,6 +273,7 @@ struct Slot<'a> {
     truncated: &'a mut bool,
     diverged: &'a mut bool,
     reset: &'a mut bool,
+    info: &'a mut StepInfo,
 }
 
 impl<'a> Slot<'a> {
@@ -282,6 +294,7 @@ impl<'a> Slot<'a> {
         let mut truncated = out.truncated.iter_mut();
         let mut diverged = out.diverged.iter_mut();
         let mut reset = out.reset.iter_mut();
+        let mut info = out.info.iter_mut();
         for ((env, ended), action) in envs.iter_mut().zip(ended).zip(actions.chunks(a)) {
             let missing = "a BatchStep has a row per environment";
             slots.push(Slot {
@@ -296,6 +309,7 @@ impl<'a> Slot<'a> {
                 truncated: truncated.next().expect(missing),
                 diverged: diverged.next().expect(missing),
                 reset: reset.next().expect(missing),
+                info: info.next().expect(missing),
             });
         }
         slots
@@ -307,6 +321,7 @@ impl<'a> Slot<'a> {
         if mode == AutoReset::NextStep && *self.ended {
             env.reset(None)?;
             env.observe(self.obs);
+            *self.info = env.info();
             *self.ended = false;
             *self.reset = true;
             return Ok(());
@@ -318,6 +333,7 @@ impl<'a> Slot<'a> {
         *self.terminated = outcome.terminated;
         *self.truncated = truncated;
         *self.diverged = outcome.diverged;
+        *self.info = env.info();
         env.observe(self.obs);
         if outcome.terminated || truncated {
             match mode {

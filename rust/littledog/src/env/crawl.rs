@@ -14,6 +14,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::gait::{GaitScheduler, SwingEnd};
+use super::info::StepInfo;
 use super::observation::{write_observation, OBS_DIM};
 use super::options::{ActionMode, EnvOptions};
 #[cfg(feature = "profile")]
@@ -61,7 +62,13 @@ impl RewardTerms {
 
     /// The terms in the order of [`RewardTerms::NAMES`].
     pub fn values(&self) -> [f64; 5] {
-        [self.forward, self.survive, self.ctrl, self.tilt, self.stability]
+        [
+            self.forward,
+            self.survive,
+            self.ctrl,
+            self.tilt,
+            self.stability,
+        ]
     }
 
     /// The reward: the sum of the terms, in this fixed order.
@@ -194,6 +201,31 @@ impl CrawlEnv {
     /// Static stability margin of the COM over the scheduled stance feet after the last step.
     pub fn stability_margin(&self) -> f64 {
         self.last_margin
+    }
+
+    /// The gait and body facts of the current state (the Python `info`).
+    pub fn info(&self) -> StepInfo {
+        let s = self.sim.state();
+        let last = self.last_outcome.as_ref();
+        StepInfo {
+            swing_leg: self.gait.leg(),
+            swinging: self.gait.swinging(),
+            phase_progress: self.gait.progress(),
+            steps_taken: self.gait.steps_taken(),
+            stability_margin: self.last_margin,
+            com_position: s.com,
+            contacts: s.contacts,
+            time: s.time,
+            mechanical_power: s
+                .torques
+                .iter()
+                .zip(s.qdot.iter())
+                .map(|(t, w)| (t * w).abs())
+                .sum(),
+            feet: s.feet,
+            limit_activations: last.map_or(0, |o| o.limit_activations),
+            diverged: last.is_some_and(|o| o.diverged),
+        }
     }
 
     /// Starts an episode. Every episode has a seed: `seed`, or without one the next number of
@@ -428,7 +460,8 @@ impl CrawlEnv {
         let s = self.sim.state();
         let dt = self.options.sim.control_dt;
         RewardTerms {
-            forward: w.forward_reward_weight * ((s.com.x - com_x_before) / dt).min(w.forward_speed_cap),
+            forward: w.forward_reward_weight
+                * ((s.com.x - com_x_before) / dt).min(w.forward_speed_cap),
             survive: if terminated { 0.0 } else { w.healthy_reward },
             ctrl: -w.ctrl_cost_weight * a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64,
             tilt: -w.tilt_cost_weight * s.tilt().powi(2),

@@ -5,14 +5,16 @@
 pub mod batch;
 pub mod crawl;
 pub mod gait;
+pub mod info;
 pub mod observation;
 pub mod options;
 mod profile;
 
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
 pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
-#[cfg(feature = "profile")]
-pub use profile::StepTimings;
 pub use gait::{GaitOptions, GaitScheduler, Phase, SwingEnd};
+pub use info::StepInfo;
 pub use observation::{OBS_BOUND, OBS_DIM};
 pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};
+#[cfg(feature = "profile")]
+pub use profile::StepTimings;

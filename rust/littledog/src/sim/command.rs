@@ -64,7 +64,8 @@ impl JointCommand {
     }
 
     fn clamped(&self, q: &JointVector) -> JointVector {
-        q.zip_map(&self.lower, f64::max).zip_map(&self.upper, f64::min)
+        q.zip_map(&self.lower, f64::max)
+            .zip_map(&self.upper, f64::min)
     }
 }
 
@@ -81,7 +82,11 @@ mod tests {
         for _ in 0..1000 {
             c.integrate(&up, 0.01).unwrap();
         }
-        assert_eq!(*c.position(), hi, "10 rad of integration ends at the upper limits");
+        assert_eq!(
+            *c.position(),
+            hi,
+            "10 rad of integration ends at the upper limits"
+        );
         // No wind-up: one step back leaves the limit by exactly that step.
         c.integrate(&(-up), 0.01).unwrap();
         for j in 0..12 {

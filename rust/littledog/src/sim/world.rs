@@ -26,10 +26,10 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
+use super::command::JointCommand;
 use super::options::{JointModel, SimOptions};
 use super::state::SimState;
 use crate::error::Error;
-use super::command::JointCommand;
 use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_JOINTS, NUM_LEGS};
 

@@ -1,0 +1,208 @@
+//! The Python environments' arguments: one table from each keyword the binding takes to the
+//! core option it sets, with the core's defaults (`ENV_DEFAULTS`, which the Python signatures
+//! read). Only types are checked here; every range is the core's (`EnvOptions::validate`,
+//! `RenderOptions::validate`), and its errors name the Python argument.
+
+use littledog::controller::ControllerKind;
+use littledog::env::{ActionMode, EnvOptions};
+use littledog::model::Model;
+use littledog::render::RenderOptions;
+use littledog::Error;
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict};
+
+use crate::convert::to_py;
+
+/// The keywords of the single environment, in the Python signatures' order. `mode` is `"task"`
+/// (Crawl-v0, with a `controller`) or `"joint"` (JointCrawl-v0, without one).
+pub const ENV_ARGS: [&str; 16] = [
+    "mode",
+    "controller",
+    "control_hz",
+    "physics_dt",
+    "solver_iterations",
+    "pgs_iterations",
+    "friction",
+    "reset_noise_scale",
+    "forward_reward_weight",
+    "forward_speed_cap",
+    "healthy_reward",
+    "ctrl_cost_weight",
+    "tilt_cost_weight",
+    "stability_reward_weight",
+    "width",
+    "height",
+];
+
+/// Everything the keywords configure.
+pub struct EnvArgs {
+    pub options: EnvOptions,
+    pub render: RenderOptions,
+}
+
+fn invalid(name: &str, reason: impl Into<String>) -> PyErr {
+    to_py(Error::invalid(name, reason))
+}
+
+/// A real number (int, float, numpy scalars; not a bool).
+fn real(name: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
+    let x = (!v.is_instance_of::<PyBool>())
+        .then(|| v.extract::<f64>().ok())
+        .flatten();
+    x.ok_or_else(|| invalid(name, format!("must be a real number, got {v}")))
+}
+
+/// A non-negative int (numpy ints included; not a bool).
+fn count(name: &str, v: &Bound<'_, PyAny>) -> PyResult<u64> {
+    if v.is_instance_of::<PyBool>() || !v.hasattr("__index__")? {
+        return Err(invalid(name, format!("must be an int, got {v}")));
+    }
+    v.extract::<u64>()
+        .map_err(|_| invalid(name, format!("must be an int >= 0, got {v}")))
+}
+
+fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
+    v.extract::<String>()
+        .map_err(|_| invalid(name, format!("must be a str, got {v}")))
+}
+
+/// A core error with the option named as the Python argument that sets it: the core's names
+/// are the Python ones but for `control_dt` (Python gives the control rate) and the render
+/// options' `render.` prefix.
+fn renamed(e: Error) -> PyErr {
+    match e {
+        Error::Invalid { what, reason } if what == "control_dt" => to_py(Error::invalid(
+            "control_hz",
+            format!("1/control_hz {reason}"),
+        )),
+        Error::Invalid { what, reason } if what.starts_with("render.") => {
+            to_py(Error::invalid(&what["render.".len()..], reason))
+        }
+        other => to_py(other),
+    }
+}
+
+impl EnvArgs {
+    /// Parses the keywords (`kwargs` may omit any; `render` whether `width`/`height` are
+    /// accepted). Unknown keywords, wrong types and out-of-range values raise
+    /// `littledog.InvalidArgument` naming the argument.
+    pub fn parse(kwargs: Option<&Bound<'_, PyDict>>, render: bool) -> PyResult<EnvArgs> {
+        let mut o = EnvOptions::default();
+        let mut r = RenderOptions::default();
+        let mut task = true;
+        let mut controller = None;
+        if let Some(kwargs) = kwargs {
+            for (k, v) in kwargs.iter() {
+                let key = text("keyword", &k)?;
+                let name = key.as_str();
+                match name {
+                    "mode" => {
+                        task = match text(name, &v)?.as_str() {
+                            "task" => true,
+                            "joint" => false,
+                            m => {
+                                return Err(invalid(
+                                    name,
+                                    format!("must be 'task' or 'joint', got {m:?}"),
+                                ))
+                            }
+                        }
+                    }
+                    "controller" => {
+                        let c = text(name, &v)?;
+                        controller = Some(c.parse::<ControllerKind>().map_err(to_py)?);
+                    }
+                    "control_hz" => {
+                        let hz = real(name, &v)?;
+                        if !(hz.is_finite() && hz > 0.0) {
+                            return Err(invalid(name, format!("must be finite and > 0, got {hz}")));
+                        }
+                        o.sim.control_dt = 1.0 / hz;
+                    }
+                    "physics_dt" => o.sim.physics_dt = real(name, &v)?,
+                    "solver_iterations" => {
+                        o.sim.solver_iterations = count(name, &v)?.try_into().unwrap_or(usize::MAX)
+                    }
+                    "pgs_iterations" => {
+                        o.sim.pgs_iterations = count(name, &v)?.try_into().unwrap_or(usize::MAX)
+                    }
+                    "friction" => o.sim.friction = Some(real(name, &v)?),
+                    "reset_noise_scale" => o.reset_noise_scale = real(name, &v)?,
+                    "forward_reward_weight" => o.reward.forward_reward_weight = real(name, &v)?,
+                    "forward_speed_cap" => o.reward.forward_speed_cap = real(name, &v)?,
+                    "healthy_reward" => o.reward.healthy_reward = real(name, &v)?,
+                    "ctrl_cost_weight" => o.reward.ctrl_cost_weight = real(name, &v)?,
+                    "tilt_cost_weight" => o.reward.tilt_cost_weight = real(name, &v)?,
+                    "stability_reward_weight" => o.reward.stability_reward_weight = real(name, &v)?,
+                    "width" | "height" if render => {
+                        let px = u32::try_from(count(name, &v)?).unwrap_or(u32::MAX);
+                        if name == "width" {
+                            r.width = px;
+                        } else {
+                            r.height = px;
+                        }
+                    }
+                    _ => {
+                        let known: Vec<&str> = ENV_ARGS
+                            .iter()
+                            .copied()
+                            .filter(|a| render || !matches!(*a, "width" | "height"))
+                            .collect();
+                        return Err(invalid(
+                            name,
+                            format!("unknown argument; the arguments are {known:?}"),
+                        ));
+                    }
+                }
+            }
+        }
+        o.mode = match (task, controller) {
+            (true, c) => ActionMode::Task(c.unwrap_or(ControllerKind::Hybrid)),
+            (false, None) => ActionMode::Joint,
+            (false, Some(_)) => {
+                return Err(invalid(
+                    "controller",
+                    "JointCrawl-v0 takes no controller (its actions are joints)",
+                ))
+            }
+        };
+        o.validate().map_err(renamed)?;
+        if render {
+            r.validate().map_err(renamed)?;
+        }
+        Ok(EnvArgs {
+            options: o,
+            render: r,
+        })
+    }
+}
+
+/// `ENV_DEFAULTS`: every keyword but `mode` with the core's default.
+pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let o = EnvOptions::default();
+    let r = RenderOptions::default();
+    let w = &o.reward;
+    let ActionMode::Task(controller) = o.mode else {
+        unreachable!("the default mode is a task mode")
+    };
+    let d = PyDict::new(py);
+    d.set_item("controller", controller.name())?;
+    d.set_item("control_hz", 1.0 / o.sim.control_dt)?;
+    d.set_item("physics_dt", o.sim.physics_dt)?;
+    d.set_item("solver_iterations", o.sim.solver_iterations)?;
+    d.set_item("pgs_iterations", o.sim.pgs_iterations)?;
+    d.set_item(
+        "friction",
+        o.sim.friction.unwrap_or(Model::littledog().friction),
+    )?;
+    d.set_item("reset_noise_scale", o.reset_noise_scale)?;
+    d.set_item("forward_reward_weight", w.forward_reward_weight)?;
+    d.set_item("forward_speed_cap", w.forward_speed_cap)?;
+    d.set_item("healthy_reward", w.healthy_reward)?;
+    d.set_item("ctrl_cost_weight", w.ctrl_cost_weight)?;
+    d.set_item("tilt_cost_weight", w.tilt_cost_weight)?;
+    d.set_item("stability_reward_weight", w.stability_reward_weight)?;
+    d.set_item("width", r.width)?;
+    d.set_item("height", r.height)?;
+    Ok(d)
+}
