@@ -104,6 +104,212 @@ struct Handles {
     ground: ColliderHandle,
 }
 
+/// Height of the body at the zero configuration, before [`Simulation::reset`] places it, m.
+const BUILD_HEIGHT: f32 = 0.2;
+
+/// The solver settings: the options' step and iterations, and the settings docs/DESIGN.md §4
+/// explains (friction in the bias pass, one stabilisation pass, no contact recycling, the
+/// stiffer static contacts).
+fn configure_solver(ip: &mut IntegrationParameters, options: &SimOptions) {
+    ip.dt = options.physics_dt as f32;
+    ip.num_solver_iterations = options.solver_iterations;
+    ip.num_internal_pgs_iterations = options.pgs_iterations;
+    ip.friction_in_bias_pass = true;
+    ip.num_internal_stabilization_iterations = 1;
+    ip.contact_recycling = false;
+    ip.static_contact_softness.natural_frequency = CONTACT_NATURAL_FREQUENCY;
+}
+
+/// The flat ground: a fixed box whose top face is z = 0.
+fn add_ground(world: &mut PhysicsWorld, friction: f32) -> ColliderHandle {
+    let ground_body = world
+        .bodies
+        .insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.5)));
+    world.colliders.insert_with_parent(
+        ColliderBuilder::cuboid(100.0, 100.0, 0.5)
+            .friction(friction)
+            .collision_groups(InteractionGroups::new(
+                GROUND_GROUP,
+                Group::ALL,
+                InteractionTestMode::And,
+            )),
+        ground_body,
+        &mut world.bodies,
+    )
+}
+
+fn mass_properties(i: &crate::model::Inertial) -> MassProperties {
+    MassProperties::new(v32(&i.com), i.mass as f32, v32(&i.inertia))
+}
+
+/// The floating body (the multibody's root).
+fn add_body(world: &mut PhysicsWorld, model: &Model) -> RigidBodyHandle {
+    world.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .translation(Vector::new(0.0, 0.0, BUILD_HEIGHT))
+            .can_sleep(false)
+            .additional_mass_properties(mass_properties(&model.body)),
+    )
+}
+
+/// A massless sensor that reports overlapping the ground.
+fn sensor(shape: ColliderBuilder) -> ColliderBuilder {
+    shape
+        .density(0.0)
+        .sensor(true)
+        .collision_groups(InteractionGroups::new(
+            SENSOR_GROUP,
+            GROUND_GROUP,
+            InteractionTestMode::And,
+        ))
+}
+
+/// The 12 leg joints as they are inserted, in the chosen [`JointModel`].
+struct JointsBuilder {
+    model: JointModel,
+    multibody: Vec<MultibodyJointHandle>,
+    impulse: Vec<ImpulseJointHandle>,
+}
+
+impl JointsBuilder {
+    fn new(model: JointModel) -> JointsBuilder {
+        JointsBuilder {
+            model,
+            multibody: Vec::with_capacity(NUM_JOINTS),
+            impulse: Vec::with_capacity(NUM_JOINTS),
+        }
+    }
+
+    fn insert(
+        &mut self,
+        world: &mut PhysicsWorld,
+        parent: RigidBodyHandle,
+        child: RigidBodyHandle,
+        joint: RevoluteJointBuilder,
+    ) -> Result<(), Error> {
+        match self.model {
+            JointModel::Multibody => self.multibody.push(
+                world
+                    .multibody_joints
+                    .insert(parent, child, joint, true)
+                    .ok_or_else(|| Error::invalid("model", "multibody joint would close a loop"))?,
+            ),
+            JointModel::Impulse => self
+                .impulse
+                .push(world.impulse_joints.insert(parent, child, joint, true)),
+        }
+        Ok(())
+    }
+
+    fn finish(self) -> Joints {
+        match self.model {
+            JointModel::Multibody => {
+                Joints::Multibody(self.multibody.try_into().expect("12 joints"))
+            }
+            JointModel::Impulse => Joints::Impulse(self.impulse.try_into().expect("12 joints")),
+        }
+    }
+}
+
+/// What [`add_leg`] made for one leg.
+struct LegHandles {
+    /// Hip-roll link, upper leg, lower leg.
+    links: [RigidBodyHandle; JOINTS_PER_LEG],
+    foot_body: RigidBodyHandle,
+    foot: ColliderHandle,
+    knee_sensor: ColliderHandle,
+}
+
+/// One leg at the zero configuration: its three links and servoed revolute joints, its foot
+/// (a [`FOOT_MASS`] body with the ball collider, welded to the lower leg: module doc) and its
+/// knee sensor.
+fn add_leg(
+    world: &mut PhysicsWorld,
+    joints: &mut JointsBuilder,
+    model: &Model,
+    leg: Leg,
+    body: RigidBodyHandle,
+    friction: f32,
+) -> Result<LegHandles, Error> {
+    let p = model.leg(leg);
+    let root = Vector::new(0.0, 0.0, BUILD_HEIGHT);
+    let origins = [
+        root + v32(&p.hip_position),
+        root + v32(&(p.hip_position + p.roll_to_pitch)),
+        root + v32(&(p.hip_position + p.roll_to_pitch + p.pitch_to_knee)),
+    ];
+    // The lower leg without its foot: same total mass and COM.
+    let lower_mass = p.lower.mass - FOOT_MASS;
+    let lower = crate::model::Inertial {
+        mass: lower_mass,
+        com: (p.lower.com * p.lower.mass - p.knee_to_foot * FOOT_MASS) / lower_mass,
+        inertia: p.lower.inertia,
+    };
+    let inertials = [p.hip, p.upper, lower];
+    let links: [RigidBodyHandle; JOINTS_PER_LEG] = std::array::from_fn(|k| {
+        world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(origins[k])
+                .can_sleep(false)
+                .additional_mass_properties(mass_properties(&inertials[k])),
+        )
+    });
+    let parents = [body, links[0], links[1]];
+    for k in 0..JOINTS_PER_LEG {
+        let (kp, kd) = (model.servo.kp[k], model.servo.kd[k]);
+        let joint = RevoluteJointBuilder::new(joint_axis(k))
+            .local_anchor1(v32(&joint_anchor(p, k)))
+            .local_anchor2(Vector::ZERO)
+            .limits([p.lower_limits[k] as f32, p.upper_limits[k] as f32])
+            .motor_model(MotorModel::ForceBased)
+            .motor_position(p.home[k] as f32, kp as f32, kd as f32)
+            .motor_max_force(model.servo.torque_limit as f32);
+        joints.insert(world, parents[k], links[k], joint)?;
+    }
+    let foot_inertia = (0.4 * FOOT_MASS * model.foot_radius * model.foot_radius) as f32;
+    let foot_body = world.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .translation(origins[2] + v32(&p.knee_to_foot))
+            .can_sleep(false)
+            .additional_mass_properties(MassProperties::new(
+                Vector::ZERO,
+                FOOT_MASS as f32,
+                Vector::splat(foot_inertia),
+            )),
+    );
+    let foot = world.colliders.insert_with_parent(
+        ColliderBuilder::ball(model.foot_radius as f32)
+            .density(0.0)
+            .friction(friction)
+            .collision_groups(InteractionGroups::new(
+                FOOT_GROUP,
+                GROUND_GROUP,
+                InteractionTestMode::And,
+            )),
+        foot_body,
+        &mut world.bodies,
+    );
+    world.impulse_joints.insert(
+        links[2],
+        foot_body,
+        FixedJointBuilder::new()
+            .local_anchor1(v32(&p.knee_to_foot))
+            .local_anchor2(Vector::ZERO),
+        true,
+    );
+    let knee_sensor = world.colliders.insert_with_parent(
+        sensor(ColliderBuilder::ball(KNEE_SENSOR_RADIUS as f32)),
+        links[2],
+        &mut world.bodies,
+    );
+    Ok(LegHandles {
+        links,
+        foot_body,
+        foot,
+        knee_sensor,
+    })
+}
+
 /// A LittleDog standing on flat ground, stepped at the control rate.
 pub struct Simulation {
     world: PhysicsWorld,
@@ -138,7 +344,10 @@ impl Simulation {
         Ok(sim)
     }
 
-    /// A fresh world with the robot at its zero configuration.
+    /// A fresh world with the robot at its zero configuration (legs straight down; the home
+    /// pose is applied by [`Simulation::reset`]). Bodies, colliders and joints are inserted in
+    /// a fixed order (the ground, the body, then leg by leg), which is rapier's solver order:
+    /// the same order gives the same trajectory, bit for bit.
     fn build(
         model: &Model,
         options: &SimOptions,
@@ -146,184 +355,37 @@ impl Simulation {
         let friction = options.friction.unwrap_or(model.friction) as f32;
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -model.gravity as f32);
-        {
-            let ip = &mut world.integration_parameters;
-            ip.dt = options.physics_dt as f32;
-            ip.num_solver_iterations = options.solver_iterations;
-            ip.num_internal_pgs_iterations = options.pgs_iterations;
-            ip.friction_in_bias_pass = true;
-            ip.num_internal_stabilization_iterations = 1;
-            ip.contact_recycling = false;
-            ip.static_contact_softness.natural_frequency = CONTACT_NATURAL_FREQUENCY;
-        }
-        let ground_body = world
-            .bodies
-            .insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.5)));
-        let ground = world.colliders.insert_with_parent(
-            ColliderBuilder::cuboid(100.0, 100.0, 0.5)
-                .friction(friction)
-                .collision_groups(InteractionGroups::new(
-                    GROUND_GROUP,
-                    Group::ALL,
-                    InteractionTestMode::And,
-                )),
-            ground_body,
-            &mut world.bodies,
-        );
-        let inertial = |i: &crate::model::Inertial| {
-            MassProperties::new(v32(&i.com), i.mass as f32, v32(&i.inertia))
-        };
-        let z0 = 0.2f32;
-        let body = world.bodies.insert(
-            RigidBodyBuilder::dynamic()
-                .translation(Vector::new(0.0, 0.0, z0))
-                .can_sleep(false)
-                .additional_mass_properties(inertial(&model.body)),
-        );
-        let sensor = |shape: ColliderBuilder| {
-            shape
-                .density(0.0)
-                .sensor(true)
-                .collision_groups(InteractionGroups::new(
-                    SENSOR_GROUP,
-                    GROUND_GROUP,
-                    InteractionTestMode::And,
-                ))
-        };
-        let half = model.body_size / 2.0;
+        configure_solver(&mut world.integration_parameters, options);
+        let ground = add_ground(&mut world, friction);
+        let body = add_body(&mut world, model);
         let mut sensors = vec![world.colliders.insert_with_parent(
             sensor(ColliderBuilder::cuboid(
-                half.x as f32,
-                half.y as f32,
-                half.z as f32,
+                (model.body_size.x / 2.0) as f32,
+                (model.body_size.y / 2.0) as f32,
+                (model.body_size.z / 2.0) as f32,
             )),
             body,
             &mut world.bodies,
         )];
-        let mut mb_joints = Vec::with_capacity(NUM_JOINTS);
-        let mut imp_joints = Vec::with_capacity(NUM_JOINTS);
-        let mut all_links = Vec::with_capacity(NUM_JOINTS);
-        let mut feet = Vec::with_capacity(NUM_LEGS);
-        let mut lower_links = Vec::with_capacity(NUM_LEGS);
-        let mut foot_bodies = Vec::with_capacity(NUM_LEGS);
-        let mut kp = JointVector::zeros();
-        let mut kd = JointVector::zeros();
+        let mut joints = JointsBuilder::new(options.joints);
+        let mut legs = Vec::with_capacity(NUM_LEGS);
         for leg in Leg::ALL {
-            let p = model.leg(leg);
-            // Zero configuration (legs straight down); the home pose is applied by reset().
-            let root = Vector::new(0.0, 0.0, z0);
-            let origins = [
-                root + v32(&p.hip_position),
-                root + v32(&(p.hip_position + p.roll_to_pitch)),
-                root + v32(&(p.hip_position + p.roll_to_pitch + p.pitch_to_knee)),
-            ];
-            // The lower leg without its foot: same total mass and COM.
-            let lower_mass = p.lower.mass - FOOT_MASS;
-            let lower = crate::model::Inertial {
-                mass: lower_mass,
-                com: (p.lower.com * p.lower.mass - p.knee_to_foot * FOOT_MASS) / lower_mass,
-                inertia: p.lower.inertia,
-            };
-            let links: Vec<RigidBodyHandle> = [p.hip, p.upper, lower]
-                .iter()
-                .zip(origins)
-                .map(|(i, o)| {
-                    world.bodies.insert(
-                        RigidBodyBuilder::dynamic()
-                            .translation(o)
-                            .can_sleep(false)
-                            .additional_mass_properties(inertial(i)),
-                    )
-                })
-                .collect();
-            let parents = [body, links[0], links[1]];
-            all_links.extend_from_slice(&links);
-            for k in 0..JOINTS_PER_LEG {
-                let axis = joint_axis(k);
-                let (kp_k, kd_k) = (model.servo.kp[k], model.servo.kd[k]);
-                let joint = RevoluteJointBuilder::new(axis)
-                    .local_anchor1(v32(&joint_anchor(p, k)))
-                    .local_anchor2(Vector::ZERO)
-                    .limits([p.lower_limits[k] as f32, p.upper_limits[k] as f32])
-                    .motor_model(MotorModel::ForceBased)
-                    .motor_position(p.home[k] as f32, kp_k as f32, kd_k as f32)
-                    .motor_max_force(model.servo.torque_limit as f32);
-                match options.joints {
-                    JointModel::Multibody => mb_joints.push(
-                        world
-                            .multibody_joints
-                            .insert(parents[k], links[k], joint, true)
-                            .ok_or_else(|| {
-                                Error::invalid("model", "multibody joint would close a loop")
-                            })?,
-                    ),
-                    JointModel::Impulse => {
-                        imp_joints.push(
-                            world
-                                .impulse_joints
-                                .insert(parents[k], links[k], joint, true),
-                        );
-                    }
-                }
-                kp[leg.first_joint() + k] = kp_k;
-                kd[leg.first_joint() + k] = kd_k;
-            }
-            let foot_inertia = (0.4 * FOOT_MASS * model.foot_radius * model.foot_radius) as f32;
-            let foot_body = world.bodies.insert(
-                RigidBodyBuilder::dynamic()
-                    .translation(origins[2] + v32(&p.knee_to_foot))
-                    .can_sleep(false)
-                    .additional_mass_properties(MassProperties::new(
-                        Vector::ZERO,
-                        FOOT_MASS as f32,
-                        Vector::splat(foot_inertia),
-                    )),
-            );
-            feet.push(
-                world.colliders.insert_with_parent(
-                    ColliderBuilder::ball(model.foot_radius as f32)
-                        .density(0.0)
-                        .friction(friction)
-                        .collision_groups(InteractionGroups::new(
-                            FOOT_GROUP,
-                            GROUND_GROUP,
-                            InteractionTestMode::And,
-                        )),
-                    foot_body,
-                    &mut world.bodies,
-                ),
-            );
-            world.impulse_joints.insert(
-                links[2],
-                foot_body,
-                FixedJointBuilder::new()
-                    .local_anchor1(v32(&p.knee_to_foot))
-                    .local_anchor2(Vector::ZERO),
-                true,
-            );
-            lower_links.push(links[2]);
-            foot_bodies.push(foot_body);
-            sensors.push(world.colliders.insert_with_parent(
-                sensor(ColliderBuilder::ball(KNEE_SENSOR_RADIUS as f32)),
-                links[2],
-                &mut world.bodies,
-            ));
+            let handles = add_leg(&mut world, &mut joints, model, leg, body, friction)?;
+            sensors.push(handles.knee_sensor);
+            legs.push(handles);
         }
         let handles = Handles {
             body,
-            lower_links: lower_links.try_into().expect("4 lower legs"),
-            foot_bodies: foot_bodies.try_into().expect("4 feet"),
-            links: all_links.try_into().expect("12 links"),
-            joints: match options.joints {
-                JointModel::Multibody => {
-                    Joints::Multibody(mb_joints.try_into().expect("12 joints"))
-                }
-                JointModel::Impulse => Joints::Impulse(imp_joints.try_into().expect("12 joints")),
-            },
-            feet: feet.try_into().expect("4 feet"),
+            lower_links: std::array::from_fn(|i| legs[i].links[2]),
+            foot_bodies: std::array::from_fn(|i| legs[i].foot_body),
+            links: std::array::from_fn(|j| legs[j / JOINTS_PER_LEG].links[j % JOINTS_PER_LEG]),
+            joints: joints.finish(),
+            feet: std::array::from_fn(|i| legs[i].foot),
             sensors,
             ground,
         };
+        let kp = JointVector::from_fn(|j, _| model.servo.kp[j % JOINTS_PER_LEG]);
+        let kd = JointVector::from_fn(|j, _| model.servo.kd[j % JOINTS_PER_LEG]);
         Ok((world, handles, kp, kd))
     }
 
@@ -379,85 +441,14 @@ impl Simulation {
         let kin = Kinematics::new(&self.model, q);
         let lowest = kin.feet.iter().map(|f| f.z).fold(f64::INFINITY, f64::min);
         let z = -lowest + self.model.foot_radius + PLACEMENT_GAP;
-        let orientation = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
-        let w = &mut self.world;
-        {
-            let b = &mut w.bodies[self.handles.body];
-            b.set_position(
-                Pose::from_parts(Vector::new(x as f32, y as f32, z as f32), q32(&orientation)),
-                true,
-            );
-            b.set_linvel(Vector::ZERO, true);
-            b.set_angvel(Vector::ZERO, true);
-        }
+        self.place_body(&Vector3::new(x, y, z), yaw);
         match &self.handles.joints {
-            Joints::Multibody(joints) => {
-                for (j, h) in joints.iter().enumerate() {
-                    let (mb, id) = w.multibody_joints.get_mut(*h).expect("joint handle");
-                    let link = mb.link_mut(id).expect("link");
-                    let current = link.joint.coords()[3];
-                    link.joint.apply_displacement(&[q[j] as f32 - current]);
-                    link.joint.data.set_motor(
-                        JointAxis::AngX,
-                        q[j] as f32,
-                        0.0,
-                        self.kp[j] as f32,
-                        self.kd[j] as f32,
-                    );
-                }
-                let (mb, _) = w.multibody_joints.get_mut(joints[0]).expect("joint handle");
-                mb.damping_mut().fill(0.0);
-                mb.generalized_velocity_mut().fill(0.0);
-                mb.forward_kinematics(&w.bodies, true);
-                mb.update_rigid_bodies(&mut w.bodies, true);
-            }
-            Joints::Impulse(joints) => {
-                // Forward kinematics by hand: child = parent · (anchor, rotation about the
-                // axis by q) (the child's anchor is its origin and both joint frames share
-                // the rotation taking x to the axis).
-                let root = *w.bodies[self.handles.body].position();
-                for leg in Leg::ALL {
-                    let p = self.model.leg(leg);
-                    let mut parent = root;
-                    for k in 0..JOINTS_PER_LEG {
-                        let j = leg.first_joint() + k;
-                        let pose = parent
-                            * Pose::from_parts(
-                                v32(&joint_anchor(p, k)),
-                                Rotation::from_axis_angle(joint_axis(k), q[j] as f32),
-                            );
-                        let b = &mut w.bodies[self.handles.links[j]];
-                        b.set_position(pose, true);
-                        b.set_linvel(Vector::ZERO, true);
-                        b.set_angvel(Vector::ZERO, true);
-                        parent = pose;
-                    }
-                }
-                for (j, h) in joints.iter().enumerate() {
-                    w.impulse_joints
-                        .get_mut(*h, true)
-                        .expect("joint handle")
-                        .data
-                        .set_motor(
-                            JointAxis::AngX,
-                            q[j] as f32,
-                            0.0,
-                            self.kp[j] as f32,
-                            self.kd[j] as f32,
-                        );
-                }
-            }
+            Joints::Multibody(_) => self.pose_multibody(q),
+            Joints::Impulse(_) => self.pose_impulse_links(q),
         }
-        for leg in Leg::ALL {
-            let i = leg.index();
-            let lower = *w.bodies[self.handles.lower_links[i]].position();
-            let foot = lower * Pose::from_translation(v32(&self.model.leg(leg).knee_to_foot));
-            let b = &mut w.bodies[self.handles.foot_bodies[i]];
-            b.set_position(foot, true);
-            b.set_linvel(Vector::ZERO, true);
-            b.set_angvel(Vector::ZERO, true);
-        }
+        self.place_feet();
         // A zero-length step applies the new poses and runs collision detection.
+        let w = &mut self.world;
         let dt = w.integration_parameters.dt;
         w.integration_parameters.dt = 0.0;
         w.step();
@@ -468,6 +459,97 @@ impl Simulation {
         };
         self.read_state(0.0, [Vector3::zeros(); NUM_LEGS], 0);
         Ok(())
+    }
+
+    /// Puts the body at `position`, level at `yaw`, at rest.
+    fn place_body(&mut self, position: &Vector3<f64>, yaw: f64) {
+        let orientation = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
+        let b = &mut self.world.bodies[self.handles.body];
+        b.set_position(Pose::from_parts(v32(position), q32(&orientation)), true);
+        b.set_linvel(Vector::ZERO, true);
+        b.set_angvel(Vector::ZERO, true);
+    }
+
+    /// Multibody joints: sets the coordinates to `q` and the servo targets to `q`, removes the
+    /// multibody's default damping, zeroes its velocity, and moves the links to match.
+    fn pose_multibody(&mut self, q: &JointVector) {
+        let Joints::Multibody(joints) = &self.handles.joints else {
+            return;
+        };
+        let w = &mut self.world;
+        for (j, h) in joints.iter().enumerate() {
+            let (mb, id) = w.multibody_joints.get_mut(*h).expect("joint handle");
+            let link = mb.link_mut(id).expect("link");
+            let current = link.joint.coords()[3];
+            link.joint.apply_displacement(&[q[j] as f32 - current]);
+            link.joint.data.set_motor(
+                JointAxis::AngX,
+                q[j] as f32,
+                0.0,
+                self.kp[j] as f32,
+                self.kd[j] as f32,
+            );
+        }
+        let (mb, _) = w.multibody_joints.get_mut(joints[0]).expect("joint handle");
+        mb.damping_mut().fill(0.0);
+        mb.generalized_velocity_mut().fill(0.0);
+        mb.forward_kinematics(&w.bodies, true);
+        mb.update_rigid_bodies(&mut w.bodies, true);
+    }
+
+    /// Impulse joints: places every link at joint angles `q` by hand (child = parent ·
+    /// (anchor, rotation about the axis by q); the child's anchor is its origin and both joint
+    /// frames share the rotation taking x to the axis), at rest, with servo targets `q`.
+    fn pose_impulse_links(&mut self, q: &JointVector) {
+        let Joints::Impulse(joints) = &self.handles.joints else {
+            return;
+        };
+        let w = &mut self.world;
+        let root = *w.bodies[self.handles.body].position();
+        for leg in Leg::ALL {
+            let p = self.model.leg(leg);
+            let mut parent = root;
+            for k in 0..JOINTS_PER_LEG {
+                let j = leg.first_joint() + k;
+                let pose = parent
+                    * Pose::from_parts(
+                        v32(&joint_anchor(p, k)),
+                        Rotation::from_axis_angle(joint_axis(k), q[j] as f32),
+                    );
+                let b = &mut w.bodies[self.handles.links[j]];
+                b.set_position(pose, true);
+                b.set_linvel(Vector::ZERO, true);
+                b.set_angvel(Vector::ZERO, true);
+                parent = pose;
+            }
+        }
+        for (j, h) in joints.iter().enumerate() {
+            w.impulse_joints
+                .get_mut(*h, true)
+                .expect("joint handle")
+                .data
+                .set_motor(
+                    JointAxis::AngX,
+                    q[j] as f32,
+                    0.0,
+                    self.kp[j] as f32,
+                    self.kd[j] as f32,
+                );
+        }
+    }
+
+    /// Puts each foot body at its lower leg's foot point, at rest.
+    fn place_feet(&mut self) {
+        let w = &mut self.world;
+        for leg in Leg::ALL {
+            let i = leg.index();
+            let lower = *w.bodies[self.handles.lower_links[i]].position();
+            let foot = lower * Pose::from_translation(v32(&self.model.leg(leg).knee_to_foot));
+            let b = &mut w.bodies[self.handles.foot_bodies[i]];
+            b.set_position(foot, true);
+            b.set_linvel(Vector::ZERO, true);
+            b.set_angvel(Vector::ZERO, true);
+        }
     }
 
     /// One control period: the servos track `command`'s position targets (with its velocity
