@@ -52,6 +52,10 @@ pub(super) mod size {
     /// Grid lines fade out with depth where their squares shrink on screen from the second
     /// value (full intensity) to the first (invisible), px.
     pub const GRID_FADE_PX: (f64, f64) = (2.0, 6.0);
+    /// The grid's fade is drawn in this many steps of constant opacity, each within half a
+    /// step (1/64) of the exact intensity: under one 8-bit level of the contrast between the
+    /// major lines and the ground.
+    pub const GRID_FADE_STEPS: usize = 32;
     /// Hip-roll link (roll → pitch joint) thickness, m.
     pub const HIP_WIDTH: f64 = 0.016;
     /// Upper leg (pitch joint → knee) thickness, m.
