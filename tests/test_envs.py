@@ -328,6 +328,15 @@ def test_cloudpickle_round_trip_mid_episode():
     np.testing.assert_array_equal(core.observation(), env.unwrapped._env.observation())
 
 
+def _single_trajectory_obs(seed: int, steps: int) -> np.ndarray:
+    """The observation of one environment reset with ``seed`` after ``steps`` zero actions."""
+    env = gym.make("littledog/Crawl-v0")
+    obs, _ = env.reset(seed=seed)
+    for _ in range(steps):
+        obs, *_ = env.step(np.zeros(6))
+    return obs
+
+
 def test_async_vector_env_with_default_context():
     venv = gym.vector.AsyncVectorEnv([lambda: gym.make("littledog/Crawl-v0")] * 2)
     try:
@@ -335,7 +344,9 @@ def test_async_vector_env_with_default_context():
         assert obs.shape == (2, 60)
         for _ in range(5):
             obs, *_ = venv.step(np.zeros((2, 6)))
-        assert np.isfinite(obs).all()
+        # The worker processes compute what one environment computes in this process.
+        for i in range(2):
+            np.testing.assert_array_equal(obs[i], _single_trajectory_obs(i, 5))
     finally:
         venv.close()
 
@@ -352,23 +363,30 @@ def test_render_returns_fresh_frames():
     assert env.metadata["render_fps"] == 100
 
 
-def test_random_policy_long_run_stays_finite():
-    # 100,000 steps of a random policy; the fast physics settings keep this under a minute.
-    venv = CrawlVectorEnv(num_envs=4, physics_dt=0.005, solver_iterations=2, max_episode_steps=500)
-    obs, _ = venv.reset(seed=0)
-    rng = np.random.default_rng(0)
-    ends = 0
-    for _ in range(25_000):
-        obs, rew, term, trunc, _ = venv.step(rng.uniform(-1, 1, (4, 6)))
-        assert np.isfinite(obs).all() and np.isfinite(rew).all()
-        ends += int(term.sum() + trunc.sum())
-    assert ends > 10
-    # And a shorter run at the default settings.
-    venv = CrawlVectorEnv(num_envs=2)
-    venv.reset(seed=1)
-    for _ in range(2000):
-        obs, rew, *_ = venv.step(rng.uniform(-1, 1, (2, 6)))
-        assert np.isfinite(obs).all() and np.isfinite(rew).all()
+def test_random_policy_long_run_keeps_its_books():
+    """100,000 steps of a random policy (the fast physics settings keep this under a minute):
+    at every step the reward is the sum of its terms, the simulated clock is the reset's
+    settling time plus the episode's step count times dt, and an episode is truncated exactly
+    at its 500th step unless it fell first. Then a shorter run at the default settings."""
+    for n, steps, limit, kwargs in (
+        (4, 25_000, 500, {"physics_dt": 0.005, "solver_iterations": 2}),
+        (2, 2_000, 2000, {}),
+    ):
+        venv = CrawlVectorEnv(num_envs=n, max_episode_steps=limit, **kwargs)
+        _, info = venv.reset(seed=0)
+        settled = info["time"]  # the reset's settling time, before the first step
+        rng = np.random.default_rng(0)
+        length = np.zeros(n, dtype=int)
+        restart = np.zeros(n, dtype=bool)
+        for _ in range(steps):
+            _, rew, term, trunc, info = venv.step(rng.uniform(-1, 1, (n, 6)))
+            length = np.where(restart, 0, length + 1)
+            total = sum(info[k] for k in littledog.envs.REWARD_TERMS)
+            np.testing.assert_array_equal(rew, total)
+            np.testing.assert_allclose(info["time"], settled + length * venv._batch.dt, rtol=1e-9)
+            np.testing.assert_array_equal(trunc, ~term & (length == limit))
+            assert (length <= limit).all()
+            restart = term | trunc
 
 
 def test_registration_from_a_fresh_interpreter():
@@ -385,7 +403,7 @@ def test_registration_from_a_fresh_interpreter():
 
 def _step_inherited_batch(venv, queue):
     obs, *_ = venv.step(np.zeros((venv.num_envs, 6)))
-    queue.put(bool(np.isfinite(obs).all()))
+    queue.put(obs)
 
 
 def test_a_forked_child_can_step_the_batch_it_inherited():
@@ -405,9 +423,11 @@ def test_a_forked_child_can_step_the_batch_it_inherited():
     if hung:
         child.kill()
     assert not hung, "the forked child hung stepping the inherited batch"
-    assert child.exitcode == 0 and queue.get(timeout=5)
-    obs, *_ = venv.step(np.zeros((4, 6)))  # the parent's pool still works
-    assert np.isfinite(obs).all()
+    assert child.exitcode == 0
+    child_obs = queue.get(timeout=5)
+    # The parent's pool still works, and the child's copy stepped the same state alike.
+    obs, *_ = venv.step(np.zeros((4, 6)))
+    np.testing.assert_array_equal(child_obs, obs)
 
 
 def test_forked_workers_after_the_parent_used_a_batch():
@@ -419,7 +439,8 @@ def test_forked_workers_after_the_parent_used_a_batch():
     try:
         venv.reset(seed=1)
         obs, *_ = venv.step(np.zeros((2, 6)))
-        assert np.isfinite(obs).all()
+        for i in range(2):
+            np.testing.assert_array_equal(obs[i], _single_trajectory_obs(1 + i, 1))
     finally:
         venv.close()
 

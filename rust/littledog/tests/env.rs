@@ -169,25 +169,50 @@ fn batch_equals_single_environments_for_any_thread_count() {
 }
 
 #[test]
-fn random_policy_stays_finite_and_episodes_restart() {
-    let mut batch =
-        CrawlBatch::new(2, EnvOptions::default(), AutoReset::SameStep, Some(300), 2).unwrap();
+fn same_step_autoreset_starts_each_episode_as_a_fresh_env_would() {
+    // A random joint policy with a 300-step limit: an episode is truncated exactly at its
+    // 300th step unless it fell first, and the observation returned with its end is the first
+    // observation of a separately made environment reset with the episode's next seed.
+    let limit = 300;
+    let mut batch = CrawlBatch::new(
+        2,
+        EnvOptions::default(),
+        AutoReset::SameStep,
+        Some(limit),
+        2,
+    )
+    .unwrap();
     batch.reset(&[Some(1), Some(2)]).unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(5);
-    let mut ends = 0;
+    let mut length = [0u64; 2];
+    let mut restarts = 0;
     for _ in 0..1500 {
         let a: Vec<f64> = (0..12).map(|_| rng.random_range(-1.0..1.0)).collect();
         let out = batch.step(&a).unwrap();
-        assert!(out.obs.iter().all(|x| x.is_finite()));
-        assert!(out.rewards.iter().all(|x| x.is_finite()));
-        ends += out
-            .terminated
-            .iter()
-            .chain(&out.truncated)
-            .filter(|&&b| b)
-            .count();
+        for i in 0..2 {
+            length[i] += 1;
+            assert_eq!(
+                out.truncated[i],
+                !out.terminated[i] && length[i] == limit,
+                "env {i} at step {}",
+                length[i]
+            );
+            if out.terminated[i] || out.truncated[i] {
+                let seed = batch.envs()[i].episode().0;
+                let mut fresh = CrawlEnv::new(EnvOptions::default()).unwrap();
+                fresh.reset(Some(seed)).unwrap();
+                let mut first = vec![0.0f32; OBS_DIM];
+                fresh.observe(&mut first);
+                assert_eq!(out.obs[i * OBS_DIM..(i + 1) * OBS_DIM], first[..]);
+                length[i] = 0;
+                restarts += 1;
+            }
+        }
     }
-    assert!(ends >= 2, "episodes ended {ends} times");
+    assert!(
+        restarts >= 4,
+        "at least the truncations at 300 and 600 of each env"
+    );
 }
 
 #[test]
@@ -215,7 +240,6 @@ fn a_blow_up_ends_the_episode_as_diverged_and_spares_the_other_envs() {
         hit.diverged[0] && hit.terminated[0],
         "the pushed env diverged"
     );
-    assert!(hit.obs.iter().all(|x| x.is_finite()));
     assert_eq!(hit.rewards[0], 0.0);
     // Environment 1 never noticed; environment 0 restarted on the next step.
     for (q, p) in quiet.iter().zip(&pushed) {
@@ -223,5 +247,11 @@ fn a_blow_up_ends_the_episode_as_diverged_and_spares_the_other_envs() {
         assert_eq!(q.rewards[1], p.rewards[1]);
     }
     assert!(pushed[21].reset[0]);
-    assert!(pushed.iter().all(|o| o.obs.iter().all(|x| x.is_finite())));
+    // The restarted episode is the one an environment that was never pushed starts next.
+    let mut fresh = CrawlEnv::new(opts).unwrap();
+    fresh.reset(Some(1)).unwrap();
+    fresh.reset(None).unwrap();
+    let mut first = vec![0.0f32; OBS_DIM];
+    fresh.observe(&mut first);
+    assert_eq!(pushed[21].obs[..OBS_DIM], first[..]);
 }

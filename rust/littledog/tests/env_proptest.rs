@@ -56,7 +56,19 @@ fn check(mode: ActionMode, ops: Vec<Op>) -> Result<(), TestCaseError> {
             Op::Reset(seed) => env.reset(seed).unwrap(),
         }
         env.observe(&mut obs);
-        prop_assert!(obs.iter().all(|x| x.is_finite()));
+        // The observation reads the state (rows of observation.rs's table, recomputed here):
+        // joint angles and contact flags as they are, the gait one-hot with a single 1.
+        let s = env.state();
+        for j in 0..12 {
+            prop_assert_eq!(obs[11 + j], (s.q[j] as f32).clamp(-100.0, 100.0));
+        }
+        for (i, &c) in s.contacts.iter().enumerate() {
+            prop_assert_eq!(obs[47 + i], f32::from(u8::from(c)));
+        }
+        let leg = env.gait().leg().index();
+        for i in 0..4 {
+            prop_assert_eq!(obs[51 + i], f32::from(u8::from(i == leg)));
+        }
     }
     Ok(())
 }

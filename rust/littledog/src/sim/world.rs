@@ -457,7 +457,12 @@ impl Simulation {
             q_target: *q,
             ..SimState::default()
         };
-        self.read_state(0.0, [Vector3::zeros(); NUM_LEGS], 0);
+        if !self.read_state(0.0, [Vector3::zeros(); NUM_LEGS], 0) {
+            return Err(Error::invalid(
+                "q",
+                "the placed robot reads out non-finite values",
+            ));
+        }
         Ok(())
     }
 
@@ -628,13 +633,22 @@ impl Simulation {
         }
         let time = self.state.time + n as f64 * self.options.physics_dt;
         let mean = force_sum.map(|f| f / n as f64);
+        let targets = (self.state.q_target, self.state.qdot_target);
         self.state.q_target = *q_target;
         self.state.qdot_target = *qdot_target;
-        self.read_state(time, mean, n);
+        if !self.read_state(time, mean, n) {
+            // Joints or contact forces blew up while the body stayed finite: a blow-up too,
+            // and the readout stays the last finite one.
+            (self.state.q_target, self.state.qdot_target) = targets;
+            self.state.diverged = true;
+            self.state.time = time;
+        }
         Ok(())
     }
 
-    fn read_state(&mut self, time: f64, forces: [Vector3<f64>; NUM_LEGS], substeps: usize) {
+    /// Reads the world into the state; returns false, writing nothing, if the readout has a
+    /// NaN or infinite value.
+    fn read_state(&mut self, time: f64, forces: [Vector3<f64>; NUM_LEGS], substeps: usize) -> bool {
         let w = &self.world;
         let b = &w.bodies[self.handles.body];
         let mut q = JointVector::zeros();
@@ -659,6 +673,15 @@ impl Simulation {
             let elapsed = substeps as f64 * self.options.physics_dt;
             qdot = (q - self.state.q) / elapsed;
         }
+        let finite = q.iter().chain(qdot.iter()).all(|x| x.is_finite())
+            && forces.iter().all(|f| f.iter().all(|x| x.is_finite()))
+            && b.translation().is_finite()
+            && b.rotation().is_finite()
+            && b.linvel().is_finite()
+            && b.angvel().is_finite();
+        if !finite {
+            return false;
+        }
         let non_foot_contact = self
             .handles
             .sensors
@@ -680,5 +703,6 @@ impl Simulation {
         s.foot_forces = forces;
         s.non_foot_contact = non_foot_contact;
         s.update_derived(&self.model);
+        true
     }
 }
