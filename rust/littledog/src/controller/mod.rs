@@ -272,4 +272,30 @@ impl<'a> StepContext<'a> {
     }
 }
 
+impl StepContext<'_> {
+    /// The step's solution from the joint rates `qdot` the task hierarchy gave (with the
+    /// joints the limit task held): q̇ scaled down uniformly to the joint speed limits when
+    /// they are on ([`joint_limits::speed_scale`]).
+    pub fn solution(
+        &self,
+        model: &Model,
+        limits: &JointLimitOptions,
+        qdot: JointVector,
+        limited: [bool; NUM_JOINTS],
+    ) -> Solution {
+        let scale = if limits.speed_limits {
+            joint_limits::speed_scale(model, &qdot)
+        } else {
+            1.0
+        };
+        Solution {
+            qdot: qdot * scale,
+            com_velocity: self.com_velocity,
+            swing_velocity: self.swing_velocity,
+            limited,
+            speed_scale: scale,
+        }
+    }
+}
+
 crate::names::public_names!(ControllerKind, "controller");

@@ -10,7 +10,7 @@
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
-use super::joint_limits::{solve_with_limits, speed_scale, LockedJoints};
+use super::joint_limits::{solve_with_limits, LockedJoints};
 use super::{
     Controller, ControllerKind, ControllerOptions, MeasuredState, Solution, StepContext,
     TaskCommand,
@@ -133,22 +133,10 @@ impl Controller for SingleLegController {
     ) -> Result<Solution, Error> {
         let ctx = StepContext::new(&self.options.gains, cmd, state, kin)?;
         let pdot = self.foot_rates(&ctx, cmd, state);
-        let (mut qdot, limited) =
+        let (qdot, limited) =
             solve_with_limits(&self.model, &self.options.limits, &state.q, |locked| {
                 Self::leg_rates(&ctx, &pdot, locked, &self.options)
             });
-        let scale = if self.options.limits.speed_limits {
-            speed_scale(&self.model, &qdot)
-        } else {
-            1.0
-        };
-        qdot *= scale;
-        Ok(Solution {
-            qdot,
-            com_velocity: ctx.com_velocity,
-            swing_velocity: ctx.swing_velocity,
-            limited,
-            speed_scale: scale,
-        })
+        Ok(ctx.solution(&self.model, &self.options.limits, qdot, limited))
     }
 }

@@ -11,7 +11,7 @@
 //! velocities before solving.
 
 use super::hierarchy::{nested_solve, Task};
-use super::joint_limits::{solve_with_limits, speed_scale};
+use super::joint_limits::solve_with_limits;
 use super::single_leg::SingleLegController;
 use super::{
     Controller, ControllerKind, ControllerOptions, MeasuredState, Solution, StepContext,
@@ -101,41 +101,28 @@ impl Controller for WholeBodyController {
             Redundancy::WorkspaceCentering => -opts.gains.centering * (state.q - self.home),
             Redundancy::Hybrid => self.single_leg.reference(&ctx, cmd, state),
         };
-        let (mut qdot, limited) =
-            solve_with_limits(&self.model, &opts.limits, &state.q, |locked| {
-                let free = locked.free();
-                let j_com = without_columns(&jac.com, &locked.mask);
-                let com = Task {
-                    jacobian: &j_com,
-                    velocity: ctx.com_velocity - jac.com * locked.rates,
-                };
-                let j_swing = jac
-                    .swing
-                    .as_ref()
-                    .map(|(_, j)| (without_columns(j, &locked.mask), j));
-                let swing = j_swing.as_ref().map(|(jf, j)| Task {
-                    jacobian: jf,
-                    velocity: ctx.swing_velocity - *j * locked.rates,
-                });
-                nested_solve(
-                    &com,
-                    swing.as_ref(),
-                    &reference.component_mul(&free),
-                    &opts.pinv,
-                ) + locked.rates
+        let (qdot, limited) = solve_with_limits(&self.model, &opts.limits, &state.q, |locked| {
+            let free = locked.free();
+            let j_com = without_columns(&jac.com, &locked.mask);
+            let com = Task {
+                jacobian: &j_com,
+                velocity: ctx.com_velocity - jac.com * locked.rates,
+            };
+            let j_swing = jac
+                .swing
+                .as_ref()
+                .map(|(_, j)| (without_columns(j, &locked.mask), j));
+            let swing = j_swing.as_ref().map(|(jf, j)| Task {
+                jacobian: jf,
+                velocity: ctx.swing_velocity - *j * locked.rates,
             });
-        let scale = if opts.limits.speed_limits {
-            speed_scale(&self.model, &qdot)
-        } else {
-            1.0
-        };
-        qdot *= scale;
-        Ok(Solution {
-            qdot,
-            com_velocity: ctx.com_velocity,
-            swing_velocity: ctx.swing_velocity,
-            limited,
-            speed_scale: scale,
-        })
+            nested_solve(
+                &com,
+                swing.as_ref(),
+                &reference.component_mul(&free),
+                &opts.pinv,
+            ) + locked.rates
+        });
+        Ok(ctx.solution(&self.model, &opts.limits, qdot, limited))
     }
 }

@@ -77,15 +77,20 @@ impl Canvas<'_> {
         pb.finish()
     }
 
+    /// Fills `path` (non-zero winding) with `rgba`.
+    fn fill(&mut self, path: &Path, rgba: [u8; 4]) {
+        self.pixmap.fill_path(
+            path,
+            &paint(rgba),
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+
     pub(super) fn fill_polygon(&mut self, points: impl IntoIterator<Item = V3>, rgba: [u8; 4]) {
         if let Some(path) = self.polygon_path(points) {
-            self.pixmap.fill_path(
-                &path,
-                &paint(rgba),
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
+            self.fill(&path, rgba);
         }
     }
 
@@ -166,13 +171,7 @@ impl Canvas<'_> {
         let (lo, hi) = size::DISC_PX_RANGE;
         let r = cam.scale(radius, cc.z).clamp(lo, hi);
         if let Some(path) = PathBuilder::from_circle(x, y, r as f32) {
-            self.pixmap.fill_path(
-                &path,
-                &paint(rgba),
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
+            self.fill(&path, rgba);
         }
     }
 }
