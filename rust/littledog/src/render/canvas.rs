@@ -77,6 +77,17 @@ impl Canvas<'_> {
         pb.finish()
     }
 
+    /// Strokes `path` `width_px` wide with `rgba`.
+    fn stroke(&mut self, path: &Path, width_px: f32, rgba: [u8; 4]) {
+        self.pixmap.stroke_path(
+            path,
+            &paint(rgba),
+            &stroke(width_px),
+            Transform::identity(),
+            None,
+        );
+    }
+
     /// Fills `path` (non-zero winding) with `rgba`.
     fn fill(&mut self, path: &Path, rgba: [u8; 4]) {
         self.pixmap.fill_path(
@@ -101,13 +112,7 @@ impl Canvas<'_> {
         rgba: [u8; 4],
     ) {
         if let Some(path) = self.polygon_path(points) {
-            self.pixmap.stroke_path(
-                &path,
-                &paint(rgba),
-                &stroke(width_px),
-                Transform::identity(),
-                None,
-            );
+            self.stroke(&path, width_px, rgba);
         }
     }
 
@@ -148,13 +153,7 @@ impl Canvas<'_> {
             let _ = self.push_segment(&mut pb, a, b);
         }
         if let Some(path) = pb.finish() {
-            self.pixmap.stroke_path(
-                &path,
-                &paint(rgba),
-                &stroke(width_px),
-                Transform::identity(),
-                None,
-            );
+            self.stroke(&path, width_px, rgba);
         }
     }
 
