@@ -557,10 +557,8 @@ impl Simulation {
         }
     }
 
-    /// One control period: the servos track `command`'s position targets (with its velocity
-    /// reference in their damping term) for `control_dt / physics_dt` physics steps.
-    pub fn step(&mut self, command: &JointCommand) -> Result<(), Error> {
-        let (q_target, qdot_target) = (command.position(), command.velocity());
+    /// Sets every joint's servo: position target, velocity reference, the model's gains.
+    fn set_motors(&mut self, q_target: &JointVector, qdot_target: &JointVector) {
         for j in 0..NUM_JOINTS {
             let data = match &self.handles.joints {
                 Joints::Multibody(joints) => {
@@ -588,6 +586,13 @@ impl Simulation {
                 self.kd[j] as f32,
             );
         }
+    }
+
+    /// One control period: the servos track `command`'s position targets (with its velocity
+    /// reference in their damping term) for `control_dt / physics_dt` physics steps.
+    pub fn step(&mut self, command: &JointCommand) -> Result<(), Error> {
+        let (q_target, qdot_target) = (command.position(), command.velocity());
+        self.set_motors(q_target, qdot_target);
         let n = self.options.substeps();
         let mut force_sum = [Vector3::zeros(); NUM_LEGS];
         let inv_dt = 1.0 / self.world.integration_parameters.dt as f64;
