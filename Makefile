@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.littledog-installed
 OUT    ?= out
 
-.PHONY: all setup build test test-rust test-python lint demo clean
+.PHONY: all setup build test test-rust test-python test-distributed lint demo clean
 
 all: test
 
@@ -17,7 +17,9 @@ $(PY):
 	$(PY) -m pip install --quiet --upgrade pip
 
 # Reinstall whenever the Rust or Python sources or the packaging change.
-$(STAMP): $(PY) pyproject.toml Cargo.toml Cargo.lock $(shell find rust python vendor/rapier3d/src -type f \( -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name 'Cargo.toml' \))
+SOURCES := pyproject.toml Cargo.toml Cargo.lock $(shell find rust python vendor/rapier3d/src -type f \( -name '*.rs' -o -name '*.py' -o -name '*.pyi' -o -name 'Cargo.toml' \))
+
+$(STAMP): $(PY) $(SOURCES)
 	$(PY) -m pip install --quiet "maturin>=1.9.4,<2"
 	VIRTUAL_ENV=$(abspath $(VENV)) PATH=$(abspath $(VENV))/bin:$$PATH $(VENV)/bin/maturin develop --release --extras test --quiet
 	touch $(STAMP)
@@ -42,6 +44,25 @@ lint: setup
 
 test: setup test-rust test-python
 
+# The distributed tests (tests/distributed: RLlib PPO on a real two-node Ray cluster on this
+# machine) and the environment suites again, in their own environment: Ray pins gymnasium to
+# 1.2.2, the oldest gymnasium littledog supports (`make test` runs the newest).
+RAY_VENV  := .venv-ray
+RAY_PY    := $(RAY_VENV)/bin/python
+RAY_STAMP := $(RAY_VENV)/.littledog-installed
+
+$(RAY_PY):
+	$(PYTHON) -m venv $(RAY_VENV)
+	$(RAY_PY) -m pip install --quiet --upgrade pip
+
+$(RAY_STAMP): $(RAY_PY) $(SOURCES)
+	$(RAY_PY) -m pip install --quiet "maturin>=1.9.4,<2"
+	VIRTUAL_ENV=$(abspath $(RAY_VENV)) PATH=$(abspath $(RAY_VENV))/bin:$$PATH $(RAY_VENV)/bin/maturin develop --release --extras training,distributed --quiet
+	touch $(RAY_STAMP)
+
+test-distributed: $(RAY_STAMP)
+	$(RAY_PY) -m pytest -q -p no:cacheprovider tests/test_envs.py tests/test_reliability.py tests/test_sb3.py tests/distributed
+
 # The demo's short training: PPO from scratch on the hybrid Crawl-v0 for DEMO_STEPS steps at
 # the default physics (1 ms, one substep of 4 PGS sweeps).
 DEMO_STEPS ?= 100000
@@ -60,4 +81,4 @@ demo: build
 	@echo "  the short training: $(OUT)/runs/demo-hybrid/ (model, monitor.csv, learning_curve.png)"
 
 clean:
-	rm -rf $(VENV) $(OUT) target
+	rm -rf $(VENV) $(RAY_VENV) $(OUT) target

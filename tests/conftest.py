@@ -1,9 +1,15 @@
 """Shared fixtures: the robot and seeded random poses as docs/DESIGN.md §2 specifies them."""
 
+import importlib.util
+
 import numpy as np
 import pytest
 
 import littledog
+
+#: The distributed tests need Ray; they run in .venv-ray (``make test-distributed``), where it is
+#: installed with its gymnasium pin, and are not collected elsewhere.
+collect_ignore = [] if importlib.util.find_spec("ray") else ["distributed"]
 
 
 @pytest.fixture(scope="session")

@@ -4,12 +4,13 @@ Usage::
 
     python training/evaluate.py runs/NAME --episodes 20 --seed 0 --out out/eval
 
-Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's environment for at
-most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls, mean forward
-speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor, stride
-frequency, mean and minimum stability margin, cost of transport (mechanical work
-Σ|τ·q̇| dt over m·g·distance), joint-limit activations. Draws ``OUT/com_path.png`` (top view of
-the COM with the footholds), ``OUT/gait.png`` (which foot is down over time) and
+RUN is a ``training/train.py`` run (stable-baselines3) or a ``training/rllib_train.py`` run (Ray
+RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's environment
+for at most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls, mean
+forward speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor,
+stride frequency, mean and minimum stability margin, cost of transport (mechanical work Σ|τ·q̇|
+dt over m·g·distance), joint-limit activations. Draws ``OUT/com_path.png`` (top view of the COM
+with the footholds), ``OUT/gait.png`` (which foot is down over time) and
 ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
@@ -49,7 +50,14 @@ def run_config(run: Path, overrides: dict | None = None) -> dict:
 
 
 def load_run(run: Path, overrides: dict | None = None):
+    """(config, policy, observation normaliser) of an SB3 run (``train.py``) or an RLlib run
+    (``rllib_train.py``, whose policy filters its own observations)."""
     config = run_config(run, overrides)
+    if config["algo"] == "rllib_ppo":
+        from rllib_train import RLlibPolicy
+
+        policy = RLlibPolicy(run)
+        return config, policy, policy
     model = train.ALGOS[config["algo"]].load(run / "model.zip", device="cpu")
     dummy = SB3CrawlVecEnv(config["env_id"], num_envs=1, **config["env_kwargs"])
     norm = VecNormalize.load(str(run / "vecnormalize.pkl"), dummy)
