@@ -85,7 +85,7 @@ def build_config(args: argparse.Namespace, hp: dict[str, Any], env_kwargs: dict[
             num_envs_per_env_runner=envs,
             gym_env_vectorize_mode="vector_entry_point",
             rollout_fragment_length=fragment,
-            num_cpus_per_env_runner=1,
+            num_cpus_per_env_runner=args.cpus_per_env_runner,
             custom_resources_per_env_runner=resources,
             env_to_module_connector=(
                 (lambda env, spaces, device: MeanStdFilter()) if obs_filter else None
@@ -129,9 +129,11 @@ def _get(result: dict, *keys: str, default: float = math.nan) -> float:
     return float(result) if isinstance(result, int | float) else default
 
 
-def progress_row(it: int, result: dict, wall: float, sampled: float) -> dict[str, float]:
+def progress_row(it: int, result: dict, wall: float, sampled: float, before: float) -> dict:
+    """One row of progress.csv; ``sampled`` and ``before`` are the lifetime env steps after and
+    before this iteration."""
     sample_s = _get(result, "timers", "env_runner_sampling_timer")
-    steps = _get(result, "env_runners", "num_env_steps_sampled")
+    steps = sampled - before
     return {
         "iteration": it,
         "env_steps_sampled": sampled,
@@ -155,6 +157,9 @@ def train(args: argparse.Namespace) -> Path:
     kwargs = sb3_train.env_kwargs(args.env, args.controller)
     kwargs.update(dict(args.env_kwarg or []))
     kwargs["max_episode_steps"] = args.max_episode_steps
+    # Each runner's Rust batch steps on as many threads as the runner has CPUs (not all of the
+    # node's, which the runners beside it share).
+    kwargs["threads"] = args.cpus_per_env_runner
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     config = {
@@ -162,7 +167,10 @@ def train(args: argparse.Namespace) -> Path:
         "algo": "rllib_ppo",
         "seed": args.seed,
         "max_episode_steps": args.max_episode_steps,
-        "env_kwargs": {k: v for k, v in kwargs.items() if k != "max_episode_steps"},
+        "env_kwargs": {
+            k: v for k, v in kwargs.items() if k not in ("max_episode_steps", "threads")
+        },
+        "cpus_per_env_runner": args.cpus_per_env_runner,
         "hyperparams": hp,
         "num_env_runners": args.num_env_runners,
         "runner_resource": args.runner_resource,
@@ -184,13 +192,17 @@ def train(args: argparse.Namespace) -> Path:
             algo.restore_from_path(str(Path(args.init_from).resolve() / "checkpoint"))
         (out / "placement.json").write_text(json.dumps(placement(algo), indent=2))
         rows: list[dict[str, float]] = []
-        sampled = 0.0
+        # The lifetime step count (restored with a checkpoint).
+        sampled = float(
+            algo.metrics.peek(("env_runners", "num_env_steps_sampled_lifetime"), default=0.0)
+        )
         for it in range(1, args.iterations + 1):
             t = time.perf_counter()
             result = algo.train()
             wall = time.perf_counter() - t
+            before = sampled
             sampled = _get(result, "env_runners", "num_env_steps_sampled_lifetime", default=0.0)
-            rows.append(progress_row(it, result, wall, sampled))
+            rows.append(progress_row(it, result, wall, sampled, before))
             r = rows[-1]
             print(
                 f"iteration {it}: {int(sampled)} env steps, "
@@ -268,6 +280,12 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--num-cpus", type=int, default=None, help="CPUs of a local Ray instance")
     p.add_argument("--num-env-runners", type=int, default=1)
     p.add_argument(
+        "--cpus-per-env-runner",
+        type=int,
+        default=1,
+        help="CPUs Ray reserves for each env runner, and the threads of its Rust batch",
+    )
+    p.add_argument(
         "--runner-resource",
         default=None,
         help="a custom Ray resource the env runners need (pins them to the nodes offering it)",
@@ -291,8 +309,16 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    if args.num_env_runners < 0 or args.iterations < 1 or args.checkpoint_every < 1:
-        raise SystemExit("--num-env-runners >= 0, --iterations >= 1, --checkpoint-every >= 1")
+    if (
+        args.num_env_runners < 0
+        or args.cpus_per_env_runner < 1
+        or args.iterations < 1
+        or args.checkpoint_every < 1
+    ):
+        raise SystemExit(
+            "--num-env-runners >= 0, --cpus-per-env-runner >= 1, --iterations >= 1, "
+            "--checkpoint-every >= 1"
+        )
     train(args)
     return 0
 
