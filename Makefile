@@ -64,7 +64,7 @@ test-distributed: $(RAY_STAMP)
 	$(RAY_PY) -m pytest -q -p no:cacheprovider tests/test_envs.py tests/test_reliability.py tests/test_sb3.py tests/distributed
 
 # The demo's short training: PPO from scratch on the hybrid Crawl-v0 for DEMO_STEPS steps at
-# the default physics (1 ms, one substep of 4 PGS sweeps).
+# the default physics (5 ms steps of five 1 ms substeps of 4 PGS sweeps).
 DEMO_STEPS ?= 100000
 
 demo: build

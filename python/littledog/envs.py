@@ -152,8 +152,8 @@ class CrawlEnv(gym.Env):
     |---|---|---|
     | ``controller`` | ``"hybrid"`` | ``"single_leg"``, ``"workspace_centering"`` or ``"hybrid"`` |
     | ``control_hz`` | 100.0 | control rate (LittleDog's host ran about 100 Hz) |
-    | ``physics_dt`` | 0.001 | physics step, s (1/control_hz must be a multiple) |
-    | ``solver_iterations`` | 1 | rapier solver iterations (substeps per physics step) |
+    | ``physics_dt`` | 0.005 | physics step, s (1/control_hz must be a multiple) |
+    | ``solver_iterations`` | 5 | rapier solver iterations (substeps per physics step) |
     | ``pgs_iterations`` | 4 | PGS sweeps over the constraints inside each substep |
     | ``friction`` | 1.0 | foot-ground friction coefficient |
     | ``reset_noise_scale`` | 0.02 | joint noise at reset, rad |
@@ -180,11 +180,14 @@ class CrawlEnv(gym.Env):
       0.4 s → 0.1 s, swing-foot scale (0.6, 0.3, 0.4) → (1.0, 0.3, 0.5) m/s) because a
       0.4 s phase capped a crawl below the 7.2 cm/s target. Later its default physics became
       one substep of 4 PGS sweeps per 1 ms step (was 4 substeps of 1 sweep: the same case
-      table, about 3× faster; ``solver_iterations=4, pgs_iterations=1`` gives the old
-      dynamics), and rapier's multibody became tree-sparse (the same dynamics to f32
-      rounding). Its arguments and ``info`` keys were renamed to Gymnasium's MuJoCo names
-      (``reset_noise`` → ``reset_noise_scale``, ``alive_reward`` → ``healthy_reward``,
-      ``reward_alive`` → ``reward_survive``, ``reward_control`` → ``reward_ctrl``).
+      table, about 3× faster; ``physics_dt=0.001, solver_iterations=4, pgs_iterations=1``
+      gives those dynamics), and rapier's multibody became tree-sparse (the same dynamics to f32
+      rounding); then a physics step of 5 ms, five 1 ms substeps of 4 sweeps (contacts
+      rebuilt every 5 ms instead of every 1 ms: the same case table, 1.2× faster;
+      ``physics_dt=0.001, solver_iterations=1`` gives the previous one). Its arguments and
+      ``info`` keys were renamed to Gymnasium's MuJoCo names (``reset_noise`` →
+      ``reset_noise_scale``, ``alive_reward`` → ``healthy_reward``, ``reward_alive`` →
+      ``reward_survive``, ``reward_control`` → ``reward_ctrl``).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}

@@ -163,7 +163,8 @@ fn mass_matrix(c: &mut Criterion) {
 fn physics(c: &mut Criterion) {
     let model = Model::littledog();
     let hold = littledog::sim::JointCommand::hold(&model, &model.home_pose()).unwrap();
-    // The default (1 ms, one substep of 4 PGS sweeps) and the previous one (4 substeps of 1).
+    // One 1 ms substep of 4 PGS sweeps (the default's substep; the default physics step is
+    // five of them) and the previous default (4 substeps of 1 sweep).
     for (name, iterations, pgs) in [
         ("physics/one_step_1ms", 1, 4),
         ("physics/one_step_1ms_4x1", 4, 1),

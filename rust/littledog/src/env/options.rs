@@ -99,7 +99,8 @@ impl Default for RewardWeights {
 pub struct EnvOptions {
     /// Action mode (and, for `Task`, the controller). Default the hybrid controller.
     pub mode: ActionMode,
-    /// Physics. Default [`SimOptions::default`] (1 ms physics, 100 Hz control).
+    /// Physics. Default [`SimOptions::default`] (5 ms physics steps of 1 ms substeps, 100 Hz
+    /// control).
     pub sim: SimOptions,
     /// Controller gains and limits. Default [`ControllerOptions::default`].
     pub controller: ControllerOptions,

@@ -42,20 +42,26 @@ pub const MAX_PHYSICS_DT: f64 = 0.02;
 /// How the rapier3d world is stepped.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimOptions {
-    /// Physics time step, s. Default 0.001 (1 ms). Project choice, from the time-step sweep
-    /// of `littledog cases --sweep` (see README): the case table at 1 ms matches 0.5 ms.
+    /// Physics step, s: how often rapier runs collision detection and rebuilds the contacts;
+    /// the integration step is `physics_dt / solver_iterations`. Default 0.005 (5 ms, of 5
+    /// substeps: rapier integrates at 1 ms). Project choice, from `littledog cases --sweep`
+    /// (docs/cases/sweep.csv, docs/PERFORMANCE.md "The solver"): with 1 ms substeps of 4 PGS
+    /// sweeps the case table is that of the finest setting (0.5 ms, 4 substeps) within
+    /// 0.2 mm whether contacts are rebuilt every 1, 2, 5 or 10 ms, and rebuilding them every
+    /// 5 ms instead of every 1 ms is 1.2× the steps/s; 5 ms keeps control rates of 200, 100,
+    /// 50, 40 Hz … possible (1/control_hz a multiple of it).
     pub physics_dt: f64,
     /// Control period, s: targets are held for `control_dt / physics_dt` physics steps.
     /// Default 0.01 (100 Hz, what LittleDog's host computer ran). Must be a whole multiple
     /// of `physics_dt`.
     pub control_dt: f64,
     /// rapier's `num_solver_iterations`: substeps per physics step, each of which rebuilds
-    /// the multibody's mass matrix and the constraints. Default 1. Project choice, with
-    /// [`Self::pgs_iterations`], from `littledog cases` at each setting (docs/PERFORMANCE.md,
-    /// "2. The solver"): 1 substep of 4 PGS sweeps gives the case table of the finest setting
-    /// (0.5 ms, 4 substeps) within 0.2 mm, as 4 substeps of 1 sweep (rapier's default) did,
-    /// at about 3× the speed; the cheaper settings had lost the table because the solver had
-    /// not converged, not because of the time step.
+    /// the multibody's mass matrix and the constraints. Default 5 (1 ms substeps, see
+    /// [`Self::physics_dt`]). Project choice, with [`Self::pgs_iterations`], from
+    /// `littledog cases` at each setting (docs/PERFORMANCE.md, "The solver"): 1 ms substeps
+    /// of 4 PGS sweeps give the case table of the finest setting, as 0.25 ms substeps of 1
+    /// sweep (rapier's default) did, at about 3× the speed; the cheaper settings had lost the
+    /// table because the solver had not converged, not because of the time step.
     pub solver_iterations: usize,
     /// rapier's `num_internal_pgs_iterations`: projected Gauss-Seidel sweeps over the
     /// constraints inside each substep. Default 4 (see [`Self::solver_iterations`]).
@@ -69,9 +75,9 @@ pub struct SimOptions {
 impl Default for SimOptions {
     fn default() -> Self {
         SimOptions {
-            physics_dt: 0.001,
+            physics_dt: 0.005,
             control_dt: 0.01,
-            solver_iterations: 1,
+            solver_iterations: 5,
             pgs_iterations: 4,
             friction: None,
             joints: JointModel::Multibody,

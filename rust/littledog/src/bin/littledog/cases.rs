@@ -13,7 +13,7 @@ pub struct CasesArgs {
     /// Output folder.
     #[arg(long, default_value = "out/cases")]
     out: PathBuf,
-    /// Physics time step, s (default: the simulation's, 0.001).
+    /// Physics time step, s (default: the simulation's, 0.005).
     #[arg(long)]
     dt: Option<f64>,
     /// Also run the table at each of these settings and write DIR/sweep.csv, comparing each

@@ -52,14 +52,10 @@ enum Command {
         /// Environment steps per setting.
         #[arg(long, default_value_t = 3000)]
         steps: u64,
-        /// Physics time steps to measure, s (comma-separated; the first is the default 1 ms).
-        #[arg(
-            long,
-            value_delimiter = ',',
-            default_value = "0.001,0.0005,0.002,0.005"
-        )]
+        /// Physics time steps to measure, s (comma-separated; default the simulation's, 5 ms).
+        #[arg(long, value_delimiter = ',', default_value = "0.005")]
         dt: Vec<f64>,
-        /// rapier solver iterations (default: the simulation's, 4).
+        /// rapier solver iterations, substeps per physics step (default: the simulation's, 5).
         #[arg(long)]
         solver_iterations: Option<usize>,
         /// PGS sweeps inside each solver iteration (default: the simulation's).
