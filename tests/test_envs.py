@@ -488,3 +488,17 @@ def test_python_constants_are_the_cores_and_the_stub_lists_the_controllers():
     env = CrawlEnv()
     assert env.observation_space.shape == (envs.OBS_DIM,)
     assert env.observation_space.high.max() == envs.OBS_BOUND
+
+
+def test_the_core_takes_every_default_it_publishes():
+    """Each keyword of ``_core.ENV_DEFAULTS`` is one the binding parses: given its default
+    alone, the core builds the same environment as with no keyword (same first observation)."""
+    from littledog import _core
+
+    reference = _core.CrawlEnv().reset(0)
+    for key, value in _core.ENV_DEFAULTS.items():
+        np.testing.assert_array_equal(_core.CrawlEnv(**{key: value}).reset(0), reference, key)
+    with pytest.raises(littledog.InvalidArgument, match="the arguments are") as e:
+        _core.CrawlEnv(bogus=1)
+    named = set(re.findall(r"[\"'](\w+)[\"']", str(e.value)))
+    assert named == set(_core.ENV_DEFAULTS) | {"mode"}

@@ -270,8 +270,7 @@ def parser() -> argparse.ArgumentParser:
     import train as sb3_train
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(sb3_train.env_ids()))
-    p.add_argument("--controller", default=None, help="Crawl-v0 controller (default hybrid)")
+    sb3_train.add_env_arguments(p)
     p.add_argument("--iterations", type=int, default=10)
     p.add_argument("--timesteps", type=float, default=None, help="stop once this many sampled")
     p.add_argument("--seed", type=int, default=0)
@@ -295,14 +294,11 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--init-from", type=Path, default=None, help="a run folder to continue")
     p.add_argument("--hyperparams", type=Path, default=None)
     p.add_argument(
-        "--set", action="append", type=sb3_train.key_value, metavar="KEY=VALUE", help="override"
-    )
-    p.add_argument(
-        "--env-kwarg",
+        "--set",
         action="append",
         type=sb3_train.key_value,
         metavar="KEY=VALUE",
-        help="an environment argument, KEY=VALUE (e.g. healthy_reward=1.0)",
+        help="override one entry of the hyperparameters (YAML value)",
     )
     return p
 

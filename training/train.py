@@ -192,11 +192,24 @@ def key_value(text: str) -> tuple[str, Any]:
     return key, yaml.safe_load(value)
 
 
+def add_env_arguments(p: argparse.ArgumentParser) -> None:
+    """``--env``, ``--controller`` and ``--env-kwarg``: the environment of a training run, here
+    and in rllib_train.py (``env_kwargs`` turns them into the environment's arguments)."""
+    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(env_ids()))
+    p.add_argument("--controller", default=None, help="Crawl-v0 controller (default hybrid)")
+    p.add_argument(
+        "--env-kwarg",
+        type=key_value,
+        action="append",
+        default=None,
+        help="an environment argument, KEY=VALUE (e.g. healthy_reward=1.0)",
+    )
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(env_ids()))
+    add_env_arguments(p)
     p.add_argument("--algo", default="ppo", choices=sorted(ALGOS))
-    p.add_argument("--controller", default=None, help="Crawl-v0 controller (default hybrid)")
     p.add_argument("--timesteps", type=float, default=None, help="override n_timesteps")
     p.add_argument("--n-envs", type=int, default=None, help="override n_envs")
     p.add_argument("--seed", type=int, default=0)
@@ -213,13 +226,6 @@ def parser() -> argparse.ArgumentParser:
         action="append",
         default=None,
         help="override one algorithm argument, KEY=VALUE (YAML value)",
-    )
-    p.add_argument(
-        "--env-kwarg",
-        type=key_value,
-        action="append",
-        default=None,
-        help="an environment argument, KEY=VALUE (e.g. healthy_reward=1.0)",
     )
     p.add_argument(
         "--init-from",

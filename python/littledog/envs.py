@@ -191,6 +191,8 @@ class CrawlEnv(gym.Env):
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
+    #: The core's action mode: task space (a controller maps the 6-D action to the joints).
+    _mode = "task"
 
     def __init__(
         self,
@@ -233,10 +235,15 @@ class CrawlEnv(gym.Env):
         """Simulated seconds per environment step, 1/``control_hz`` (as MujocoEnv's ``dt``)."""
         return self._env.dt
 
-    @staticmethod
-    def _core_kwargs(args: dict[str, Any]) -> dict[str, Any]:
-        """The core's keywords for these arguments (``mode`` says which action)."""
-        return {"mode": "task", **args}
+    @classmethod
+    def _core_kwargs(cls, args: dict[str, Any]) -> dict[str, Any]:
+        """The core's keywords for these arguments: ``mode`` says which action; a controller
+        of None is left to the core's default (and any controller given with joint actions
+        goes to the core, which refuses it)."""
+        args = dict(args)
+        controller = args.pop("controller", None)
+        given = {} if controller is None else {"controller": controller}
+        return {"mode": cls._mode, **args, **given}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -299,15 +306,10 @@ class JointCrawlEnv(CrawlEnv):
     - v0: initial version; its default physics changed with :class:`CrawlEnv`'s (see there).
     """
 
+    _mode = "joint"
+
     def __init__(self, **kwargs):
         super().__init__(controller=kwargs.pop("controller", None), **kwargs)
-
-    @staticmethod
-    def _core_kwargs(args: dict[str, Any]) -> dict[str, Any]:
-        controller = args.pop("controller")
-        # A controller given with joint actions goes to the core, which refuses it.
-        given = {} if controller is None else {"controller": controller}
-        return {"mode": "joint", **args, **given}
 
 
 def _autoreset_mode(mode: Any) -> AutoresetMode:
@@ -369,9 +371,7 @@ class CrawlVectorEnv(VectorEnv):
         threads = _int("threads", threads, 1)
         if max_episode_steps is not None:
             max_episode_steps = _int("max_episode_steps", max_episode_steps, 1)
-        core = self._single._core_kwargs(
-            {"controller": kwargs.pop("controller", self._single_controller()), **kwargs}
-        )
+        core = self._single._core_kwargs(kwargs)
         self._batch = _core.CrawlBatch(
             num_envs,
             self._autoreset == AutoresetMode.SAME_STEP,
@@ -393,10 +393,6 @@ class CrawlVectorEnv(VectorEnv):
         self._dim = dim
         self.render_mode = None
         self._closed = False
-
-    @staticmethod
-    def _single_controller() -> str | None:
-        return _D["controller"]
 
     def _infos(self, out: dict[str, Any], keys: tuple[str, ...]) -> dict[str, Any]:
         """Gymnasium's vector ``info``: each key's per-environment array and its ``_key`` mask."""
@@ -459,7 +455,3 @@ class JointCrawlVectorEnv(CrawlVectorEnv):
     """The batched :class:`JointCrawlEnv`: ``make_vec("littledog/JointCrawl-v0", num_envs=N)``."""
 
     _single = JointCrawlEnv
-
-    @staticmethod
-    def _single_controller() -> str | None:
-        return None

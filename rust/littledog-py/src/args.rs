@@ -13,27 +13,6 @@ use pyo3::types::{PyBool, PyDict};
 
 use crate::convert::to_py;
 
-/// The keywords of the single environment, in the Python signatures' order. `mode` is `"task"`
-/// (Crawl-v0, with a `controller`) or `"joint"` (JointCrawl-v0, without one).
-pub const ENV_ARGS: [&str; 16] = [
-    "mode",
-    "controller",
-    "control_hz",
-    "physics_dt",
-    "solver_iterations",
-    "pgs_iterations",
-    "friction",
-    "reset_noise_scale",
-    "forward_reward_weight",
-    "forward_speed_cap",
-    "healthy_reward",
-    "ctrl_cost_weight",
-    "tilt_cost_weight",
-    "stability_reward_weight",
-    "width",
-    "height",
-];
-
 /// Everything the keywords configure.
 pub struct EnvArgs {
     pub options: EnvOptions,
@@ -143,11 +122,14 @@ impl EnvArgs {
                         }
                     }
                     _ => {
-                        let known: Vec<&str> = ENV_ARGS
-                            .iter()
-                            .copied()
-                            .filter(|a| render || !matches!(*a, "width" | "height"))
-                            .collect();
+                        // The keywords: `mode` and those of ENV_DEFAULTS.
+                        let mut known = vec!["mode".to_string()];
+                        for k in env_defaults(kwargs.py())?.keys() {
+                            let k: String = k.extract()?;
+                            if render || !matches!(k.as_str(), "width" | "height") {
+                                known.push(k);
+                            }
+                        }
                         return Err(invalid(
                             name,
                             format!("unknown argument; the arguments are {known:?}"),
@@ -177,7 +159,9 @@ impl EnvArgs {
     }
 }
 
-/// `ENV_DEFAULTS`: every keyword but `mode` with the core's default.
+/// `ENV_DEFAULTS`: every keyword but `mode` (`"task"`, Crawl-v0 with a `controller`, or
+/// `"joint"`, JointCrawl-v0 without one) with the core's default, in the Python signatures'
+/// order; [`EnvArgs::parse`] takes exactly these.
 pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let o = EnvOptions::default();
     let r = RenderOptions::default();

@@ -15,24 +15,33 @@ use crate::args::EnvArgs;
 use crate::convert::{real_array, to_py};
 
 /// The `info` keys, interned once: the reward terms' ([`RewardTerms::NAMES`]) and the gait and
-/// body facts' ([`StepInfo::NAMES`]), which the core owns.
+/// body facts' ([`StepInfo::NAMES`]), which the core owns, and a step's `info` template, a dict
+/// with every one of them (values None) that each step copies.
 struct InfoKeys {
     terms: [Py<PyString>; 5],
     facts: [Py<PyString>; 13],
+    template: Py<PyDict>,
 }
 
 static INFO_KEYS: PyOnceLock<InfoKeys> = PyOnceLock::new();
 
 fn info_keys(py: Python<'_>) -> &InfoKeys {
-    INFO_KEYS.get_or_init(py, || InfoKeys {
-        terms: RewardTerms::NAMES.map(|k| PyString::intern(py, k).unbind()),
-        facts: StepInfo::NAMES.map(|k| PyString::intern(py, k).unbind()),
+    INFO_KEYS.get_or_init(py, || {
+        let terms = RewardTerms::NAMES.map(|k| PyString::intern(py, k).unbind());
+        let facts = StepInfo::NAMES.map(|k| PyString::intern(py, k).unbind());
+        let template = PyDict::new(py);
+        for k in terms.iter().chain(facts.iter()) {
+            template
+                .set_item(k, py.None())
+                .expect("a str key into a new dict");
+        }
+        InfoKeys {
+            terms,
+            facts,
+            template: template.unbind(),
+        }
     })
 }
-
-/// A dict with every key of a step's `info` (values None), made from the first step's `info`
-/// and copied for each later step.
-static STEP_INFO_TEMPLATE: PyOnceLock<Py<PyDict>> = PyOnceLock::new();
 
 /// The array-valued entries of `info`: `com_position` (3,) and `feet` (4, 3) float64 in
 /// metres, world frame, and `contacts` (4,) bool, FL FR HL HR. Arrays rather than lists: three
@@ -141,27 +150,14 @@ impl PyCrawlEnv {
         // runs milliseconds after its last run is several times slower on a shared machine
         // (`littledog.bench`'s dict probe), so only values are written after the step. The
         // dict is a copy of a template that holds every key (one table, none of the resizes
-        // of a dict grown key by key; the first step grows one and leaves the template). If
-        // the step fails they are dropped; nothing changed.
+        // of a dict grown key by key). If the step fails they are dropped; nothing changed.
         let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
-        let template = STEP_INFO_TEMPLATE.get(py);
-        let info = match template {
-            Some(t) => t.bind(py).copy()?,
-            None => PyDict::new(py),
-        };
+        let info = info_keys(py).template.bind(py).copy()?;
         let arrays = InfoArrays::new(py);
         let out = self.inner.step(&a).map_err(to_py)?;
         self.observe_into(&obs);
         set_terms(&info, &out.terms)?;
         self.fill_info(&info, arrays)?;
-        if template.is_none() {
-            let keys = PyDict::new(py);
-            for k in info.keys() {
-                keys.set_item(k, py.None())?;
-            }
-            // Another environment may have set it first: same keys either way.
-            let _ = STEP_INFO_TEMPLATE.set(py, keys.unbind());
-        }
         Ok((obs, out.terms.total(), out.terminated, info))
     }
 
@@ -376,7 +372,7 @@ impl PyCrawlBatch {
     }
 
     /// One step of every environment with `actions` (num_envs, action_dim). Returns a dict of
-    /// fresh arrays: obs, rewards, terminated, truncated, diverged, reset, final_obs, the
+    /// fresh arrays: obs, rewards, terminated, truncated, reset, final_obs, the
     /// reward terms and the gait and body facts (`swing_leg` a list of str).
     fn step<'py>(
         &mut self,
@@ -398,7 +394,6 @@ impl PyCrawlBatch {
         d.set_item("rewards", PyArray1::from_vec(py, out.rewards))?;
         d.set_item("terminated", flags(py, &out.terminated))?;
         d.set_item("truncated", flags(py, &out.truncated))?;
-        d.set_item("diverged", flags(py, &out.diverged))?;
         d.set_item("reset", flags(py, &out.reset))?;
         d.set_item(
             "final_obs",

@@ -237,7 +237,7 @@ fn a_blow_up_ends_the_episode_as_diverged_and_spares_the_other_envs() {
     let pushed = run(true);
     let hit = &pushed[20];
     assert!(
-        hit.diverged[0] && hit.terminated[0],
+        hit.info[0].diverged && hit.terminated[0],
         "the pushed env diverged"
     );
     assert_eq!(hit.rewards[0], 0.0);

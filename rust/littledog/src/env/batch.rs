@@ -41,12 +41,10 @@ pub struct BatchStep {
     pub obs: Vec<f32>,
     /// Rewards.
     pub rewards: Vec<f64>,
-    /// Episode ended by a fall (or divergence).
+    /// Episode ended by a fall (or a divergence: `info[i].diverged`).
     pub terminated: Vec<bool>,
     /// Episode ended by the step limit.
     pub truncated: Vec<bool>,
-    /// Numerical blow-up detected.
-    pub diverged: Vec<bool>,
     /// Reward terms.
     pub terms: Vec<RewardTerms>,
     /// This step was an autoreset (NextStep mode): action ignored, `obs` is a first observation.
@@ -206,7 +204,6 @@ impl CrawlBatch {
             rewards: vec![0.0; n],
             terminated: vec![false; n],
             truncated: vec![false; n],
-            diverged: vec![false; n],
             terms: vec![RewardTerms::default(); n],
             reset: vec![false; n],
             final_obs: vec![0.0; n * OBS_DIM],
@@ -271,7 +268,6 @@ struct Slot<'a> {
     terms: &'a mut RewardTerms,
     terminated: &'a mut bool,
     truncated: &'a mut bool,
-    diverged: &'a mut bool,
     reset: &'a mut bool,
     info: &'a mut StepInfo,
 }
@@ -292,7 +288,6 @@ impl<'a> Slot<'a> {
         let mut terms = out.terms.iter_mut();
         let mut terminated = out.terminated.iter_mut();
         let mut truncated = out.truncated.iter_mut();
-        let mut diverged = out.diverged.iter_mut();
         let mut reset = out.reset.iter_mut();
         let mut info = out.info.iter_mut();
         for ((env, ended), action) in envs.iter_mut().zip(ended).zip(actions.chunks(a)) {
@@ -307,7 +302,6 @@ impl<'a> Slot<'a> {
                 terms: terms.next().expect(missing),
                 terminated: terminated.next().expect(missing),
                 truncated: truncated.next().expect(missing),
-                diverged: diverged.next().expect(missing),
                 reset: reset.next().expect(missing),
                 info: info.next().expect(missing),
             });
@@ -332,7 +326,6 @@ impl<'a> Slot<'a> {
         *self.terms = outcome.terms;
         *self.terminated = outcome.terminated;
         *self.truncated = truncated;
-        *self.diverged = outcome.diverged;
         *self.info = env.info();
         env.observe(self.obs);
         if outcome.terminated || truncated {

@@ -524,16 +524,11 @@ impl CrawlEnv {
     }
 }
 
-/// False when the state holds a non-finite value or an absurd speed (a numerical blow-up).
+/// False when the body is absurdly far or fast (a numerical blow-up the engine absorbed into a
+/// finite state). A non-finite readout never reaches here: the simulation keeps the last finite
+/// one and sets [`SimState::diverged`] instead.
 fn state_is_sane(s: &SimState) -> bool {
-    let finite = s.base_position.iter().all(|x| x.is_finite())
-        && s.base_orientation.coords.iter().all(|x| x.is_finite())
-        && s.q.iter().all(|x| x.is_finite())
-        && s.qdot.iter().all(|x| x.is_finite())
-        && s.base_linear_velocity.iter().all(|x| x.is_finite())
-        && s.base_angular_velocity.iter().all(|x| x.is_finite());
-    finite
-        && s.base_position.norm() < DIVERGENCE_DISTANCE
+    s.base_position.norm() < DIVERGENCE_DISTANCE
         && s.base_linear_velocity.norm() < DIVERGENCE_SPEED
         && s.base_angular_velocity.norm() < 20.0 * DIVERGENCE_SPEED
 }

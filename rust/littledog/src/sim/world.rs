@@ -93,7 +93,6 @@ fn joint_anchor(p: &crate::model::LegParams, k: usize) -> Vector3<f64> {
 
 struct Handles {
     body: RigidBodyHandle,
-    lower_links: [RigidBodyHandle; NUM_LEGS],
     foot_bodies: [RigidBodyHandle; NUM_LEGS],
     /// The child link of each joint (its parent is the body for a hip-roll joint, else the
     /// previous joint's child).
@@ -329,14 +328,14 @@ impl Simulation {
     pub fn new(model: &Model, options: SimOptions) -> Result<Simulation, Error> {
         model.validate()?;
         options.validate()?;
-        let (world, handles, kp, kd) = Self::build(model, &options)?;
+        let (world, handles) = Self::build(model, &options)?;
         let mut sim = Simulation {
             world,
             handles,
             model: model.clone(),
             options,
-            kp,
-            kd,
+            kp: JointVector::from_fn(|j, _| model.servo.kp[j % JOINTS_PER_LEG]),
+            kd: JointVector::from_fn(|j, _| model.servo.kd[j % JOINTS_PER_LEG]),
             state: SimState::default(),
             pending_push: Vector3::zeros(),
         };
@@ -348,10 +347,7 @@ impl Simulation {
     /// pose is applied by [`Simulation::reset`]). Bodies, colliders and joints are inserted in
     /// a fixed order (the ground, the body, then leg by leg), which is rapier's solver order:
     /// the same order gives the same trajectory, bit for bit.
-    fn build(
-        model: &Model,
-        options: &SimOptions,
-    ) -> Result<(PhysicsWorld, Handles, JointVector, JointVector), Error> {
+    fn build(model: &Model, options: &SimOptions) -> Result<(PhysicsWorld, Handles), Error> {
         let friction = options.friction.unwrap_or(model.friction) as f32;
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -model.gravity as f32);
@@ -376,7 +372,6 @@ impl Simulation {
         }
         let handles = Handles {
             body,
-            lower_links: std::array::from_fn(|i| legs[i].links[2]),
             foot_bodies: std::array::from_fn(|i| legs[i].foot_body),
             links: std::array::from_fn(|j| legs[j / JOINTS_PER_LEG].links[j % JOINTS_PER_LEG]),
             joints: joints.finish(),
@@ -384,9 +379,7 @@ impl Simulation {
             sensors,
             ground,
         };
-        let kp = JointVector::from_fn(|j, _| model.servo.kp[j % JOINTS_PER_LEG]);
-        let kd = JointVector::from_fn(|j, _| model.servo.kd[j % JOINTS_PER_LEG]);
-        Ok((world, handles, kp, kd))
+        Ok((world, handles))
     }
 
     /// The options in use.
@@ -434,7 +427,7 @@ impl Simulation {
                 "joint angles outside the position limits",
             ));
         }
-        let (world, handles, _, _) = Self::build(&self.model, &self.options)?;
+        let (world, handles) = Self::build(&self.model, &self.options)?;
         self.world = world;
         self.handles = handles;
         self.pending_push = Vector3::zeros();
@@ -548,7 +541,8 @@ impl Simulation {
         let w = &mut self.world;
         for leg in Leg::ALL {
             let i = leg.index();
-            let lower = *w.bodies[self.handles.lower_links[i]].position();
+            let lower_link = self.handles.links[leg.first_joint() + JOINTS_PER_LEG - 1];
+            let lower = *w.bodies[lower_link].position();
             let foot = lower * Pose::from_translation(v32(&self.model.leg(leg).knee_to_foot));
             let b = &mut w.bodies[self.handles.foot_bodies[i]];
             b.set_position(foot, true);
