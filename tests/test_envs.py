@@ -283,6 +283,8 @@ def test_step_before_reset_and_after_close():
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),
+        ({"mass_matrix": "never"}, "mass_matrix"),
+        ({"mass_matrix": 1}, "mass_matrix"),
         ({"render_mode": "human"}, "render_mode"),
         ({"width": 0}, "width"),
         ({"height": 5000}, "height"),

@@ -155,6 +155,7 @@ class CrawlEnv(gym.Env):
     | ``physics_dt`` | 0.005 | physics step, s (1/control_hz must be a multiple) |
     | ``solver_iterations`` | 5 | rapier solver iterations (substeps per physics step) |
     | ``pgs_iterations`` | 4 | PGS sweeps over the constraints inside each substep |
+    | ``mass_matrix`` | ``"step"`` | mass matrix rebuilt per physics ``"step"`` or ``"substep"`` |
     | ``friction`` | 1.0 | foot-ground friction coefficient |
     | ``reset_noise_scale`` | 0.02 | joint noise at reset, rad |
     | ``forward_reward_weight`` | 10.0 | per m/s forward |
@@ -180,11 +181,15 @@ class CrawlEnv(gym.Env):
       0.4 s → 0.1 s, swing-foot scale (0.6, 0.3, 0.4) → (1.0, 0.3, 0.5) m/s) because a
       0.4 s phase capped a crawl below the 7.2 cm/s target. Later its default physics became
       one substep of 4 PGS sweeps per 1 ms step (was 4 substeps of 1 sweep: the same case
-      table, about 3× faster; ``physics_dt=0.001, solver_iterations=4, pgs_iterations=1``
-      gives those dynamics), and rapier's multibody became tree-sparse (the same dynamics to f32
-      rounding); then a physics step of 5 ms, five 1 ms substeps of 4 sweeps (contacts
-      rebuilt every 5 ms instead of every 1 ms: the same case table, 1.2× faster;
-      ``physics_dt=0.001, solver_iterations=1`` gives the previous one). Its arguments and
+      table, about 3× faster; ``physics_dt=0.001, solver_iterations=4, pgs_iterations=1,
+      mass_matrix="substep"`` gives those dynamics), and rapier's multibody became
+      tree-sparse (the same dynamics to f32 rounding); then a physics step of 5 ms, five
+      1 ms substeps of 4 sweeps (contacts rebuilt every 5 ms instead of every 1 ms: the same
+      case table, 1.2× faster;
+      ``physics_dt=0.001, solver_iterations=1`` gives the previous one); then the multibody's
+      mass matrix rebuilt once per physics step instead of at every substep (the same case
+      table, about 1.4× faster; ``mass_matrix="substep"`` gives the previous physics). Its
+      arguments and
       ``info`` keys were renamed to Gymnasium's MuJoCo names (``reset_noise`` →
       ``reset_noise_scale``, ``alive_reward`` → ``healthy_reward``, ``reward_alive`` →
       ``reward_survive``, ``reward_control`` → ``reward_ctrl``).
@@ -201,6 +206,7 @@ class CrawlEnv(gym.Env):
         physics_dt: float = _D["physics_dt"],
         solver_iterations: int = _D["solver_iterations"],
         pgs_iterations: int = _D["pgs_iterations"],
+        mass_matrix: str = _D["mass_matrix"],
         friction: float = _D["friction"],
         reset_noise_scale: float = _D["reset_noise_scale"],
         forward_reward_weight: float = _D["forward_reward_weight"],

@@ -7,6 +7,7 @@ use littledog::controller::ControllerKind;
 use littledog::env::{ActionMode, EnvOptions};
 use littledog::model::Model;
 use littledog::render::RenderOptions;
+use littledog::sim::MassMatrixUpdate;
 use littledog::Error;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict};
@@ -105,6 +106,10 @@ impl EnvArgs {
                     "pgs_iterations" => {
                         o.sim.pgs_iterations = count(name, &v)?.try_into().unwrap_or(usize::MAX)
                     }
+                    "mass_matrix" => {
+                        o.sim.mass_matrix =
+                            text(name, &v)?.parse::<MassMatrixUpdate>().map_err(to_py)?
+                    }
                     "friction" => o.sim.friction = Some(real(name, &v)?),
                     "reset_noise_scale" => o.reset_noise_scale = real(name, &v)?,
                     "forward_reward_weight" => o.reward.forward_reward_weight = real(name, &v)?,
@@ -175,6 +180,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("physics_dt", o.sim.physics_dt)?;
     d.set_item("solver_iterations", o.sim.solver_iterations)?;
     d.set_item("pgs_iterations", o.sim.pgs_iterations)?;
+    d.set_item("mass_matrix", o.sim.mass_matrix.name())?;
     d.set_item(
         "friction",
         o.sim.friction.unwrap_or(Model::littledog().friction),

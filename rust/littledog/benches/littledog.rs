@@ -13,7 +13,7 @@ use littledog::controller::{
     ControllerKind, ControllerOptions, MeasuredState, SwingTarget, TaskCommand,
 };
 use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, EnvOptions};
-use littledog::sim::{SimOptions, Simulation};
+use littledog::sim::{MassMatrixUpdate, SimOptions, Simulation};
 use littledog::{whole_body_jacobians, Kinematics, Model, StanceSet};
 use nalgebra::{DVector, Vector3};
 
@@ -163,16 +163,34 @@ fn mass_matrix(c: &mut Criterion) {
 fn physics(c: &mut Criterion) {
     let model = Model::littledog();
     let hold = littledog::sim::JointCommand::hold(&model, &model.home_pose()).unwrap();
-    // One 1 ms substep of 4 PGS sweeps (the default's substep; the default physics step is
-    // five of them) and the previous default (4 substeps of 1 sweep).
-    for (name, iterations, pgs) in [
-        ("physics/one_step_1ms", 1, 4),
-        ("physics/one_step_1ms_4x1", 4, 1),
+    // The default physics step (5 ms of five 1 ms substeps of 4 PGS sweeps, the mass matrix
+    // once per step), the same with the mass matrix at every substep, one 1 ms substep of 4
+    // sweeps (the default before contacts were rebuilt every 5 ms), and 1 ms of 4 substeps of
+    // 1 sweep (the default before that).
+    for (name, dt, iterations, pgs, mass_matrix) in [
+        ("physics/one_step_5ms", 0.005, 5, 4, MassMatrixUpdate::Step),
+        (
+            "physics/one_step_5ms_mass_matrix_per_substep",
+            0.005,
+            5,
+            4,
+            MassMatrixUpdate::Substep,
+        ),
+        ("physics/one_step_1ms", 0.001, 1, 4, MassMatrixUpdate::Step),
+        (
+            "physics/one_step_1ms_4x1",
+            0.001,
+            4,
+            1,
+            MassMatrixUpdate::Substep,
+        ),
     ] {
         let opts = SimOptions {
-            control_dt: 0.001,
+            physics_dt: dt,
+            control_dt: dt,
             solver_iterations: iterations,
             pgs_iterations: pgs,
+            mass_matrix,
             ..SimOptions::default()
         };
         let mut sim = Simulation::new(&model, opts).unwrap();

@@ -5,7 +5,7 @@ use littledog::cases::plan::{Case, CaseParameters, Plan};
 use littledog::cases::{run_case, RunOptions};
 use littledog::controller::ControllerKind;
 use littledog::model::Model;
-use littledog::sim::{SimOptions, Simulation};
+use littledog::sim::{MassMatrixUpdate, SimOptions, Simulation};
 use nalgebra::Vector3;
 
 #[test]
@@ -54,7 +54,8 @@ fn plan_velocities_are_derivatives_of_positions() {
     }
 }
 
-/// The default physics keeps the finest setting's case table (`cases::fidelity`'s criterion:
+/// The default physics keeps the finest setting's case table (0.5 ms of 4 substeps of 1 PGS
+/// sweep, the mass matrix rebuilt at every substep; `cases::fidelity`'s criterion:
 /// the same falls at the same times, RMS errors within 0.3 mm), so a change of the default
 /// settings or of the simulation that loses the paper's results fails here. The full table at
 /// both settings: about a minute in the test profile.
@@ -67,6 +68,7 @@ fn the_default_physics_keeps_the_finest_settings_case_table() {
     finest.sim.physics_dt = 0.0005;
     finest.sim.solver_iterations = 4;
     finest.sim.pgs_iterations = 1;
+    finest.sim.mass_matrix = MassMatrixUpdate::Substep;
     let reference = table::run_all(&model, &finest, 2).unwrap();
     let results = table::run_all(&model, &default, 2).unwrap();
     let f = fidelity::compare(&reference, &results);

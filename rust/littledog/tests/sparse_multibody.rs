@@ -128,3 +128,46 @@ fn physics_steps_match_the_dense_path() {
         );
     }
 }
+
+/// The mass matrix kept from a step's first substep (`Multibody::set_mass_matrix_once_per_step`,
+/// the project's default through `SimOptions::mass_matrix`): with one substep it is rapier's
+/// step bit for bit (there is no later substep), and with five its error against a step of
+/// 50 substeps (every substep's mass matrix: the time-converged reference) is of the size of
+/// the five-substep discretisation error itself, not larger.
+#[test]
+fn mass_matrix_once_per_step_keeps_the_discretisation_error() {
+    let mut rng = common::rng(5);
+    let builders: [&dyn Fn(&mut rand_chacha::ChaCha8Rng) -> Tree; 2] =
+        [&|_| littledog_tree(), &|rng| random_tree(rng, 9, false)];
+    for (t, build) in builders.iter().enumerate() {
+        let seed: u64 = rng.random();
+        let run = |substeps: usize, once: bool, steps: usize| {
+            let mut rng = common::rng(seed);
+            let mut tree = build(&mut rng);
+            tree.randomize(&mut rng);
+            tree.world.integration_parameters.dt = 0.005;
+            tree.world.integration_parameters.num_solver_iterations = substeps;
+            tree.multibody().set_mass_matrix_once_per_step(once);
+            for _ in 0..steps {
+                tree.world.step();
+            }
+            tree.multibody().generalized_velocity().clone_owned()
+        };
+        for steps in [1, 10] {
+            let [a, b] = [false, true].map(|once| run(1, once, steps));
+            assert_eq!(a, b, "tree {t}: one substep, {steps} steps: bit for bit");
+            let reference = run(50, false, steps);
+            let every = (run(5, false, steps) - &reference).amax();
+            let once = (run(5, true, steps) - &reference).amax();
+            assert!(
+                every > 0.0,
+                "tree {t}: five substeps are not converged in time"
+            );
+            assert!(
+                once <= 1.25 * every,
+                "tree {t}, {steps} steps: error {once:e} with the first substep's mass matrix, \
+                 {every:e} with every substep's"
+            );
+        }
+    }
+}

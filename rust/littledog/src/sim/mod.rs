@@ -7,6 +7,6 @@ mod state;
 mod world;
 
 pub use command::JointCommand;
-pub use options::{JointModel, SimOptions};
+pub use options::{JointModel, MassMatrixUpdate, SimOptions};
 pub use state::SimState;
 pub use world::{Simulation, CONTACT_FORCE_THRESHOLD};

@@ -33,6 +33,36 @@ impl JointModel {
 
 crate::names::public_names!(JointModel, "joints");
 
+/// How often the multibody's mass matrix is assembled and factored.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum MassMatrixUpdate {
+    /// Once per physics step, at its first substep; the later substeps keep it (and its
+    /// factorizations) with their own poses, Jacobians, velocities and forces, as an
+    /// integrator that computes the mass matrix once per step does (MuJoCo's). The default:
+    /// project choice, from `littledog cases --sweep` (docs/cases/sweep.csv,
+    /// docs/PERFORMANCE.md "The mass matrix once per step"): at the default 5 ms step of five
+    /// 1 ms substeps the table is that of every substep's, and a step costs about 1.3× less.
+    #[default]
+    Step,
+    /// At every substep (rapier's own behaviour).
+    Substep,
+}
+
+impl MassMatrixUpdate {
+    /// Both, the default first.
+    pub const ALL: [MassMatrixUpdate; 2] = [MassMatrixUpdate::Step, MassMatrixUpdate::Substep];
+
+    /// Public name: `step` or `substep` (what [`str::parse`] takes).
+    pub fn name(self) -> &'static str {
+        match self {
+            MassMatrixUpdate::Step => "step",
+            MassMatrixUpdate::Substep => "substep",
+        }
+    }
+}
+
+crate::names::public_names!(MassMatrixUpdate, "mass_matrix");
+
 /// Smallest accepted physics step, s: below it a 10 ms control step takes more than a thousand
 /// physics steps, which no study here needs (the finest setting measured is 0.5 ms).
 pub const MIN_PHYSICS_DT: f64 = 1e-5;
@@ -56,7 +86,7 @@ pub struct SimOptions {
     /// of `physics_dt`.
     pub control_dt: f64,
     /// rapier's `num_solver_iterations`: substeps per physics step, each of which rebuilds
-    /// the multibody's mass matrix and the constraints. Default 5 (1 ms substeps, see
+    /// the constraints (and the mass matrix, with [`MassMatrixUpdate::Substep`]). Default 5 (1 ms substeps, see
     /// [`Self::physics_dt`]). Project choice, with [`Self::pgs_iterations`], from
     /// `littledog cases` at each setting (docs/PERFORMANCE.md, "The solver"): 1 ms substeps
     /// of 4 PGS sweeps give the case table of the finest setting, as 0.25 ms substeps of 1
@@ -70,6 +100,8 @@ pub struct SimOptions {
     pub friction: Option<f64>,
     /// How the leg joints are modelled. Default [`JointModel::Multibody`].
     pub joints: JointModel,
+    /// How often the multibody's mass matrix is rebuilt. Default [`MassMatrixUpdate::Step`].
+    pub mass_matrix: MassMatrixUpdate,
 }
 
 impl Default for SimOptions {
@@ -81,6 +113,7 @@ impl Default for SimOptions {
             pgs_iterations: 4,
             friction: None,
             joints: JointModel::Multibody,
+            mass_matrix: MassMatrixUpdate::Step,
         }
     }
 }

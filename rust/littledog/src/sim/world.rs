@@ -27,7 +27,7 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
 use super::command::JointCommand;
-use super::options::{JointModel, SimOptions};
+use super::options::{JointModel, MassMatrixUpdate, SimOptions};
 use super::state::SimState;
 use crate::error::Error;
 use crate::kinematics::Kinematics;
@@ -469,7 +469,8 @@ impl Simulation {
     }
 
     /// Multibody joints: sets the coordinates to `q` and the servo targets to `q`, removes the
-    /// multibody's default damping, zeroes its velocity, and moves the links to match.
+    /// multibody's default damping, zeroes its velocity, moves the links to match, and sets
+    /// how often its mass matrix is rebuilt ([`SimOptions::mass_matrix`]).
     fn pose_multibody(&mut self, q: &JointVector) {
         let Joints::Multibody(joints) = &self.handles.joints else {
             return;
@@ -489,6 +490,7 @@ impl Simulation {
             );
         }
         let (mb, _) = w.multibody_joints.get_mut(joints[0]).expect("joint handle");
+        mb.set_mass_matrix_once_per_step(self.options.mass_matrix == MassMatrixUpdate::Step);
         mb.damping_mut().fill(0.0);
         mb.generalized_velocity_mut().fill(0.0);
         mb.forward_kinematics(&w.bodies, true);

@@ -3,16 +3,15 @@
 //! thread and on several, beside the machine's ceiling. docs/PERFORMANCE.md quotes it.
 
 use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, EnvOptions};
-use littledog::sim::JointModel;
+use littledog::sim::SimOptions;
 
-pub fn step_table(
-    steps: u64,
-    dts: &[f64],
-    iterations: Option<usize>,
-    pgs: Option<usize>,
-    joints: JointModel,
-) -> Result<(), String> {
-    println!("{} joints", joints.name());
+/// One environment's steps/s at each physics step in `dts`, the rest of the physics from `sim`.
+pub fn step_table(steps: u64, dts: &[f64], sim: &SimOptions) -> Result<(), String> {
+    println!(
+        "{} joints, mass matrix once per {}",
+        sim.joints.name(),
+        sim.mass_matrix.name()
+    );
     println!(
         "{:>8} {:>6} {:>4} {:>12} {:>10}{}",
         "dt_ms",
@@ -23,15 +22,13 @@ pub fn step_table(
         Split::HEADER
     );
     for &dt in dts {
-        let mut opts = EnvOptions::default();
-        opts.sim.physics_dt = dt;
-        opts.sim.joints = joints;
-        if let Some(n) = iterations {
-            opts.sim.solver_iterations = n;
-        }
-        if let Some(n) = pgs {
-            opts.sim.pgs_iterations = n;
-        }
+        let opts = EnvOptions {
+            sim: SimOptions {
+                physics_dt: dt,
+                ..*sim
+            },
+            ..EnvOptions::default()
+        };
         let mut env = CrawlEnv::new(opts).map_err(|e| e.to_string())?;
         env.reset(Some(0)).map_err(|e| e.to_string())?;
         // A running gait, not the home pose.

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use littledog::sim::JointModel;
+use littledog::sim::{JointModel, MassMatrixUpdate};
 use littledog::Model;
 
 /// Arguments of `littledog cases`.
@@ -17,9 +17,9 @@ pub struct CasesArgs {
     #[arg(long)]
     dt: Option<f64>,
     /// Also run the table at each of these settings and write DIR/sweep.csv, comparing each
-    /// with the first: comma-separated DT[:ITERATIONS[:PGS]] (physics step in s, solver
-    /// iterations, PGS sweeps; missing parts are this run's), e.g.
-    /// 0.0005:4:1,0.001:4:1,0.001:1:4.
+    /// with the first: comma-separated DT[:ITERATIONS[:PGS[:MASS_MATRIX]]] (physics step in
+    /// s, solver iterations, PGS sweeps, `step` or `substep`; missing parts are this run's),
+    /// e.g. 0.0005:4:1:substep,0.001:4:1,0.001:1:4.
     #[arg(long, value_delimiter = ',', value_parser = parse_sweep_point)]
     sweep: Vec<SweepPoint>,
     /// Worker threads.
@@ -44,6 +44,10 @@ pub struct CasesArgs {
     /// Leg joint model: multibody (default) or impulse.
     #[arg(long, default_value = "multibody")]
     joints: JointModel,
+    /// How often the mass matrix is rebuilt: once per physics `step` (default) or per
+    /// `substep`.
+    #[arg(long, default_value = "step")]
+    mass_matrix: MassMatrixUpdate,
 }
 
 /// One setting of `cases --sweep`.
@@ -52,12 +56,13 @@ struct SweepPoint {
     dt: f64,
     iterations: Option<usize>,
     pgs: Option<usize>,
+    mass_matrix: Option<MassMatrixUpdate>,
 }
 
 fn parse_sweep_point(s: &str) -> Result<SweepPoint, String> {
     let parts: Vec<&str> = s.split(':').collect();
-    let bad = || format!("expected DT[:ITERATIONS[:PGS]], got {s:?}");
-    if parts.is_empty() || parts.len() > 3 {
+    let bad = || format!("expected DT[:ITERATIONS[:PGS[:MASS_MATRIX]]], got {s:?}");
+    if parts.is_empty() || parts.len() > 4 {
         return Err(bad());
     }
     let dt = parts[0].parse::<f64>().map_err(|_| bad())?;
@@ -71,6 +76,10 @@ fn parse_sweep_point(s: &str) -> Result<SweepPoint, String> {
         dt,
         iterations: count(1)?,
         pgs: count(2)?,
+        mass_matrix: parts
+            .get(3)
+            .map(|p| p.parse::<MassMatrixUpdate>().map_err(|e| e.to_string()))
+            .transpose()?,
     })
 }
 
@@ -100,16 +109,18 @@ pub fn run(args: CasesArgs) -> Result<(), String> {
         opts.sim.pgs_iterations = n;
     }
     opts.sim.joints = args.joints;
+    opts.sim.mass_matrix = args.mass_matrix;
     opts.sim.validate().map_err(|e| e.to_string())?;
     opts.controller.validate().map_err(|e| e.to_string())?;
     let started = std::time::Instant::now();
     let results = table::run_all(&model, &opts, threads).map_err(|e| e.to_string())?;
     println!(
-        "The paper's four cases, {} joints, physics dt {} ms, {} solver iterations x {} PGS sweeps, control {} Hz ({:.1} s wall):",
+        "The paper's four cases, {} joints, physics dt {} ms, {} solver iterations x {} PGS sweeps, mass matrix once per {}, control {} Hz ({:.1} s wall):",
         opts.sim.joints.name(),
         opts.sim.physics_dt * 1e3,
         opts.sim.solver_iterations,
         opts.sim.pgs_iterations,
+        opts.sim.mass_matrix.name(),
         1.0 / opts.sim.control_dt,
         started.elapsed().as_secs_f64()
     );
@@ -138,9 +149,14 @@ fn sweep_cases(
     use littledog::cases::{fidelity, table};
     let err = |e: csv::Error| e.to_string();
     let mut w = csv::Writer::from_path(out.join("sweep.csv")).map_err(err)?;
-    let mut header: Vec<String> = ["physics_dt_s", "solver_iterations", "pgs_iterations"]
-        .map(String::from)
-        .to_vec();
+    let mut header: Vec<String> = [
+        "physics_dt_s",
+        "solver_iterations",
+        "pgs_iterations",
+        "mass_matrix",
+    ]
+    .map(String::from)
+    .to_vec();
     header.extend(table::TABLE_COLUMNS.iter().map(|s| s.to_string()));
     w.write_record(&header).map_err(err)?;
     let mut summary = Vec::new();
@@ -150,23 +166,28 @@ fn sweep_cases(
         o.sim.physics_dt = point.dt;
         o.sim.solver_iterations = point.iterations.unwrap_or(o.sim.solver_iterations);
         o.sim.pgs_iterations = point.pgs.unwrap_or(o.sim.pgs_iterations);
+        o.sim.mass_matrix = point.mass_matrix.unwrap_or(o.sim.mass_matrix);
         o.sim.validate().map_err(|e| e.to_string())?;
         let label = format!(
-            "{} ms x {} x {}",
+            "{} ms x {} x {} {}",
             o.sim.physics_dt * 1e3,
             o.sim.solver_iterations,
-            o.sim.pgs_iterations
+            o.sim.pgs_iterations,
+            o.sim.mass_matrix.name()
         );
         let started = std::time::Instant::now();
         let results = table::run_all(model, &o, threads).map_err(|e| e.to_string())?;
         let wall = started.elapsed().as_secs_f64();
-        println!("\n{label} (physics dt, solver iterations, PGS sweeps; {wall:.1} s wall):");
+        println!(
+            "\n{label} (physics dt, solver iterations, PGS sweeps, mass matrix; {wall:.1} s wall):"
+        );
         print!("{}", table::format_table(&results));
         for r in &results {
             let mut row = vec![
                 o.sim.physics_dt.to_string(),
                 o.sim.solver_iterations.to_string(),
                 o.sim.pgs_iterations.to_string(),
+                o.sim.mass_matrix.name().to_string(),
             ];
             row.extend(table::row(r));
             w.write_record(&row).map_err(err)?;
@@ -183,7 +204,7 @@ fn sweep_cases(
     );
     for (label, wall, f) in &summary {
         println!(
-            "  {label:<18} {:<9} max RMS difference {:.2} mm, {wall:.1} s wall{}",
+            "  {label:<26} {:<9} max RMS difference {:.2} mm, {wall:.1} s wall{}",
             if f.same() { "same" } else { "different" },
             f.max_rms_difference * 1e3,
             if f.fall_mismatches.is_empty() {

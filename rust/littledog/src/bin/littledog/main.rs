@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use littledog::controller::{ControllerKind, ControllerOptions, MeasuredState, TaskCommand};
-use littledog::sim::JointModel;
+use littledog::sim::{JointModel, MassMatrixUpdate, SimOptions};
 use littledog::{Kinematics, Model, StanceSet};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -64,6 +64,10 @@ enum Command {
         /// Leg joint model: multibody (default) or impulse.
         #[arg(long, default_value = "multibody")]
         joints: JointModel,
+        /// How often the mass matrix is rebuilt: once per physics `step` (default) or per
+        /// `substep`.
+        #[arg(long, default_value = "step")]
+        mass_matrix: MassMatrixUpdate,
         /// Then a batch of this many environments at the default physics, on one thread and on
         /// `--threads` threads, side by side (0: skip).
         #[arg(long, default_value_t = 4)]
@@ -159,11 +163,20 @@ fn main() -> ExitCode {
             solver_iterations,
             pgs_iterations,
             joints,
+            mass_matrix,
             num_envs,
             threads,
             rounds,
-        } => bench::step_table(steps, &dt, solver_iterations, pgs_iterations, joints).and_then(
-            |()| {
+        } => {
+            let defaults = SimOptions::default();
+            let sim = SimOptions {
+                solver_iterations: solver_iterations.unwrap_or(defaults.solver_iterations),
+                pgs_iterations: pgs_iterations.unwrap_or(defaults.pgs_iterations),
+                joints,
+                mass_matrix,
+                ..defaults
+            };
+            bench::step_table(steps, &dt, &sim).and_then(|()| {
                 let threads = threads.unwrap_or_else(|| {
                     std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
                 });
@@ -172,8 +185,8 @@ fn main() -> ExitCode {
                 } else {
                     bench::batch_table(steps, num_envs, threads, rounds)
                 }
-            },
-        ),
+            })
+        }
         Command::Cases(args) => cases::run(args),
     };
     match result {
