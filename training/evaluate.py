@@ -14,8 +14,8 @@ with the footholds), ``OUT/gait.png`` (which foot is down over time) and
 ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
-example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1`` to evaluate at an earlier
-default physics);
+example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1 mass_matrix=substep`` to
+evaluate at an earlier default physics);
 the overrides are recorded in ``metrics.json``. ``--workers N`` shares the
 episodes among N processes; every episode depends only on its seed, so the figures are the
 same for any N.
