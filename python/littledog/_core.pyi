@@ -70,8 +70,7 @@ class Controller:
         limit_margin: float | None = None,
         limit_gain: float | None = None,
         speed_limits: bool | None = None,
-        pinv_threshold: float | None = None,
-        pinv_damping: float | None = None,
+        pinv_max_joint_rate: float | None = None,
     ) -> None: ...
     @property
     def kind(self) -> ControllerName: ...

@@ -16,8 +16,8 @@ use crate::convert::{array1, joints, quaternion_wxyz, stance as stance_set, to_p
 ///
 /// Keyword options (defaults are the core's, documented there): `com_gain` (2 /s),
 /// `swing_gain` (2 /s), `orientation_gain` (5 /s), `centering_gain` (2 /s), `position_limits`
-/// (True), `limit_margin` (0.05 rad), `limit_gain` (10 /s), `speed_limits` (True),
-/// `pinv_threshold` (1e-3), `pinv_damping` (1e-3).
+/// (True), `limit_margin` (0.05 rad), `limit_gain` (20 /s), `speed_limits` (True),
+/// `pinv_max_joint_rate` (7 rad/s).
 #[pyclass(module = "littledog._core", name = "Controller", frozen)]
 pub struct PyController {
     inner: Box<dyn Controller + Send + Sync>,
@@ -28,7 +28,7 @@ impl PyController {
     #[new]
     #[pyo3(signature = (kind = "hybrid", *, com_gain = None, swing_gain = None, orientation_gain = None,
         centering_gain = None, position_limits = None, limit_margin = None, limit_gain = None,
-        speed_limits = None, pinv_threshold = None, pinv_damping = None))]
+        speed_limits = None, pinv_max_joint_rate = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         kind: &str,
@@ -40,8 +40,7 @@ impl PyController {
         limit_margin: Option<f64>,
         limit_gain: Option<f64>,
         speed_limits: Option<bool>,
-        pinv_threshold: Option<f64>,
-        pinv_damping: Option<f64>,
+        pinv_max_joint_rate: Option<f64>,
     ) -> PyResult<Self> {
         let kind = kind.parse::<ControllerKind>().map_err(to_py)?;
         let g = Gains::default();
@@ -61,9 +60,9 @@ impl PyController {
                 speed_limits: speed_limits.unwrap_or(l.speed_limits),
             },
             pinv: PinvOptions {
-                threshold: pinv_threshold.unwrap_or(p.threshold),
-                max_damping: pinv_damping.unwrap_or(p.max_damping),
+                max_joint_rate: pinv_max_joint_rate.unwrap_or(p.max_joint_rate),
             },
+            posture: None,
         };
         let inner = kind.build(&Model::littledog(), options).map_err(to_py)?;
         Ok(PyController { inner })

@@ -1,33 +1,47 @@
 //! The singularity-robust right pseudo-inverse J⁺ = Jᵀ(JJᵀ + λ²I)⁻¹ of a 3×N task Jacobian,
-//! used by eqs. (6), (7) and (18).
+//! applied to a task velocity, as eqs. (3), (6), (7) and (18) use it.
 //!
 //! Erratum (docs/DESIGN.md §3): the paper prints J⁺ = (JᵀJ)⁻¹Jᵀ, the left inverse, but its tasks are
-//! redundant (3 < 12), so the right inverse Jᵀ(JJᵀ)⁻¹ is meant. Choice: damped least squares
-//! with damping switched on only near a singularity (Nakamura & Hanafusa 1986; Chiaverini
-//! 1997): with σ_min the smallest singular value of J, λ² = 0 while σ_min ≥ ε, and
-//! λ² = λ_max²·(1 − (σ_min/ε)²) below it. Away from singularities this is the exact
-//! Moore–Penrose inverse, so the task is tracked exactly; at a singularity joint rates stay
-//! bounded by about ‖ẋ‖/(2λ_max).
+//! redundant (3 < 12), so the right inverse Jᵀ(JJᵀ)⁻¹ is meant. The paper gives no damping;
+//! the choice here is damped least squares (Nakamura & Hanafusa 1986; Chiaverini 1997) with
+//! the damping set by one stated criterion, the joint speed limit: **for the task velocity ẋ it
+//! is given, the inverse never returns a joint rate above `max_joint_rate`, and it is exact
+//! whenever the exact inverse already stays below it.** With σ_min the smallest singular value
+//! of J, the exact inverse's largest rate is ‖ẋ‖/σ_min, so damping starts at
+//! ε = ‖ẋ‖/q̇_max: λ² = 0 while σ_min ≥ ε, and λ² = λ_max²·(1 − σ_min²/ε²) below it. The
+//! damped gain along σ is σ/(σ² + λ²), whose peak over σ < ε is 1/(2λ_max·√(1 − λ_max²/ε²));
+//! λ_max = ε/√2 makes that peak exactly 1/ε, so the rate is at most ‖ẋ‖/ε = q̇_max at every
+//! σ, continuous in σ and in ẋ. Away from singularities (the gaits' singular values are
+//! 0.02–0.2 m/rad, their task speeds below 1 m/s) the task is tracked exactly.
 
-use nalgebra::{Matrix3, SMatrix};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// Options of the damped pseudo-inverse.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PinvOptions {
-    /// ε: smallest singular value (task units per rad) below which damping starts.
-    /// Default 1e-3 (project choice: the COM and swing Jacobians of LittleDog have singular
-    /// values of 0.02–0.2 m/rad at the poses the gaits use, so damping stays off there).
-    pub threshold: f64,
-    /// λ_max: damping at an exact singularity (task units per rad). Default 1e-3.
-    pub max_damping: f64,
+    /// q̇_max: the largest joint rate a damped solve may return for its task velocity, rad/s.
+    /// Default 7 (the hips' speed limit, the smaller of LittleDog's two: docs/DESIGN.md §3).
+    pub max_joint_rate: f64,
 }
 
 impl Default for PinvOptions {
     fn default() -> Self {
         PinvOptions {
-            threshold: 1e-3,
-            max_damping: 1e-3,
+            max_joint_rate: 7.0,
         }
+    }
+}
+
+impl PinvOptions {
+    /// Fails unless `max_joint_rate` is finite and positive.
+    pub fn validate(&self) -> Result<(), crate::error::Error> {
+        if !(self.max_joint_rate.is_finite() && self.max_joint_rate > 0.0) {
+            return Err(crate::error::Error::invalid(
+                "pinv.max_joint_rate",
+                format!("must be finite and > 0, got {}", self.max_joint_rate),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -60,27 +74,30 @@ fn exceeds(g: &Matrix3<f64>, t: f64) -> bool {
         && a * (b * c - f * f) - d * (d * c - f * e) + e * (d * f - b * e) > 0.0
 }
 
-/// Damped right pseudo-inverse of a 3×N matrix, and the damping λ² it used.
-pub fn damped_pinv<const N: usize>(
+/// J⁺ẋ with J⁺ the damped right pseudo-inverse of the 3×N matrix `j` (module docs: no joint
+/// rate above `opts.max_joint_rate`), and the damping λ² it used.
+pub fn damped_solve<const N: usize>(
     j: &SMatrix<f64, 3, N>,
+    x: &Vector3<f64>,
     opts: &PinvOptions,
-) -> (SMatrix<f64, N, 3>, f64) {
+) -> (SVector<f64, N>, f64) {
+    let speed = x.norm();
+    if speed == 0.0 {
+        return (SVector::zeros(), 0.0);
+    }
     let g = j * j.transpose();
-    let eps_sq = opts.threshold * opts.threshold;
-    let sigma_min_sq = if exceeds(&g, eps_sq) {
-        eps_sq
-    } else {
-        min_eigenvalue_sym3(&g).max(0.0)
-    };
-    let lambda_sq = if sigma_min_sq >= eps_sq {
+    let eps = speed / opts.max_joint_rate;
+    let eps_sq = eps * eps;
+    let lambda_sq = if exceeds(&g, eps_sq) {
         0.0
     } else {
-        opts.max_damping * opts.max_damping * (1.0 - sigma_min_sq / eps_sq)
+        let sigma_min_sq = min_eigenvalue_sym3(&g).max(0.0).min(eps_sq);
+        0.5 * eps_sq * (1.0 - sigma_min_sq / eps_sq)
     };
-    let inv = (g + Matrix3::identity() * lambda_sq)
+    let y = (g + Matrix3::identity() * lambda_sq)
         .try_inverse()
-        .unwrap_or_else(Matrix3::zeros);
-    (j.transpose() * inv, lambda_sq)
+        .map_or_else(Vector3::zeros, |inv| inv * x);
+    (j.transpose() * y, lambda_sq)
 }
 
 #[cfg(test)]
@@ -101,16 +118,45 @@ mod tests {
     }
 
     #[test]
-    fn undamped_away_from_singularity_is_a_right_inverse() {
+    fn undamped_away_from_singularity_is_the_moore_penrose_solution() {
         let a = Matrix3x4::new(
             0.3, -0.2, 0.1, 0.05, 0.0, 0.4, -0.1, 0.2, 0.01, 0.02, 0.5, -0.3,
         );
-        let (p, lambda_sq) = damped_pinv(&a, &PinvOptions::default());
+        let x = Vector3::new(0.1, -0.05, 0.2);
+        let (q, lambda_sq) = damped_solve(&a, &x, &PinvOptions::default());
         assert_eq!(lambda_sq, 0.0);
-        assert!((a * p - Matrix3::identity()).amax() < 1e-12);
-        // Moore–Penrose: P A is symmetric.
-        let pa = p * a;
-        assert!((pa - pa.transpose()).amax() < 1e-12);
+        // The task is met, and q is the minimum-norm solution: in the row space of A (SVD).
+        assert!((a * q - x).amax() < 1e-12);
+        let svd = a.svd(true, true);
+        let expected = svd.solve(&x, 1e-12).unwrap();
+        assert!((q - expected).amax() < 1e-12);
+    }
+
+    #[test]
+    fn no_rate_above_the_limit_near_and_at_a_singularity() {
+        // J = diag(1, 1, σ) padded: the weakest direction's exact rate is ‖ẋ‖/σ.
+        let opts = PinvOptions::default();
+        let x = Vector3::new(0.0, 0.0, 0.3);
+        let mut peak: f64 = 0.0;
+        for k in 0..=4000 {
+            let sigma = k as f64 * 1e-4;
+            let a = Matrix3x4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, sigma, 0.0);
+            let (q, lambda_sq) = damped_solve(&a, &x, &opts);
+            let exact = if sigma > 0.0 {
+                0.3 / sigma
+            } else {
+                f64::INFINITY
+            };
+            assert!(
+                q.amax() <= opts.max_joint_rate * (1.0 + 1e-9),
+                "σ {sigma}: {q}"
+            );
+            // Exact (undamped) exactly when the exact rate is within the limit.
+            assert_eq!(lambda_sq == 0.0, exact <= opts.max_joint_rate, "σ {sigma}");
+            peak = peak.max(q.amax());
+        }
+        // The bound is reached (the damping is not more than it needs to be).
+        assert!(peak > 0.999 * opts.max_joint_rate, "peak {peak}");
     }
 
     #[test]
@@ -131,13 +177,5 @@ mod tests {
                 assert_eq!(super::exceeds(&g, t), lmin > t, "{g} {t} {lmin}");
             }
         }
-    }
-
-    #[test]
-    fn singular_matrix_gets_bounded_inverse() {
-        let a = Matrix3x4::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-        let (p, lambda_sq) = damped_pinv(&a, &PinvOptions::default());
-        assert!(lambda_sq > 0.0);
-        assert!(p.iter().all(|x| x.is_finite()) && p.amax() <= 1.0 + 1e-9);
     }
 }

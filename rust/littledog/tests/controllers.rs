@@ -200,8 +200,10 @@ fn whole_body_controllers_track_the_commanded_com_velocity() {
 
 #[test]
 fn single_leg_solution_is_a_consistent_body_motion() {
-    // The single-leg IK keeps the stance feet fixed while moving the body at the commanded
-    // velocity, so the whole-body COB Jacobian (built independently) must predict that velocity.
+    // The single-leg IK keeps the stance feet fixed while moving the body (the COB, not the
+    // COM) at the commanded velocity, so the whole-body COB Jacobian (built independently) must
+    // predict that velocity. The COM target is the measured COB plus the home pose's COM
+    // offset, which is where the partial IK puts the COB target: no feedback term.
     let model = Model::littledog();
     let ctrl = SingleLegController::new(&model, ControllerOptions::default()).unwrap();
     let mut rng = rng(23);
@@ -213,10 +215,10 @@ fn single_leg_solution_is_a_consistent_body_motion() {
         let kin = Kinematics::new(&model, &q);
         let r_b = *state.base_orientation.to_rotation_matrix().matrix();
         let v = random_vector(&mut rng, 0.03);
-        let com = state.base_position + r_b * kin.com;
+        let home_com = Kinematics::new(&model, &model.home_pose()).com;
         let cmd = TaskCommand {
             stance: StanceSet::ALL,
-            com_position: com,
+            com_position: state.base_position + r_b * home_com,
             com_velocity: v,
             swing: None,
             body_yaw: yaw,
@@ -282,9 +284,11 @@ fn joint_limit_task_stops_a_joint_at_its_limit_and_keeps_the_com_task() {
             }
             let sol = ctrl.solve(&cmd, &state).unwrap();
             assert!(sol.limited[j], "joint {j} should be limited");
-            // Pushed back out of the 0.05 rad band at gain·penetration = 10·0.03 rad/s.
+            // Pushed back out towards the security distance at gain·(margin − 0.02).
+            let l = ControllerOptions::default().limits;
+            let push = l.gain * (l.margin - 0.02);
             assert!(
-                (sol.qdot[j] - 0.3 * sol.speed_scale).abs() < 1e-9,
+                (sol.qdot[j] - push * sol.speed_scale).abs() < 1e-9,
                 "{}",
                 sol.qdot[j]
             );
@@ -307,10 +311,11 @@ fn joint_limit_task_stops_a_joint_at_its_limit_and_keeps_the_com_task() {
 #[test]
 fn speed_limits_scale_the_whole_rate_vector() {
     let model = Model::littledog();
-    let ctrl = ControllerKind::Hybrid
-        .build(&model, ControllerOptions::default())
-        .unwrap();
-    let mut free_opts = ControllerOptions::default();
+    // Pseudo-inverses allowed rates far above the speed limits, so that the scaling acts.
+    let mut opts = ControllerOptions::default();
+    opts.pinv.max_joint_rate = 1e3;
+    let ctrl = ControllerKind::Hybrid.build(&model, opts).unwrap();
+    let mut free_opts = opts;
     free_opts.limits.speed_limits = false;
     let free = ControllerKind::Hybrid.build(&model, free_opts).unwrap();
     let q = model.home_pose();
@@ -410,4 +415,60 @@ fn kinematics_handed_in_must_be_those_of_the_measured_q() {
             ));
         }
     }
+}
+
+#[test]
+fn the_joint_limit_task_engages_without_a_jump() {
+    // A COM push down drives joints towards their lower limits. With the joint swept from
+    // 0.1 rad outside the security distance to 0.02 rad inside it, the damper engages on the
+    // way. At the angle where it engages, the joint's rate is the one it had (its bound), so
+    // the rates change little between two neighbouring angles: what changes is the hybrid's
+    // reference, the partial IK of that leg re-solved with the joint's rate given. A task that
+    // locked the joint to a rate pointing away from the limit jumped by the joint's whole rate.
+    let model = Model::littledog();
+    let opts = ControllerOptions::default();
+    let ctrl = ControllerKind::Hybrid.build(&model, opts).unwrap();
+    let lo = model.lower_limits();
+    let mut engaged_somewhere = 0;
+    for j in 0..NUM_JOINTS {
+        let (mut jump, mut peak): (f64, f64) = (0.0, 0.0);
+        let mut previous: Option<JointVector> = None;
+        let mut engaged = (false, false);
+        let n = 4000;
+        for k in 0..=n {
+            let mut q = model.home_pose();
+            q[j] = lo[j] + opts.limits.margin + 0.1 - 0.12 * k as f64 / n as f64;
+            let state = standing_state(&model, q, UnitQuaternion::identity());
+            let kin = Kinematics::new(&model, &q);
+            let cmd = TaskCommand {
+                stance: StanceSet::ALL,
+                com_position: state.base_position + kin.com,
+                com_velocity: -0.05 * Vector3::z(),
+                swing: None,
+                body_yaw: 0.0,
+            };
+            let sol = ctrl.solve(&cmd, &state).unwrap();
+            if sol.limited[j] {
+                engaged.1 = true;
+            } else {
+                engaged.0 = true;
+            }
+            if let Some(p) = previous {
+                jump = jump.max((sol.qdot - p).amax());
+            }
+            peak = peak.max(sol.qdot.amax());
+            previous = Some(sol.qdot);
+        }
+        if engaged.0 && engaged.1 {
+            engaged_somewhere += 1;
+            assert!(
+                jump < 0.1 * peak,
+                "joint {j}: rates jump by {jump:.3} rad/s (largest rate {peak:.3})"
+            );
+        }
+    }
+    assert!(
+        engaged_somewhere >= 4,
+        "the damper engaged on {engaged_somewhere} joints"
+    );
 }

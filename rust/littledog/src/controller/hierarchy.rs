@@ -12,7 +12,7 @@ use nalgebra::Vector3;
 
 use crate::com::Matrix3x12;
 use crate::model::JointVector;
-use crate::pinv::{damped_pinv, PinvOptions};
+use crate::pinv::{damped_solve, PinvOptions};
 
 /// One task: its Jacobian and commanded velocity.
 #[derive(Clone, Copy, Debug)]
@@ -25,8 +25,8 @@ pub struct Task<'a> {
 
 /// q̇ = J⁺ẋ + (I − J⁺J) q̇_suggested: eq. (6) with α = 1.
 pub fn project(task: &Task, suggested: &JointVector, pinv: &PinvOptions) -> JointVector {
-    let (p, _) = damped_pinv(task.jacobian, pinv);
-    p * (task.velocity - task.jacobian * suggested) + suggested
+    let residual = task.velocity - task.jacobian * suggested;
+    damped_solve(task.jacobian, &residual, pinv).0 + suggested
 }
 
 /// Eq. (18): `high` (the COM) first, then `low` (the swing foot, if any), then `reference`.

@@ -1,12 +1,18 @@
 //! The joint-limit task (paper §IV-E, last paragraph) and the joint speed limits, shared by all
 //! three controllers.
 //!
-//! Position limits: a top-priority task activated only near a limit. A joint within `margin`
-//! of a limit whose rate would carry it further towards that limit is locked to the rate
-//! gain·(penetration into the margin band), pointing away from the limit; the controller then
-//! re-solves its tasks with the locked joints' columns removed and their prescribed motion
-//! subtracted from the task velocities (the tasks are solved in the nullspace of the limit
-//! task). The active set only grows, so at most 12 re-solves; in practice 0 or 1.
+//! Position limits: a top-priority velocity damper (Faverjon & Tournassoud 1987; Kanoun et
+//! al. 2011), the paper's limit task "activated only when joints are close to their limits"
+//! made continuous. Each joint's rate is bounded by how far it is from its limits,
+//! −g·(q − q_lo − m) ≤ q̇ ≤ g·(q_hi − m − q), with m a security distance and g a gain: a joint
+//! approaches q_lo + m no faster than exponentially at the rate g (and is pushed back at g per
+//! radian inside it). A joint whose solved rate breaks its bound is locked to the bound; the
+//! controller then re-solves its tasks with the locked joints' columns removed and their
+//! prescribed motion subtracted from the task velocities (the tasks are solved in the nullspace
+//! of the limit task). The bound is the rate the joint had when it was locked, so the rates are
+//! continuous in the state: the task does not switch on and off from step to step, as a
+//! lock that pushed the joint away at once did. The active set only grows, so at most 12
+//! re-solves; in practice 0 or 1.
 //!
 //! Speed limits (docs/DESIGN.md §3): hips 7 rad/s, knee 10 rad/s; if any joint exceeds its limit the
 //! whole q̇ is scaled down uniformly, which keeps its direction (and so the task directions).
@@ -19,11 +25,14 @@ use crate::model::{JointVector, Model, NUM_JOINTS};
 pub struct JointLimitOptions {
     /// Enforce the position limits. Default true.
     pub position_limits: bool,
-    /// Width of the band inside each position limit where the task activates, rad.
-    /// Default 0.05 (project choice: about 3°, 1–4 % of each joint's range).
+    /// Security distance m kept from each position limit, rad. Default 0.05 (project choice:
+    /// about 3°, 1–4 % of each joint's range).
     pub margin: f64,
-    /// Rate per radian of penetration into the band that pushes a locked joint back, 1/s.
-    /// Default 10 (the task gains' value).
+    /// Gain g of the velocity damper: the largest rate towards a limit per radian of distance
+    /// to it (beyond the margin), 1/s. Default 20 (project choice: at the default 100 Hz
+    /// control a joint closes at most a fifth of that distance per step, and g·Δt < 1, so the
+    /// discrete loop does not overshoot, at any control rate above 20 Hz; at 10 /s the damper
+    /// slowed the committed policy's swing legs 475 times in 20 episodes).
     pub gain: f64,
     /// Scale q̇ uniformly to respect the joint speed limits. Default true.
     pub speed_limits: bool,
@@ -34,7 +43,7 @@ impl Default for JointLimitOptions {
         JointLimitOptions {
             position_limits: true,
             margin: 0.05,
-            gain: 10.0,
+            gain: 20.0,
             speed_limits: true,
         }
     }
@@ -102,15 +111,15 @@ pub fn solve_with_limits(
             if locked.mask[j] {
                 continue;
             }
-            let into_low = lo[j] + opts.margin - q[j];
-            let into_high = q[j] - (hi[j] - opts.margin);
-            if into_low > 0.0 && qdot[j] < 0.0 {
+            let min_rate = -opts.gain * (q[j] - lo[j] - opts.margin);
+            let max_rate = opts.gain * (hi[j] - opts.margin - q[j]);
+            if qdot[j] < min_rate {
                 locked.mask[j] = true;
-                locked.rates[j] = opts.gain * into_low;
+                locked.rates[j] = min_rate;
                 grew = true;
-            } else if into_high > 0.0 && qdot[j] > 0.0 {
+            } else if qdot[j] > max_rate {
                 locked.mask[j] = true;
-                locked.rates[j] = -opts.gain * into_high;
+                locked.rates[j] = max_rate;
                 grew = true;
             }
         }

@@ -5,12 +5,14 @@
 //! 2. [`WholeBodyController`] with [`Redundancy::WorkspaceCentering`]: eq. (18) with
 //!    q̇_ref = −k(q − q₀) (static redundancy resolution).
 //! 3. [`WholeBodyController`] with [`Redundancy::Hybrid`]: eq. (18) with q̇_ref the
-//!    single-leg solution, eq. (17) (dynamic redundancy resolution).
+//!    single-leg solution for the COB command, eq. (17) (dynamic redundancy resolution).
 //!
 //! All three take the same [`TaskCommand`] and [`MeasuredState`] and return 12 joint rates.
-//! Task commands get feedback, ẋ_cmd = ẋ_des + K(x_des − x_measured) ([`gains`]); the joint
-//! position limits are a top-priority task activated near the limits and the joint speed
-//! limits scale the whole q̇ ([`joint_limits`]). The caller integrates q_cmd ← q_cmd + q̇ Δt
+//! Task commands get feedback on the quantity each controller controls, ẋ_cmd = ẋ_des +
+//! K(x_des − x_measured) ([`gains`]): the COB for the single-leg IK, the COM and the swing
+//! foot for the whole-body controllers. The joint position limits are a top-priority velocity
+//! damper and the joint speed limits scale the whole q̇ ([`joint_limits`]); the pseudo-inverses
+//! are damped only as much as the speed limit needs ([`crate::pinv`]). The caller integrates q_cmd ← q_cmd + q̇ Δt
 //! and the servos track q_cmd.
 
 pub mod gains;
@@ -79,6 +81,9 @@ pub struct ControllerOptions {
     pub pinv: PinvOptions,
     /// Joint position and speed limits.
     pub limits: JointLimitOptions,
+    /// Workspace centering's favoured posture q₀, rad. Default `None`: the model's home pose
+    /// (the servo home target).
+    pub posture: Option<JointVector>,
 }
 
 impl ControllerOptions {
@@ -86,17 +91,10 @@ impl ControllerOptions {
     pub fn validate(&self) -> Result<(), Error> {
         self.gains.validate()?;
         self.limits.validate()?;
-        let p = &self.pinv;
-        if !(p.threshold.is_finite() && p.threshold > 0.0) {
-            return Err(Error::invalid("pinv.threshold", "must be finite and > 0"));
+        if let Some(q0) = &self.posture {
+            ensure_finite("posture", q0.iter())?;
         }
-        if !(p.max_damping.is_finite() && p.max_damping >= 0.0) {
-            return Err(Error::invalid(
-                "pinv.max_damping",
-                "must be finite and >= 0",
-            ));
-        }
-        Ok(())
+        self.pinv.validate()
     }
 }
 

@@ -1,10 +1,15 @@
 //! Single-leg (partial) inverse kinematics, paper §III, eqs. (1)–(3), and the reference rates
 //! of the hybrid controller, eq. (17).
 //!
-//! The body is commanded directly: its linear velocity is the feedback COM velocity command
-//! (the paper notes this controls the COB, not the COM; feeding back the measured COM error
-//! makes it track the COM in steady state), its angular velocity ω = K_R·log(R_des R_Bᵀ)
-//! drives it to zero roll and pitch at the commanded yaw. Each foot's body-frame velocity is
+//! The body is commanded directly, as the paper states it: "a control for COB, not COM". Its
+//! linear velocity is the COB command Ẋ_B = ẋ_M,des + K_M (X_B,des − X_B) with the COB target
+//! X_B,des = x_M,des − R_des·c₀, the COM target less the body-frame COM offset c₀ of the home
+//! pose (project choice: the fixed offset the partial IK can know without whole-body
+//! kinematics; with every foot down at the home pose COB and COM targets then coincide), and
+//! its angular velocity ω = K_R·log(R_des R_Bᵀ) drives it to zero roll and pitch at the
+//! commanded yaw. With a foot lifted the COM moves against the body (the swing leg's mass
+//! moves with it), which this controller does not see: that is why the paper's partial IK
+//! cannot follow a COM figure-8 on three feet, and why eq. (14) exists. Each foot's body-frame velocity is
 //! eq. (2), Ṗ_L,i = R_Bᵀ(Ṗ_G,i − Ẋ_B − ω × R_B P_L,i), with Ṗ_G,i = 0 for stance feet and the
 //! swing command for the swing foot, and each leg's rates are eq. (3), q̇_i = J_leg,i⁻¹ Ṗ_L,i.
 
@@ -18,13 +23,15 @@ use super::{
 use crate::error::Error;
 use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_LEGS};
-use crate::pinv::damped_pinv;
+use crate::pinv::damped_solve;
 
 /// The single-leg IK controller.
 #[derive(Clone, Debug)]
 pub struct SingleLegController {
     model: Model,
     options: ControllerOptions,
+    /// c₀: the body-frame COM offset of the home pose, m.
+    home_com: Vector3<f64>,
 }
 
 impl SingleLegController {
@@ -35,29 +42,29 @@ impl SingleLegController {
         Ok(SingleLegController {
             model: model.clone(),
             options,
+            home_com: Kinematics::new(model, &model.home_pose()).com,
         })
     }
 
-    /// Commanded body twist (linear, angular), world frame.
-    fn body_twist(
-        &self,
-        ctx: &StepContext,
-        cmd: &TaskCommand,
-        state: &MeasuredState,
-    ) -> (Vector3<f64>, Vector3<f64>) {
+    /// The COB command with feedback on the COB, world frame (module docs).
+    fn cob_velocity(&self, cmd: &TaskCommand, state: &MeasuredState) -> Vector3<f64> {
         let desired = UnitQuaternion::from_euler_angles(0.0, 0.0, cmd.body_yaw);
-        let error = (desired * state.base_orientation.inverse()).scaled_axis();
-        (ctx.com_velocity, self.options.gains.orientation * error)
+        let cob_target = cmd.com_position - desired * self.home_com;
+        cmd.com_velocity + self.options.gains.com * (cob_target - state.base_position)
     }
 
-    /// Eq. (2): every foot's commanded velocity in the body frame.
-    fn foot_rates(
+    /// Eq. (2): every foot's commanded velocity in the body frame, for the body moving at
+    /// `body_velocity` (world) and turning towards zero roll and pitch at the commanded yaw.
+    pub(crate) fn foot_rates(
         &self,
         ctx: &StepContext,
         cmd: &TaskCommand,
         state: &MeasuredState,
+        body_velocity: &Vector3<f64>,
     ) -> [Vector3<f64>; NUM_LEGS] {
-        let (v, w) = self.body_twist(ctx, cmd, state);
+        let desired = UnitQuaternion::from_euler_angles(0.0, 0.0, cmd.body_yaw);
+        let error = (desired * state.base_orientation.inverse()).scaled_axis();
+        let w = self.options.gains.orientation * error;
         let rt = ctx.r_b.transpose();
         Leg::ALL.map(|leg| {
             let i = leg.index();
@@ -66,12 +73,14 @@ impl SingleLegController {
             } else {
                 Vector3::zeros()
             };
-            rt * (foot_world - v - w.cross(&(ctx.r_b * ctx.kin.feet[i])))
+            rt * (foot_world - body_velocity - w.cross(&(ctx.r_b * ctx.kin.feet[i])))
         })
     }
 
-    /// Eq. (3) for each leg, with locked joints' columns removed and their motion subtracted.
-    fn leg_rates(
+    /// Eq. (3) for each leg, with locked joints' columns removed and their motion subtracted:
+    /// the rates equal `locked.rates` on locked joints, and each leg's free joints move its
+    /// foot as `pdot` asks as nearly as they can with them.
+    pub(crate) fn leg_rates(
         ctx: &StepContext,
         pdot: &[Vector3<f64>; NUM_LEGS],
         locked: &LockedJoints,
@@ -89,8 +98,7 @@ impl SingleLegController {
                     jac.column_mut(k).fill(0.0);
                 }
             }
-            let (p, _) = damped_pinv(&jac, &opts.pinv);
-            let rates = p * target;
+            let (rates, _) = damped_solve(&jac, &target, &opts.pinv);
             for k in 0..JOINTS_PER_LEG {
                 if !locked.mask[j0 + k] {
                     qdot[j0 + k] = rates[k];
@@ -98,17 +106,6 @@ impl SingleLegController {
             }
         }
         qdot
-    }
-
-    /// Eq. (17): the single-leg solution without limit handling, the hybrid's q̇_ref.
-    pub(crate) fn reference(
-        &self,
-        ctx: &StepContext,
-        cmd: &TaskCommand,
-        state: &MeasuredState,
-    ) -> JointVector {
-        let pdot = self.foot_rates(ctx, cmd, state);
-        Self::leg_rates(ctx, &pdot, &LockedJoints::none(), &self.options)
     }
 }
 
@@ -132,7 +129,7 @@ impl Controller for SingleLegController {
         kin: &Kinematics,
     ) -> Result<Solution, Error> {
         let ctx = StepContext::new(&self.options.gains, cmd, state, kin)?;
-        let pdot = self.foot_rates(&ctx, cmd, state);
+        let pdot = self.foot_rates(&ctx, cmd, state, &self.cob_velocity(cmd, state));
         let (qdot, limited) =
             solve_with_limits(&self.model, &self.options.limits, &state.q, |locked| {
                 Self::leg_rates(&ctx, &pdot, locked, &self.options)

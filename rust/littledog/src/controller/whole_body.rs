@@ -1,17 +1,34 @@
 //! The whole-body controllers, eq. (18): the COM task first, then the swing foot, then a
 //! joint-space reference q̇_ref chosen by the redundancy resolution:
 //!
-//! - [`Redundancy::WorkspaceCentering`]: q̇_ref = −k (q − q₀), the gradient of ‖q − q₀‖²/2
-//!   towards the home pose q₀ (static redundancy resolution, paper §IV-E);
-//! - [`Redundancy::Hybrid`]: q̇_ref = the single-leg IK solution, eq. (17) (dynamic redundancy
-//!   resolution, the paper's proposal).
+//! - [`Redundancy::WorkspaceCentering`]: q̇_ref = −k (q − q₀), down the gradient of the
+//!   potential ‖q − q₀‖ towards a favoured posture q₀ (static redundancy resolution, paper
+//!   §IV-E). Reading: the gradient of ½k‖q − q₀‖², which has the same minimum; the norm's own
+//!   gradient has unit length everywhere and no value at q₀, so a rate along it would chatter
+//!   about the posture. q₀ is [`super::ControllerOptions::posture`] (default the servo home
+//!   target; the case runs pass the posture the robot settled in, which on its servos is not
+//!   the home target, so that a robot at rest is not driven against its fixed feet);
+//! - [`Redundancy::Hybrid`]: q̇_ref = the single-leg IK solution for the COB command, eq. (17)
+//!   (dynamic redundancy resolution, the paper's proposal): the partial IK moving the body at
+//!   the COM stage's command ẋ_cmd = ẋ_des + K_M (x_des − x_M), so that the reference moves the
+//!   body as the COM is to move and eq. (18)'s COM stage corrects only the difference between
+//!   the COB's motion and the COM's. Two other readings were tried (`littledog cases`, the
+//!   default physics) and not kept: the partial IK's own COB feedback (the COM target less the
+//!   home pose's COM offset: with a foot lifted that is not where the COB must be for the COM
+//!   to be on target, so the reference keeps asking for a body velocity the COM stage must
+//!   cancel, and the hybrid fell in case 2 at 5.3 s), and the feed-forward ẋ_des alone (the
+//!   feedback then comes only through the COM stage's minimum-norm correction, which does not
+//!   keep the stance feet in place: 16 mm of slip in case 1 and a fall in case 2 at 8.5 s).
 //!
 //! The joint-limit task sits above eq. (18) ([`super::joint_limits`]): locked joints' columns
 //! are removed from J_XMG and J_SW and their prescribed motion is subtracted from the task
-//! velocities before solving.
+//! velocities before solving. The reference is computed under the same locks (the hybrid's is
+//! the partial IK with the locked joints' rates given, so that each leg's other joints still
+//! keep its stance foot in place), and its locked entries are the locked rates, which the
+//! nested solve leaves unchanged.
 
 use super::hierarchy::{nested_solve, Task};
-use super::joint_limits::solve_with_limits;
+use super::joint_limits::{solve_with_limits, LockedJoints};
 use super::single_leg::SingleLegController;
 use super::{
     Controller, ControllerKind, ControllerOptions, MeasuredState, Solution, StepContext,
@@ -26,7 +43,7 @@ use crate::whole_body::whole_body_jacobians;
 /// How the whole-body controller resolves its redundancy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Redundancy {
-    /// Towards the home pose q₀.
+    /// Towards the favoured posture q₀.
     WorkspaceCentering,
     /// Towards the single-leg IK solution.
     Hybrid,
@@ -36,7 +53,8 @@ pub enum Redundancy {
 #[derive(Clone, Debug)]
 pub struct WholeBodyController {
     model: Model,
-    home: JointVector,
+    /// q₀, workspace centering's favoured posture.
+    posture: JointVector,
     redundancy: Redundancy,
     single_leg: SingleLegController,
 }
@@ -60,7 +78,7 @@ impl WholeBodyController {
     ) -> Result<Self, Error> {
         Ok(WholeBodyController {
             model: model.clone(),
-            home: model.home_pose(),
+            posture: options.posture.unwrap_or_else(|| model.home_pose()),
             redundancy,
             single_leg: SingleLegController::new(model, options)?,
         })
@@ -97,12 +115,29 @@ impl Controller for WholeBodyController {
         let opts = *self.options();
         let ctx = StepContext::new(&opts.gains, cmd, state, kin)?;
         let jac = whole_body_jacobians(ctx.kin, &ctx.r_b, cmd.stance)?;
-        let reference = match self.redundancy {
-            Redundancy::WorkspaceCentering => -opts.gains.centering * (state.q - self.home),
-            Redundancy::Hybrid => self.single_leg.reference(&ctx, cmd, state),
+        let foot_rates = match self.redundancy {
+            Redundancy::Hybrid => {
+                Some(
+                    self.single_leg
+                        .foot_rates(&ctx, cmd, state, &ctx.com_velocity),
+                )
+            }
+            Redundancy::WorkspaceCentering => None,
+        };
+        let reference = |locked: &LockedJoints| match &foot_rates {
+            Some(pdot) => SingleLegController::leg_rates(&ctx, pdot, locked, &opts),
+            None => {
+                let centering = -opts.gains.centering * (state.q - self.posture);
+                JointVector::from_fn(|j, _| {
+                    if locked.mask[j] {
+                        locked.rates[j]
+                    } else {
+                        centering[j]
+                    }
+                })
+            }
         };
         let (qdot, limited) = solve_with_limits(&self.model, &opts.limits, &state.q, |locked| {
-            let free = locked.free();
             let j_com = without_columns(&jac.com, &locked.mask);
             let com = Task {
                 jacobian: &j_com,
@@ -116,12 +151,9 @@ impl Controller for WholeBodyController {
                 jacobian: jf,
                 velocity: ctx.swing_velocity - *j * locked.rates,
             });
-            nested_solve(
-                &com,
-                swing.as_ref(),
-                &reference.component_mul(&free),
-                &opts.pinv,
-            ) + locked.rates
+            // The locked columns are zero, so the solve leaves the reference's locked entries
+            // (the locked rates) as they are.
+            nested_solve(&com, swing.as_ref(), &reference(locked), &opts.pinv)
         });
         Ok(ctx.solution(&self.model, &opts.limits, qdot, limited))
     }

@@ -395,7 +395,7 @@ impl CrawlEnv {
         match solved {
             Ok(sol) => {
                 self.command
-                    .integrate(&sol.qdot, self.options.sim.control_dt)?;
+                    .integrate(&sol.qdot, self.options.sim.control_dt, &s.q)?;
                 Ok(Actuation {
                     limit_activations: sol.limit_activations(),
                     ik_failed: false,

@@ -1,8 +1,15 @@
 //! The servo command: what the simulated position servos track during a control step, position
 //! targets q_cmd always within the joint limits and a velocity reference for their damping
 //! term. It owns the integration q_cmd ← clamp(q_cmd + q̇ Δt) of a controller's joint rates
-//! (docs/DESIGN.md §3), so that no caller integrates or clamps on its own and the command
-//! cannot wind up past a limit; [`super::Simulation::step`] takes nothing else.
+//! (docs/DESIGN.md §3), so that no caller integrates or clamps on its own; [`super::Simulation::step`]
+//! takes nothing else.
+//!
+//! The command cannot wind up, neither past a limit nor against the ground: it leads the
+//! measured angles by at most the servo's saturation error e_sat = τ_max / k_p per joint (0.4 rad
+//! at LittleDog's hardware gains, 3 N·m / 7.5 N·m/rad). Beyond it the servo's torque is at its
+//! limit, so more lead adds no force; rates the stance feet do not allow (the whole-body
+//! controllers assume feet that do not move) would otherwise pile up in q_cmd as stored
+//! stress, released all at once when a foot slips or lifts.
 
 use crate::error::{ensure_finite, Error};
 use crate::model::{JointVector, Model};
@@ -14,6 +21,8 @@ pub struct JointCommand {
     velocity: JointVector,
     lower: JointVector,
     upper: JointVector,
+    /// e_sat, the largest lead over the measured angles, rad.
+    max_lead: JointVector,
 }
 
 impl JointCommand {
@@ -25,6 +34,9 @@ impl JointCommand {
             velocity: JointVector::zeros(),
             lower: model.lower_limits(),
             upper: model.upper_limits(),
+            max_lead: JointVector::from_fn(|j, _| {
+                model.servo.torque_limit / model.servo.kp[j % crate::model::JOINTS_PER_LEG]
+            }),
         };
         c.set_position(q)?;
         Ok(c)
@@ -39,11 +51,38 @@ impl JointCommand {
         Ok(())
     }
 
-    /// Integrates joint rates over `dt`: q_cmd ← clamp(q_cmd + q̇ Δt), with q̇ as the velocity
-    /// reference. Fails on a NaN or infinite rate and then changes nothing.
-    pub fn integrate(&mut self, qdot: &JointVector, dt: f64) -> Result<(), Error> {
+    /// Integrates joint rates over `dt` from the servos' state at `measured` angles:
+    /// q_cmd ← q_cmd + q̇ Δt, kept within e_sat of `measured` and within the joint limits, with
+    /// q̇ as the velocity reference. Fails on a NaN or infinite rate or angle and then changes
+    /// nothing.
+    pub fn integrate(
+        &mut self,
+        qdot: &JointVector,
+        dt: f64,
+        measured: &JointVector,
+    ) -> Result<(), Error> {
         ensure_finite("qdot_target", qdot.iter())?;
-        self.position = self.clamped(&(self.position + qdot * dt));
+        ensure_finite("q_measured", measured.iter())?;
+        let next = self.position + qdot * dt;
+        let led = next
+            .zip_map(&(measured - self.max_lead), f64::max)
+            .zip_map(&(measured + self.max_lead), f64::min);
+        self.position = self.clamped(&led);
+        self.velocity = *qdot;
+        Ok(())
+    }
+
+    /// e_sat per joint: the largest lead of the position target over the measured angle, rad.
+    pub fn max_lead(&self) -> &JointVector {
+        &self.max_lead
+    }
+
+    /// Position targets `q` (clamped to the limits) with the velocity reference `qdot`: a
+    /// recorded command played back. Fails on a NaN or infinite value and then changes nothing.
+    pub fn set(&mut self, q: &JointVector, qdot: &JointVector) -> Result<(), Error> {
+        ensure_finite("q_target", q.iter())?;
+        ensure_finite("qdot_target", qdot.iter())?;
+        self.position = self.clamped(q);
         self.velocity = *qdot;
         Ok(())
     }
@@ -79,8 +118,10 @@ mod tests {
         let (lo, hi) = (model.lower_limits(), model.upper_limits());
         let mut c = JointCommand::hold(&model, &model.home_pose()).unwrap();
         let up = JointVector::repeat(1.0);
+        // The joints follow the command (measured = commanded), so only the limits bind.
         for _ in 0..1000 {
-            c.integrate(&up, 0.01).unwrap();
+            let q = *c.position();
+            c.integrate(&up, 0.01, &q).unwrap();
         }
         assert_eq!(
             *c.position(),
@@ -88,7 +129,8 @@ mod tests {
             "10 rad of integration ends at the upper limits"
         );
         // No wind-up: one step back leaves the limit by exactly that step.
-        c.integrate(&(-up), 0.01).unwrap();
+        let q = *c.position();
+        c.integrate(&(-up), 0.01, &q).unwrap();
         for j in 0..12 {
             assert!((c.position()[j] - (hi[j] - 0.01)).abs() < 1e-12);
         }
@@ -98,17 +140,46 @@ mod tests {
     }
 
     #[test]
+    fn the_lead_over_blocked_joints_stops_at_the_servo_saturation() {
+        let model = Model::littledog();
+        let home = model.home_pose();
+        let mut c = JointCommand::hold(&model, &home).unwrap();
+        // The joints cannot move (feet against the ground): 3 s of 0.2 rad/s would be a 0.6 rad
+        // lead; it stops at τ_max / k_p, the knee's 3 / 6.7 and the hips' 3 / 7.5 rad.
+        let rate = JointVector::repeat(0.2);
+        for _ in 0..300 {
+            c.integrate(&rate, 0.01, &home).unwrap();
+        }
+        for j in 0..12 {
+            let sat = model.servo.torque_limit / model.servo.kp[j % 3];
+            assert!(
+                ((c.position()[j] - home[j]) - sat).abs() < 1e-12,
+                "joint {j}"
+            );
+            assert_eq!(c.max_lead()[j], sat);
+        }
+        // Reversing takes effect at once: one step back is one step less lead.
+        c.integrate(&(-rate), 0.01, &home).unwrap();
+        for j in 0..12 {
+            let sat = model.servo.torque_limit / model.servo.kp[j % 3];
+            assert!(((c.position()[j] - home[j]) - (sat - 0.002)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
     fn non_finite_input_is_refused_and_changes_nothing() {
         let model = Model::littledog();
         let mut c = JointCommand::hold(&model, &model.home_pose()).unwrap();
-        c.integrate(&JointVector::repeat(0.5), 0.01).unwrap();
+        let home = model.home_pose();
+        c.integrate(&JointVector::repeat(0.5), 0.01, &home).unwrap();
         let before = c;
         let mut bad = JointVector::zeros();
         bad[4] = f64::NAN;
-        assert!(c.integrate(&bad, 0.01).is_err());
+        assert!(c.integrate(&bad, 0.01, &home).is_err());
+        assert!(c.integrate(&home, 0.01, &bad).is_err());
         assert!(c.set_position(&bad).is_err());
         bad[4] = f64::INFINITY;
-        assert!(c.integrate(&bad, 0.01).is_err());
+        assert!(c.integrate(&bad, 0.01, &home).is_err());
         assert_eq!(c, before);
         assert!(JointCommand::hold(&model, &bad).is_err());
     }
