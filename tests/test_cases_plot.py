@@ -45,3 +45,78 @@ def test_plot_writes_every_figure(tmp_path):
 def test_plot_without_table_is_a_clear_error(tmp_path):
     with pytest.raises(SystemExit):
         cases.main(["--plot", str(tmp_path)])
+
+
+def test_plot_draws_a_replay_beside_the_controllers(tmp_path):
+    write_fixture(tmp_path)
+    with (tmp_path / "cases.csv").open("a", newline="") as f:
+        w = csv.writer(f)
+        for case in (1, 2, 3, 4):
+            w.writerow([case, "hybrid_replay", "0.002", "false", "nan"])
+    for case in (1, 2, 3, 4):
+        src = tmp_path / "series" / f"case{case}_hybrid.csv"
+        (tmp_path / "series" / f"case{case}_hybrid_replay.csv").write_text(src.read_text())
+    assert cases.runs_of(cases.load_table(tmp_path / "cases.csv")) == [
+        *cases.CONTROLLERS,
+        "hybrid_replay",
+    ]
+    assert cases.main(["--plot", str(tmp_path)]) == 0
+    assert (tmp_path / "case1.png").stat().st_size > 10_000
+
+
+def test_markdown_converts_units_and_marks_falls(tmp_path, capsys):
+    columns = [
+        "case",
+        "controller",
+        "rms_error_m",
+        "com_rms_error_m",
+        "fell",
+        "fall_time_s",
+        "max_zmp_com_m",
+        "min_stability_margin_m",
+        "max_slip_m",
+        "body_rotation_rms_rad",
+        "limit_activations",
+        "speed_limited_steps",
+        "measured_s",
+    ]
+    rows = [
+        [
+            "1",
+            "hybrid",
+            "0.001234",
+            "0.001",
+            "false",
+            "nan",
+            "0.0121",
+            "-0.0035",
+            "0.0025",
+            "0.0174533",
+            "7",
+            "0",
+            "2.0",
+        ],
+        [
+            "2",
+            "single_leg",
+            "nan",
+            "nan",
+            "true",
+            "2.54",
+            "nan",
+            "nan",
+            "0.114",
+            "nan",
+            "0",
+            "0",
+            "0.0",
+        ],
+    ]
+    with (tmp_path / "cases.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(columns)
+        w.writerows(rows)
+    assert cases.main(["--markdown", str(tmp_path)]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert lines[2] == "| 1 | hybrid | 1.23 | no | 12.1 | −3.5 | 2.5 | 1.00 | 7 |"
+    assert lines[3] == "| 2 | single_leg | – | at 2.5 s | – | – | 114.0 | – | 0 |"

@@ -2,7 +2,8 @@
 
 Usage::
 
-    python -m littledog.cases --plot DIR
+    python -m littledog.cases --plot DIR       # the figures
+    python -m littledog.cases --markdown DIR   # DIR/cases.csv as the README's table
 
 writes, next to ``DIR/cases.csv``:
 
@@ -10,6 +11,9 @@ writes, next to ``DIR/cases.csv``:
   commanded task for each controller (COM seen from above in cases 1-2, the swing foot seen
   from the side in cases 3-4), over the measured window;
 - ``case2_zmp.png`` (like its Fig 4): ZMP vs COM with the support triangle in case 2.
+
+One panel per run in the table: the three controllers, and in the directories of
+``littledog cases --replay`` (``DIR/replay_friction_F``) the hybrid's commands played back.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ TITLES = {
     "single_leg": "Single-leg IK",
     "workspace_centering": "Whole-body, workspace centering",
     "hybrid": "Whole-body, hybrid",
+    "hybrid_replay": "Hybrid's commands, played back",
 }
 CASE_TITLES = {
     1: "Case 1: COM figure-8, 4 feet, 2 s",
@@ -50,6 +55,12 @@ def load_table(path: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(f))
 
 
+def runs_of(table: list[dict[str, str]]) -> list[str]:
+    """The runs (controller labels) of the table, the three controllers first."""
+    labels = list(dict.fromkeys(r["controller"] for r in table))
+    return [c for c in CONTROLLERS if c in labels] + [c for c in labels if c not in CONTROLLERS]
+
+
 def _axes_for(case: int) -> tuple[str, str, str, str]:
     """(task prefix, horizontal axis, vertical axis, axis labels) for a case's trajectory."""
     if case in (1, 2):
@@ -62,9 +73,10 @@ def plot_case(directory: Path, case: int, table: list[dict[str, str]]):
     import matplotlib.pyplot as plt
 
     prefix, h, v, label = _axes_for(case)
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.4))
+    runs = runs_of(table)
+    fig, axes = plt.subplots(1, len(runs), figsize=(4.4 * len(runs), 4.4))
     limits = None
-    for ax, controller in zip(axes, CONTROLLERS, strict=True):
+    for ax, controller in zip(axes, runs, strict=True):
         s = load_series(directory / "series" / f"case{case}_{controller}.csv")
         row = next(r for r in table if int(r["case"]) == case and r["controller"] == controller)
         if s:
@@ -115,12 +127,13 @@ def plot_case(directory: Path, case: int, table: list[dict[str, str]]):
     return out
 
 
-def plot_zmp(directory: Path):
+def plot_zmp(directory: Path, table: list[dict[str, str]]):
     """Case 2: ZMP vs COM over the support triangle, like the paper's Fig 4."""
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.6))
-    for ax, controller in zip(axes, CONTROLLERS, strict=True):
+    runs = runs_of(table)
+    fig, axes = plt.subplots(1, len(runs), figsize=(4.4 * len(runs), 4.6))
+    for ax, controller in zip(axes, runs, strict=True):
         s = load_series(directory / "series" / f"case2_{controller}.csv")
         if not s:
             continue
@@ -153,6 +166,31 @@ def plot_zmp(directory: Path):
     return out
 
 
+def markdown_table(table: list[dict[str, str]]) -> str:
+    """The rows of cases.csv as a Markdown table (millimetres and degrees), as the README has
+    them."""
+
+    def mm(key: str, row: dict[str, str], digits: int = 2) -> str:
+        x = float(row[key]) * 1000
+        return "–" if np.isnan(x) else f"{x:.{digits}f}".replace("-", "−")
+
+    lines = [
+        "| case | run | RMS error (mm) | fell | max ZMP–COM (mm) | min margin (mm) "
+        "| max slip (mm) | body rotation RMS (°) | limit activations |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in table:
+        fell = f"at {float(r['fall_time_s']):.1f} s" if r["fell"] == "true" else "no"
+        rot = float(r["body_rotation_rms_rad"])
+        lines.append(
+            f"| {r['case']} | {r['controller']} | {mm('rms_error_m', r)} | {fell} "
+            f"| {mm('max_zmp_com_m', r, 1)} | {mm('min_stability_margin_m', r, 1)} "
+            f"| {mm('max_slip_m', r, 1)} | "
+            f"{'–' if np.isnan(rot) else f'{np.degrees(rot):.2f}'} | {r['limit_activations']} |"
+        )
+    return "\n".join(lines)
+
+
 def plot_all(directory: Path) -> list[Path]:
     """Every figure; returns their paths."""
     import matplotlib
@@ -160,7 +198,7 @@ def plot_all(directory: Path) -> list[Path]:
     matplotlib.use("Agg")
     table = load_table(directory / "cases.csv")
     outs = [plot_case(directory, case, table) for case in (1, 2, 3, 4)]
-    outs.append(plot_zmp(directory))
+    outs.append(plot_zmp(directory, table))
     return outs
 
 
@@ -169,11 +207,17 @@ def main(argv: list[str] | None = None) -> int:
         prog="python -m littledog.cases",
         description="Plot the output of `littledog cases --out DIR`.",
     )
-    parser.add_argument("--plot", type=Path, required=True, metavar="DIR")
+    what = parser.add_mutually_exclusive_group(required=True)
+    what.add_argument("--plot", type=Path, metavar="DIR", help="write the figures")
+    what.add_argument("--markdown", type=Path, metavar="DIR", help="print the table")
     args = parser.parse_args(argv)
-    if not (args.plot / "cases.csv").is_file():
-        parser.error(f"{args.plot}/cases.csv not found: run `littledog cases --out {args.plot}`")
-    for path in plot_all(args.plot):
+    directory = args.plot or args.markdown
+    if not (directory / "cases.csv").is_file():
+        parser.error(f"{directory}/cases.csv not found: run `littledog cases --out {directory}`")
+    if args.markdown:
+        print(markdown_table(load_table(directory / "cases.csv")))
+        return 0
+    for path in plot_all(directory):
         print(f"wrote {path}")
     return 0
 

@@ -46,16 +46,12 @@ pub fn compare(reference: &[RunResult], table: &[RunResult]) -> Fidelity {
     for r in reference {
         let Some(t) = table
             .iter()
-            .find(|t| t.case == r.case && t.controller == r.controller)
+            .find(|t| t.case == r.case && t.controller == r.controller && t.replayed == r.replayed)
         else {
-            fall_mismatches.push(format!(
-                "case {} {}: missing",
-                r.case.number(),
-                r.controller.name()
-            ));
+            fall_mismatches.push(format!("case {} {}: missing", r.case.number(), r.label()));
             continue;
         };
-        let name = format!("case {} {}", r.case.number(), r.controller.name());
+        let name = format!("case {} {}", r.case.number(), r.label());
         let (a, b) = (&r.metrics, &t.metrics);
         match (a.fell, b.fell) {
             (false, false) => {
@@ -95,6 +91,7 @@ mod tests {
         RunResult {
             case,
             controller,
+            replayed: false,
             metrics: Metrics {
                 rms_error: if fall.is_some() { f64::NAN } else { rms },
                 com_rms_error: rms,

@@ -4,8 +4,10 @@
 //!
 //! Every case starts from the settled home pose. Cases 2–4 first move the COM over the
 //! centroid of the support triangle of FL, HL and HR (four feet down), then raise the
-//! front-right foot. Each figure-8 fades in over its first period, which is not measured; the
-//! measured window is the `periods` full periods that follow.
+//! front-right foot. Two protocols ([`CaseParameters::paper`] and the default,
+//! [`CaseParameters::robustness`]): the paper's, one traversal of each figure-8 in its period,
+//! rest to rest, all of it measured; and the robustness table's, each figure-8 fading in over a first
+//! period that is not measured, then `periods` measured periods.
 
 use nalgebra::Vector3;
 
@@ -59,54 +61,97 @@ impl Case {
     }
 }
 
-/// Sizes, periods and durations of the cases. The paper gives the periods only; everything
-/// else is this project's choice, made once for all controllers.
+/// Sizes, periods and durations of the cases. The paper gives the periods (2, 3, 1 and 15 s)
+/// and qualities only ("small, fast", "very large, slower", "requiring the robot to pitch its
+/// body"); everything else is this project's choice, made once per protocol for all
+/// controllers. LittleDog's support at the settled home pose: the four feet span a rectangle
+/// of ±6.7 cm × ±7.4 cm about the COM; the FL–HL–HR triangle's centroid is 3.3 cm from its
+/// nearest edge.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CaseParameters {
-    /// Standing time at the home pose before any controller runs, s. Default 0.5.
+    /// Standing time at the home pose before any controller runs, s.
     pub settle_s: f64,
     /// Duration of the COM move over the support triangle's centroid (cases 2–4), s.
-    /// Default 1.5.
     pub shift_s: f64,
-    /// Duration of the swing-foot lift (cases 2–4), s. Default 1.0.
+    /// Duration of the swing-foot lift (cases 2–4), s.
     pub lift_s: f64,
-    /// Case 1 figure-8 half-sizes (x, y), m. Default (0.02, 0.03): inside the 4-foot support
-    /// rectangle (±6.7 cm × ±7.4 cm) with at least 3.7 cm to spare.
+    /// Case 1 figure-8 half-sizes (x, y), m.
     pub case1_size: (f64, f64),
-    /// Case 2 figure-8 half-sizes (x, y), m. Default (0.012, 0.012): the centroid is 3.3 cm
-    /// from the triangle's nearest edge; this keeps about 1.5 cm of static margin.
+    /// Case 2 figure-8 half-sizes (x, y), m.
     pub case2_size: (f64, f64),
-    /// Case 2 swing-foot lift, m. Default 0.03.
+    /// Case 2 swing-foot lift, m.
     pub case2_lift: f64,
-    /// Case 3 swing-foot figure-8 half-sizes (x, z), m. Default (0.02, 0.015): "small".
+    /// Case 3 swing-foot figure-8 half-sizes (x, z), m.
     pub case3_size: (f64, f64),
-    /// Case 3 figure-8 centre above the foot's ground position, m. Default 0.04.
+    /// Case 3 figure-8 centre above the foot's ground position, m.
     pub case3_lift: f64,
-    /// Case 4 swing-foot figure-8 half-sizes (x, z), m. Default (0.07, 0.05): "very large";
-    /// its front-top reaches 7.6 cm ahead of the hip, beyond what the leg reaches with a
-    /// level body at standing height without hitting a joint limit.
+    /// Case 4 swing-foot figure-8 half-sizes (x, z), m.
     pub case4_size: (f64, f64),
     /// Case 4 figure-8 centre offset from the foot's ground position (x forward, z up), m.
-    /// Default (0.03, 0.07).
     pub case4_offset: (f64, f64),
-    /// Measured periods per case (1, 2, 3, 4). Default (3, 3, 5, 2).
+    /// Whether each figure-8 fades in over an unmeasured first period.
+    pub fade_in: bool,
+    /// Measured periods per case (1, 2, 3, 4).
     pub periods: [u32; 4],
 }
 
 impl Default for CaseParameters {
     fn default() -> Self {
+        CaseParameters::robustness()
+    }
+}
+
+impl CaseParameters {
+    /// The paper's protocol (§V-A): one traversal of each figure-8 in its period, all of it
+    /// measured. Drawn rest to rest (a minimum-jerk phase, [`super::trajectory::Figure8`]):
+    /// the paper says only that each figure took its period; starting it at full speed would
+    /// be a velocity step of up to 0.38 m/s (case 1) that no servo follows. Sizes from what the
+    /// paper says of each case:
+    ///
+    /// - cases 1 and 2 (COM figures, 2 s on four feet and 3 s on three, "fairly quickly"):
+    ///   the paper's COM trajectories rest on the static stability assumption ("the static
+    ///   stability margin is reasonable to use"), so each is as large as that assumption
+    ///   allows: its peak commanded acceleration a moves the ZMP at most a·h/g = 1 cm from the
+    ///   COM (h the settled COM height; a third of the 3.3 cm from the triangle's centroid to
+    ///   its nearest edge). Case 1: half-sizes (0.4, 1.6) cm, case 2: (1.0, 1.5) cm with the
+    ///   foot lifted 3 cm (`tests/cases.rs` checks the bound by finite differences);
+    /// - case 3 (1 s, "small, fast"): (2, 1.5) cm (x, z) about a point 4 cm above the foot's
+    ///   ground position: a figure smaller than the foot's 4 cm clearance, at up to 0.5 m/s;
+    /// - case 4 (15 s, "very large … requiring the robot to pitch its body"): (7, 5) cm about
+    ///   a point 3 cm ahead of and 7 cm above the foot: its front-top reaches 7.6 cm ahead of
+    ///   the hip, beyond what the leg reaches with a level body at standing height without a
+    ///   joint limit.
+    ///
+    /// Settle 0.5 s, COM shift 1.5 s and foot lift 1 s before cases 2–4, as in the robustness
+    /// protocol.
+    pub fn paper() -> Self {
         CaseParameters {
             settle_s: 0.5,
             shift_s: 1.5,
             lift_s: 1.0,
-            case1_size: (0.01, 0.02),
-            case2_size: (0.01, 0.01),
+            case1_size: (0.004, 0.016),
+            case2_size: (0.01, 0.015),
             case2_lift: 0.03,
             case3_size: (0.02, 0.015),
             case3_lift: 0.04,
             case4_size: (0.07, 0.05),
             case4_offset: (0.03, 0.07),
+            fade_in: false,
+            periods: [1, 1, 1, 1],
+        }
+    }
+
+    /// The robustness protocol (the default, run at LittleDog's hardware servo gains): each
+    /// figure-8 fades in over one unmeasured period, then 3, 3, 5 and 2 measured periods, with
+    /// the COM figures shrunk until some controller could hold them on the compliant servos
+    /// (case 1 (1, 2) cm, case 2 (1, 1) cm; the swing figures as [`Self::paper`]).
+    pub fn robustness() -> Self {
+        CaseParameters {
+            case1_size: (0.01, 0.02),
+            case2_size: (0.01, 0.01),
+            fade_in: true,
             periods: [3, 3, 5, 2],
+            ..CaseParameters::paper()
         }
     }
 }
@@ -173,6 +218,7 @@ impl Plan {
                     amplitude1: p.case1_size.0,
                     amplitude2: p.case1_size.1,
                     period: 2.0,
+                    fade_in: p.fade_in,
                 },
             ),
             Case::Two => (
@@ -184,6 +230,7 @@ impl Plan {
                     amplitude1: p.case2_size.0,
                     amplitude2: p.case2_size.1,
                     period: 3.0,
+                    fade_in: p.fade_in,
                 },
             ),
             Case::Three => {
@@ -197,6 +244,7 @@ impl Plan {
                         amplitude1: p.case3_size.1,
                         amplitude2: p.case3_size.0,
                         period: 1.0,
+                        fade_in: p.fade_in,
                     },
                 )
             }
@@ -211,6 +259,7 @@ impl Plan {
                         amplitude1: p.case4_size.1,
                         amplitude2: p.case4_size.0,
                         period: 15.0,
+                        fade_in: p.fade_in,
                     },
                 )
             }
@@ -236,8 +285,8 @@ impl Plan {
         &self.figure
     }
 
-    /// When the figure-8 starts (its fade-in period precedes the measured window), s after
-    /// the controller starts.
+    /// When the figure-8 starts (its fade-in period, if any, precedes the measured window), s
+    /// after the controller starts.
     pub fn figure_start(&self) -> f64 {
         match self.case {
             Case::One => 0.0,
@@ -247,7 +296,11 @@ impl Plan {
 
     /// Start of the measured window, s after the controller starts.
     pub fn measure_start(&self) -> f64 {
-        self.figure_start() + self.figure.period
+        if self.figure.fade_in {
+            self.figure_start() + self.figure.period
+        } else {
+            self.figure_start()
+        }
     }
 
     /// End of the plan, s after the controller starts.

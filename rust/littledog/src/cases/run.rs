@@ -2,12 +2,16 @@
 //!
 //! Loop, every control period Δt: read the simulated state, ask the controller for q̇ given the
 //! plan's reference, integrate it into the servo command ([`JointCommand`]: q_cmd ← q_cmd + q̇ Δt,
-//! clamped to the joint limits), and step the simulation with the servos tracking q_cmd (q̇ as
+//! within the joint limits and the servos' saturation lead), and step the simulation with the servos tracking q_cmd (q̇ as
 //! their velocity reference). The controllers
 //! see only the measured state.
 //!
 //! A fall ([`FallCriteria`]) ends the run. Metrics cover the measured window (or the part of it
 //! run before a fall).
+//!
+//! [`replay_case`] runs the paper's second experiment: the servo commands a run recorded,
+//! played back feed-forward (no controller, no feedback) from the same settled start, measured
+//! against the same plan.
 
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 
@@ -16,7 +20,7 @@ use crate::controller::{
     ControllerKind, ControllerOptions, MeasuredState, SwingTarget, TaskCommand,
 };
 use crate::error::Error;
-use crate::model::{Model, NUM_LEGS};
+use crate::model::{JointVector, Model, NUM_LEGS};
 use crate::sim::{JointCommand, SimOptions, SimState, Simulation};
 use crate::support::stance_margin;
 
@@ -90,6 +94,10 @@ pub struct Record {
     pub limited: usize,
     /// Whether the speed limits scaled this step's rates down.
     pub speed_limited: bool,
+    /// The servo command of this step: position targets, rad.
+    pub q_command: JointVector,
+    /// The servo command of this step: velocity reference, rad/s.
+    pub qdot_command: JointVector,
 }
 
 /// The metrics of one run.
@@ -124,8 +132,11 @@ pub struct Metrics {
 pub struct RunResult {
     /// The case.
     pub case: Case,
-    /// The controller.
+    /// The controller (whose recorded commands were played back, if `replayed`).
     pub controller: ControllerKind,
+    /// Whether the run played back recorded commands feed-forward instead of running the
+    /// controller.
+    pub replayed: bool,
     /// Its metrics.
     pub metrics: Metrics,
     /// One record per control step after the controller started.
@@ -145,11 +156,57 @@ fn task(reference: &Reference, yaw: f64) -> TaskCommand {
     }
 }
 
+impl RunResult {
+    /// The run's name in tables: the controller's, with `_replay` for a played-back run.
+    pub fn label(&self) -> String {
+        if self.replayed {
+            format!("{}_replay", self.controller.name())
+        } else {
+            self.controller.name().to_string()
+        }
+    }
+}
+
+/// What drives a run's servos at each control step.
+enum Driver<'a> {
+    /// A controller, with its feedback.
+    Feedback(Box<dyn crate::controller::Controller + Send + Sync>),
+    /// Recorded servo commands, played back in order (the last one held after they end).
+    Replay(&'a [Record]),
+}
+
 /// Runs `case` with `controller` and measures it.
 pub fn run_case(
     model: &Model,
     case: Case,
     controller: ControllerKind,
+    opts: &RunOptions,
+) -> Result<RunResult, Error> {
+    run(model, case, controller, None, opts)
+}
+
+/// Plays the servo commands of `recorded` (a run of the same case) back feed-forward in the
+/// simulation of `model` and `opts`, from the same settled start, and measures the result
+/// against the case's plan.
+pub fn replay_case(
+    model: &Model,
+    recorded: &RunResult,
+    opts: &RunOptions,
+) -> Result<RunResult, Error> {
+    run(
+        model,
+        recorded.case,
+        recorded.controller,
+        Some(&recorded.series),
+        opts,
+    )
+}
+
+fn run(
+    model: &Model,
+    case: Case,
+    controller: ControllerKind,
+    replay: Option<&[Record]>,
     opts: &RunOptions,
 ) -> Result<RunResult, Error> {
     let mut sim = Simulation::new(model, opts.sim)?;
@@ -160,7 +217,18 @@ pub fn run_case(
     }
     let settled = sim.state().clone();
     let plan = Plan::new(case, &opts.params, &settled.com, &settled.feet);
-    let ctrl = controller.build(model, opts.controller)?;
+    let driver = match replay {
+        Some(records) => Driver::Replay(records),
+        None => {
+            // Workspace centering's favoured posture: the one the robot settled in on its
+            // servos.
+            let ctrl_options = ControllerOptions {
+                posture: Some(settled.q),
+                ..opts.controller
+            };
+            Driver::Feedback(controller.build(model, ctrl_options)?)
+        }
+    };
     let yaw0 = settled.base_orientation.euler_angles().2;
     let dt = opts.sim.control_dt;
     let steps = (plan.duration() / dt).round() as usize;
@@ -172,19 +240,34 @@ pub fn run_case(
         let t = k as f64 * dt;
         let reference = plan.at(t);
         let state = sim.state();
-        let measured = MeasuredState {
-            q: state.q,
-            base_position: state.base_position,
-            base_orientation: state.base_orientation,
+        let (limited, speed_limited) = match &driver {
+            Driver::Feedback(ctrl) => {
+                let measured = MeasuredState {
+                    q: state.q,
+                    base_position: state.base_position,
+                    base_orientation: state.base_orientation,
+                };
+                let Ok(solution) =
+                    ctrl.solve_at(&task(&reference, yaw0), &measured, &state.kinematics)
+                else {
+                    // Inputs are finite and the stance has three feet, so only a stance the
+                    // Jacobians cannot use fails, and that arises only once the robot is
+                    // falling over.
+                    fall_time = t;
+                    break;
+                };
+                command.integrate(&solution.qdot, dt, &state.q)?;
+                (solution.limit_activations(), solution.speed_scale < 1.0)
+            }
+            Driver::Replay(records) => {
+                if let Some(r) = records.get(k) {
+                    command.set(&r.q_command, &r.qdot_command)?;
+                } else {
+                    command.stop();
+                }
+                (0, false)
+            }
         };
-        let Ok(solution) = ctrl.solve_at(&task(&reference, yaw0), &measured, &state.kinematics)
-        else {
-            // Inputs are finite and the stance has three feet, so only a stance the Jacobians
-            // cannot use fails, and that arises only once the robot is falling over.
-            fall_time = t;
-            break;
-        };
-        command.integrate(&solution.qdot, dt)?;
         sim.step(&command)?;
         let state = sim.state();
         let next = plan.at(t + dt);
@@ -201,8 +284,10 @@ pub fn run_case(
             rpy: Vector3::new(roll, pitch, yaw),
             contacts: state.contacts,
             feet: state.feet,
-            limited: solution.limit_activations(),
-            speed_limited: solution.speed_scale < 1.0,
+            limited,
+            speed_limited,
+            q_command: *command.position(),
+            qdot_command: *command.velocity(),
         });
         if opts.fall.fell(state) {
             fall_time = t + dt;
@@ -213,6 +298,7 @@ pub fn run_case(
     Ok(RunResult {
         case,
         controller,
+        replayed: replay.is_some(),
         metrics,
         series,
     })

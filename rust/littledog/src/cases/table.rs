@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use super::plan::Case;
-use super::run::{run_case, RunOptions, RunResult};
+use super::run::{replay_case, run_case, RunOptions, RunResult};
 use crate::controller::ControllerKind;
 use crate::error::Error;
 use crate::model::{Leg, Model};
@@ -63,6 +63,44 @@ pub fn run_all(model: &Model, opts: &RunOptions, threads: usize) -> Result<Vec<R
         .collect()
 }
 
+/// Plays each of `recorded`'s runs of `controller` back feed-forward in `model` and `opts`
+/// ([`replay_case`]), on up to `threads` threads, in `recorded`'s order.
+pub fn replay_all(
+    model: &Model,
+    opts: &RunOptions,
+    recorded: &[RunResult],
+    controller: ControllerKind,
+    threads: usize,
+) -> Result<Vec<RunResult>, Error> {
+    let runs: Vec<&RunResult> = recorded
+        .iter()
+        .filter(|r| r.controller == controller && !r.replayed)
+        .collect();
+    let threads = threads.clamp(1, runs.len().max(1));
+    let mut out: Vec<Option<Result<RunResult, Error>>> = (0..runs.len()).map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let runs = &runs;
+                scope.spawn(move || {
+                    (t..runs.len())
+                        .step_by(threads)
+                        .map(|i| (i, replay_case(model, runs[i], opts)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            for (i, r) in h.join().expect("replay worker panicked") {
+                out[i] = Some(r);
+            }
+        }
+    });
+    out.into_iter()
+        .map(|r| r.expect("every replay ran"))
+        .collect()
+}
+
 fn fmt(x: f64) -> String {
     if x.is_nan() {
         "nan".into()
@@ -76,7 +114,7 @@ pub fn row(r: &RunResult) -> Vec<String> {
     let m = &r.metrics;
     vec![
         r.case.number().to_string(),
-        r.controller.name().to_string(),
+        r.label(),
         fmt(m.rms_error),
         fmt(m.com_rms_error),
         m.fell.to_string(),
@@ -105,11 +143,9 @@ pub fn write(dir: &Path, results: &[RunResult]) -> Result<(), Error> {
     }
     w.flush().map_err(csv_error)?;
     for r in results {
-        let path = dir.join("series").join(format!(
-            "case{}_{}.csv",
-            r.case.number(),
-            r.controller.name()
-        ));
+        let path = dir
+            .join("series")
+            .join(format!("case{}_{}.csv", r.case.number(), r.label()));
         let mut w = csv::Writer::from_path(path).map_err(csv_error)?;
         let mut header: Vec<String> = [
             "t",
@@ -189,7 +225,7 @@ pub fn format_table(results: &[RunResult]) -> String {
         out.push_str(&format!(
             "{:<4} {:<20} {:>9.2} {:>9.2} {:>6} {:>9.2} {:>9.2} {:>8.2} {:>8.2} {:>7}\n",
             r.case.number(),
-            r.controller.name(),
+            r.label(),
             m.rms_error * 1e3,
             m.com_rms_error * 1e3,
             fell,

@@ -34,9 +34,12 @@ pub fn transfer(from: &Vector3<f64>, to: &Vector3<f64>, duration: f64, t: f64) -
     }
 }
 
-/// A figure-8 p(t) = c + e(t)·(a₁ sin(2ωt) u₁ + a₂ sin(ωt) u₂), ω = 2π/T: two lobes along
-/// u₂, crossing at the centre c. The envelope e rises from 0 to 1 with a minimum-jerk blend
-/// over the first period so that the motion starts at rest.
+/// A figure-8 p = c + e·(a₁ sin 2φ u₁ + a₂ sin φ u₂): two lobes along u₂, crossing at the
+/// centre c. With `fade_in` it repeats at φ = ωt, ω = 2π/T, and the envelope e rises from 0 to
+/// 1 with a minimum-jerk blend over the first period so that the motion starts at rest; without
+/// it (one traversal) e = 1 and φ = 2π·s(t/T) with the minimum-jerk s: the figure is drawn
+/// once in T, from rest at the centre to rest at the centre, its peak speed 1.875× that of
+/// the uniform φ = ωt.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Figure8 {
     /// Centre (and start point), m.
@@ -51,22 +54,37 @@ pub struct Figure8 {
     pub amplitude2: f64,
     /// Period, s.
     pub period: f64,
+    /// Whether the figure repeats, its first period fading in from rest (else it is drawn once,
+    /// rest to rest).
+    pub fade_in: bool,
 }
 
 impl Figure8 {
     /// Sample at time `t` ≥ 0 since the figure started.
     pub fn sample(&self, t: f64) -> Sample {
-        let w = 2.0 * std::f64::consts::PI / self.period;
-        let (e, de) = min_jerk(t / self.period);
-        let de = if t < self.period {
-            de / self.period
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let (e, de, phase, dphase) = if self.fade_in {
+            let (e, de) = min_jerk(t / self.period);
+            let de = if t < self.period {
+                de / self.period
+            } else {
+                0.0
+            };
+            (e, de, two_pi * t / self.period, two_pi / self.period)
         } else {
-            0.0
+            let (s, ds) = min_jerk(t / self.period);
+            let ds = if t < self.period {
+                ds / self.period
+            } else {
+                0.0
+            };
+            (1.0, 0.0, two_pi * s, two_pi * ds)
         };
-        let shape = self.axis1 * (self.amplitude1 * (2.0 * w * t).sin())
-            + self.axis2 * (self.amplitude2 * (w * t).sin());
-        let shape_rate = self.axis1 * (self.amplitude1 * 2.0 * w * (2.0 * w * t).cos())
-            + self.axis2 * (self.amplitude2 * w * (w * t).cos());
+        let shape = self.axis1 * (self.amplitude1 * (2.0 * phase).sin())
+            + self.axis2 * (self.amplitude2 * phase.sin());
+        let shape_rate = (self.axis1 * (self.amplitude1 * 2.0 * (2.0 * phase).cos())
+            + self.axis2 * (self.amplitude2 * phase.cos()))
+            * dphase;
         Sample {
             position: self.centre + shape * e,
             velocity: shape * de + shape_rate * e,
@@ -87,6 +105,7 @@ mod tests {
             amplitude1: 0.02,
             amplitude2: 0.03,
             period: 1.5,
+            fade_in: true,
         };
         let h = 1e-6;
         for k in 0..60 {
@@ -101,5 +120,18 @@ mod tests {
             assert!((fd - transfer(&a, &b, 2.0, t).velocity).norm() < 1e-7);
         }
         assert_eq!(f.sample(0.0).velocity, Vector3::zeros());
+        let once = Figure8 {
+            fade_in: false,
+            ..f
+        };
+        for k in 0..60 {
+            let t = 0.025 * k as f64 + 0.013;
+            let fd = (once.sample(t + h).position - once.sample(t - h).position) / (2.0 * h);
+            assert!((fd - once.sample(t).velocity).norm() < 1e-7, "t = {t}");
+        }
+        for t in [0.0, once.period, 2.0 * once.period] {
+            assert!((once.sample(t).position - once.centre).norm() < 1e-12);
+            assert!(once.sample(t).velocity.norm() < 1e-12);
+        }
     }
 }

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use littledog::cases::Conditions;
 use littledog::sim::{JointModel, MassMatrixUpdate};
 use littledog::Model;
 
@@ -37,8 +38,23 @@ pub struct CasesArgs {
     /// PGS sweeps inside each solver iteration (default: the simulation's).
     #[arg(long)]
     pgs_iterations: Option<usize>,
-    /// Multiply the servo gains kp and kd by this factor (default 1: LittleDog's hardware
-    /// gains), to study how servo stiffness changes the table.
+    /// The conditions: `hardware` (default: LittleDog's servo gains, the robustness protocol)
+    /// or `paper` (near-ideal servos, the paper's protocol: one traversal per case).
+    #[arg(long, default_value = "hardware")]
+    conditions: Conditions,
+    /// Then the paper's second experiment: play this run's hybrid servo commands back
+    /// feed-forward on LittleDog's hardware servos, at each `--replay-friction`, beside the three
+    /// feedback controllers there, all with this run's protocol; writes
+    /// DIR/replay_friction_F/ (run it with `--conditions paper`).
+    #[arg(long)]
+    replay: bool,
+    /// Foot-ground friction coefficients of the replay (default: the model's 1.0, and 0.3 for
+    /// the slipping the paper describes on the real robot; project choice: at 0.5 the stance
+    /// feet slip no farther than at 1.0, at 0.3 the feedback controllers' slip 2.5× as far).
+    #[arg(long, value_delimiter = ',', default_value = "1.0,0.3")]
+    replay_friction: Vec<f64>,
+    /// Multiply the conditions' servo gains kp and kd by this factor (default 1), to study how
+    /// servo stiffness changes the table.
     #[arg(long, default_value_t = 1.0)]
     servo_scale: f64,
     /// Leg joint model: multibody (default) or impulse.
@@ -86,13 +102,14 @@ fn parse_sweep_point(s: &str) -> Result<SweepPoint, String> {
 pub fn run(args: CasesArgs) -> Result<(), String> {
     use littledog::cases::{table, RunOptions};
     let (out, sweep, threads) = (args.out.as_path(), &args.sweep, args.threads);
-    let mut model = Model::littledog();
+    let (mut model, mut opts) = args
+        .conditions
+        .apply(&Model::littledog(), &RunOptions::default());
     for k in 0..3 {
         model.servo.kp[k] *= args.servo_scale;
         model.servo.kd[k] *= args.servo_scale;
     }
     model.validate().map_err(|e| e.to_string())?;
-    let mut opts = RunOptions::default();
     if let Some(dt) = args.dt {
         opts.sim.physics_dt = dt;
     }
@@ -115,7 +132,9 @@ pub fn run(args: CasesArgs) -> Result<(), String> {
     let started = std::time::Instant::now();
     let results = table::run_all(&model, &opts, threads).map_err(|e| e.to_string())?;
     println!(
-        "The paper's four cases, {} joints, physics dt {} ms, {} solver iterations x {} PGS sweeps, mass matrix once per {}, control {} Hz ({:.1} s wall):",
+        "The paper's four cases, {} conditions (servo kp {:?} N·m/rad), {} joints, physics dt {} ms, {} solver iterations x {} PGS sweeps, mass matrix once per {}, control {} Hz ({:.1} s wall):",
+        args.conditions.name(),
+        model.servo.kp,
         opts.sim.joints.name(),
         opts.sim.physics_dt * 1e3,
         opts.sim.solver_iterations,
@@ -133,6 +152,48 @@ pub fn run(args: CasesArgs) -> Result<(), String> {
     );
     if !sweep.is_empty() {
         sweep_cases(&model, &opts, sweep, threads, out)?;
+    }
+    if args.replay {
+        replay_tables(&results, &opts, &args.replay_friction, threads, out)?;
+    }
+    Ok(())
+}
+
+/// `cases --replay`: the hybrid's recorded commands played back on the hardware servos beside
+/// the feedback controllers there, at each friction, with the recording's protocol.
+fn replay_tables(
+    recorded: &[littledog::cases::RunResult],
+    opts: &littledog::cases::RunOptions,
+    frictions: &[f64],
+    threads: usize,
+    out: &std::path::Path,
+) -> Result<(), String> {
+    use littledog::cases::table;
+    use littledog::controller::ControllerKind;
+    let (hardware, hw_opts) = Conditions::Hardware.apply(&Model::littledog(), opts);
+    for &friction in frictions {
+        let mut o = hw_opts;
+        o.params = opts.params;
+        o.sim.friction = Some(friction);
+        o.sim.validate().map_err(|e| e.to_string())?;
+        let mut results = table::run_all(&hardware, &o, threads).map_err(|e| e.to_string())?;
+        results.extend(
+            table::replay_all(&hardware, &o, recorded, ControllerKind::Hybrid, threads)
+                .map_err(|e| e.to_string())?,
+        );
+        results.sort_by_key(|r| r.case.number());
+        let dir = out.join(format!("replay_friction_{friction}"));
+        println!(
+            "\nThe hybrid's commands played back feed-forward on the hardware servos (kp {:?} N·m/rad), friction {friction}, beside the feedback controllers there:",
+            hardware.servo.kp
+        );
+        print!("{}", table::format_table(&results));
+        table::write(&dir, &results).map_err(|e| e.to_string())?;
+        println!(
+            "wrote {}/cases.csv and {}/series/",
+            dir.display(),
+            dir.display()
+        );
     }
     Ok(())
 }
