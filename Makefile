@@ -73,10 +73,12 @@ demo: build
 	./target/release/littledog step --controller hybrid --com-velocity 0.05,0,0
 	./target/release/littledog cases --out $(OUT)/cases
 	$(PY) -m littledog.cases --plot $(OUT)/cases
+	./target/release/littledog cases --conditions paper --replay --out $(OUT)/cases-paper
+	$(PY) -m littledog.cases --plot $(OUT)/cases-paper
 	$(PY) training/evaluate.py policies/crawl-hybrid --episodes 20 --seed 0 --workers 2 --out $(OUT)/policy
 	$(PY) training/train.py --env littledog/Crawl-v0 --controller hybrid --timesteps $(DEMO_STEPS) --seed 0 --name demo-hybrid --runs-dir $(OUT)/runs --eval-freq 1000000000
 	$(PY) training/progress.py $(OUT)/runs/demo-hybrid
-	@echo "Outputs: $(OUT)/littledog.urdf; the four cases: $(OUT)/cases/cases.csv and $(OUT)/cases/*.png;"
+	@echo "Outputs: $(OUT)/littledog.urdf; the four cases at the hardware gains: $(OUT)/cases/cases.csv and *.png, in the paper's conditions: $(OUT)/cases-paper/ (with the replay);"
 	@echo "  the committed policy: $(OUT)/policy/metrics.json, com_path.png, gait.png, speed.png, episode.gif;"
 	@echo "  the short training: $(OUT)/runs/demo-hybrid/ (model, monitor.csv, learning_curve.png)"
 

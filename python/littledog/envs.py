@@ -192,7 +192,13 @@ class CrawlEnv(gym.Env):
       arguments and
       ``info`` keys were renamed to Gymnasium's MuJoCo names (``reset_noise`` →
       ``reset_noise_scale``, ``alive_reward`` → ``healthy_reward``, ``reward_alive`` →
-      ``reward_survive``, ``reward_control`` → ``reward_ctrl``).
+      ``reward_survive``, ``reward_control`` → ``reward_ctrl``). Then the controllers were made
+      the paper's (the hybrid's reference re-solved under the joint-limit locks, a continuous
+      velocity-damper limit task instead of one switched on and off, pseudo-inverses damped
+      by the joint speed limit instead of a constant 1e-3, a servo command that cannot lead
+      the joints by more than the servos' saturation error), so the same action maps to
+      other joint rates near limits and singularities; the committed policy was fine-tuned
+      for it (``policies/crawl-hybrid/REPRODUCE.md``).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
