@@ -1,7 +1,7 @@
 env_id: littledog/Crawl-v0
 algo: ppo
-seed: 3
-timesteps: 100000
+seed: 8
+timesteps: 800000
 n_envs: 4
 max_episode_steps: 2000
 env_kwargs:
@@ -17,14 +17,14 @@ algo_kwargs:
   gamma: 0.995
   gae_lambda: 0.95
   n_epochs: 10
-  learning_rate: 5.0e-05
+  learning_rate: 0.0001
   ent_coef: 0.0
   clip_range: 0.2
   policy_kwargs: '{''net_arch'': {''pi'': [128, 128], ''vf'': [128, 128]}, ''log_std_init'':
     -1.0}'
-init_from: /tmp/runs/crawl-hybrid-ft
-log_std: -3.0
+init_from: /tmp/runs13/ft13d
+log_std: -2.0
 command: python training/train.py --env littledog/Crawl-v0 --controller hybrid --timesteps
-  100000 --seed 3 --name crawl-hybrid-ft3 --runs-dir /tmp/runs --env-kwarg forward_speed_cap=0.1
-  --set learning_rate=0.00005 --init-from /tmp/runs/crawl-hybrid-ft --log-std -3.0
-  --eval-freq 1000000000 --checkpoint-freq 50000 --no-progress
+  800000 --seed 8 --name ft13e --runs-dir /tmp/runs13 --env-kwarg forward_speed_cap=0.1
+  --set learning_rate=0.0001 --init-from /tmp/runs13/ft13d --log-std -2.0 --eval-freq
+  1000000000 --checkpoint-freq 100000 --no-progress
