@@ -462,7 +462,7 @@ fn the_joint_limit_task_engages_without_a_jump() {
         if engaged.0 && engaged.1 {
             engaged_somewhere += 1;
             assert!(
-                jump < 0.1 * peak,
+                jump < 0.05 * peak,
                 "joint {j}: rates jump by {jump:.3} rad/s (largest rate {peak:.3})"
             );
         }
