@@ -133,3 +133,66 @@ def test_committed_policy_walks_without_falling(tmp_path):
     m = json.loads((out / "metrics.json").read_text())
     assert m["falls"] == 0
     assert m["mean_forward_speed_cm_s"] > 7.2
+
+
+def test_an_interrupted_run_resumes_from_its_last_checkpoint(tmp_path):
+    # A run cut off after its 1024-step checkpoint (its final files never written), then the
+    # same command with --resume and a larger budget: it continues from the checkpoint's
+    # step count, logs its episodes in a file of its own, and ends at the budget.
+    import numpy as np
+    import progress
+    import speed_eval
+    import torch
+
+    def args(timesteps, *extra):
+        return [
+            "--env", "littledog/Crawl-v0", "--timesteps", str(timesteps), "--n-envs", "2",
+            "--seed", "5", "--name", "r", "--runs-dir", str(tmp_path), "--eval-freq", "100000",
+            "--checkpoint-freq", "1024", "--max-episode-steps", "100", "--set", "n_steps=256",
+            "--set", "batch_size=128", "--set", "n_epochs=1", "--speed-eval-freq", "1024",
+            "--speed-eval-episodes", "1", "--no-progress", *extra,
+        ]  # fmt: skip
+
+    train.main(args(1024))
+    run = tmp_path / "r"
+    checkpoint = train.latest_checkpoint(run)
+    assert checkpoint is not None and checkpoint[2] == 1024
+    for f in ("model.zip", "vecnormalize.pkl", "summary.json"):
+        (run / f).unlink()
+    before = train.ALGOS["ppo"].load(str(checkpoint[0]), device="cpu")
+    train.main(args(2048, "--resume"))
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["resumed_from"] == 1024
+    assert summary["timesteps"] >= 2048 and summary["wall_s"] > 0
+    after = train.ALGOS["ppo"].load(str(run / "model.zip"), device="cpu")
+    # It trained on: the parameters moved from the checkpoint's.
+    p0 = torch.nn.utils.parameters_to_vector(before.policy.parameters())
+    p1 = torch.nn.utils.parameters_to_vector(after.policy.parameters())
+    assert not torch.equal(p0, p1)
+    # Episodes: the first process's up to the checkpoint, then the resumed one's.
+    assert (run / "resumed-1024.monitor.csv").is_file()
+    _, first = progress.read_monitor(run / "monitor.csv")
+    _, joined = progress.read_monitors(run)
+    kept = int((np.cumsum(first) <= 1024).sum())
+    _, second = progress.read_monitor(run / "resumed-1024.monitor.csv")
+    assert len(joined) == kept + len(second)
+    # The walking checks ran in both processes, one row per 1024 steps.
+    with (run / "speed_eval.csv").open() as f:
+        rows = f.read().splitlines()
+    assert rows[0] == ",".join(speed_eval.COLUMNS) and len(rows) == 3
+    # A finished run is left as it is.
+    train.main(args(4096, "--resume"))
+    assert json.loads((run / "summary.json").read_text()) == summary
+
+
+def test_first_walk_is_the_first_check_at_speed_without_a_fall(tmp_path):
+    import speed_eval
+
+    path = tmp_path / "speed_eval.csv"
+    path.write_text(
+        "timesteps,episodes,falls,speed_cm_s,wall_s\n"
+        "50000,5,0,3.0,1\n100000,5,1,9.0,1\n150000,5,0,7.2,1\n200000,5,0,11.0,1\n"
+    )
+    assert speed_eval.first_walk(path) == 150000
+    assert speed_eval.first_walk(path, 12.0) is None
+    assert speed_eval.first_walk(tmp_path / "missing.csv") is None

@@ -3,15 +3,21 @@ with each of the paper's three controllers and for JointCrawl-v0.
 
 Usage::
 
-    python training/compare.py --timesteps 500000 --seeds 0 1 2 --out out/compare \\
+    python training/compare.py --timesteps 1000000 --seeds 0 1 2 --out out/compare \\
         [--env-kwarg physics_dt=0.002]
 
 Trains every (configuration, seed) with ``train.py``'s settings into ``OUT/runs/``, evaluates
-each final policy over ``--episodes`` deterministic episodes, and writes ``OUT/table.csv``
-(one row per configuration: mean ± std over seeds of forward speed, distance per episode,
-fall rate and final episode return), ``OUT/table.md`` and ``OUT/learning_curves.png``
-(episode return vs environment steps, a running mean over ``SMOOTH_EPISODES`` episodes, then
-mean and min–max band over seeds).
+each final policy over ``--episodes`` deterministic episodes on seeds 1000 and up (not used in
+training), and writes ``OUT/table.csv`` (one row per configuration: mean ± std over seeds of
+forward speed, distance per episode, fall rate and final episode return; the steps at which
+each seed's policy first walked, the target speed with no fall in ``--speed-eval-episodes``
+deterministic episodes, from ``train.py --speed-eval-freq``'s checks; the training wall
+time), ``OUT/table.md`` and ``OUT/learning_curves.png`` (episode return vs environment steps, a
+running mean over ``SMOOTH_EPISODES`` episodes, then mean and min–max band over seeds).
+
+Resumable: rerun the same command after an interruption and every run continues from its last
+checkpoint (``train.py --resume``, every ``--checkpoint-freq`` steps); finished runs and their
+evaluations are kept.
 ``--env-kwarg KEY=VALUE`` goes to every run (the same for all configurations). Report what it
 shows, whatever it shows.
 """
@@ -27,6 +33,7 @@ from pathlib import Path
 import evaluate
 import numpy as np
 import progress
+import speed_eval
 import train
 
 CONFIGS = [
@@ -41,10 +48,14 @@ CONFIGS = [
 SMOOTH_EPISODES = 20
 
 
-def learning_curve(monitor: Path, grid: np.ndarray) -> np.ndarray:
+#: The speed at which a policy counts as walking, cm/s (DARPA Learning Locomotion's 7.2).
+WALKING_CM_S = 7.2
+
+
+def learning_curve(run: Path, grid: np.ndarray) -> np.ndarray:
     """Running mean (over ``SMOOTH_EPISODES`` episodes) of the episode return, interpolated on
-    `grid` (environment steps) from a VecMonitor log."""
-    returns, lengths = progress.read_monitor(monitor)
+    `grid` (environment steps) from the run's VecMonitor logs."""
+    returns, lengths = progress.read_monitors(run)
     if len(returns) == 0:
         return np.full_like(grid, np.nan, dtype=float)
     return np.interp(grid, np.cumsum(lengths), progress.running_mean(returns, SMOOTH_EPISODES))
@@ -52,10 +63,18 @@ def learning_curve(monitor: Path, grid: np.ndarray) -> np.ndarray:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--timesteps", type=int, default=500_000)
+    p.add_argument("--timesteps", type=int, default=1_000_000)
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     p.add_argument("--n-envs", type=int, default=None)
-    p.add_argument("--episodes", type=int, default=5)
+    p.add_argument("--episodes", type=int, default=20)
+    p.add_argument("--checkpoint-freq", type=int, default=100_000)
+    p.add_argument(
+        "--speed-eval-freq",
+        type=int,
+        default=50_000,
+        help="steps between walking checks during training (train.py --speed-eval-freq)",
+    )
+    p.add_argument("--speed-eval-episodes", type=int, default=5)
     p.add_argument("--out", type=Path, default=Path("out/compare"))
     p.add_argument(
         "--env-kwarg",
@@ -70,18 +89,12 @@ def main(argv: list[str] | None = None) -> int:
         default=10**9,
         help="train.py's periodic evaluation (default: none; each run is evaluated at its end)",
     )
-    p.add_argument(
-        "--reuse",
-        action="store_true",
-        help="keep runs (and evaluations) already in OUT/runs: resume an interrupted comparison "
-        "or redraw its table and curves",
-    )
     args = p.parse_args(argv)
     runs_dir = args.out / "runs"
     grid = np.linspace(0, args.timesteps, 50)
     table, curves = [], {}
     for label, env_id, controller in CONFIGS:
-        speeds, falls, finals, curve, distances = [], [], [], [], []
+        speeds, falls, finals, curve, distances, walked, walls = [], [], [], [], [], [], []
         for seed in args.seeds:
             name = f"{env_id.split('/')[-1]}-{controller or 'joint'}-{seed}"
             targs = [
@@ -98,7 +111,12 @@ def main(argv: list[str] | None = None) -> int:
                 "--eval-freq",
                 str(args.eval_freq),
                 "--checkpoint-freq",
-                str(10**9),
+                str(args.checkpoint_freq),
+                "--speed-eval-freq",
+                str(args.speed_eval_freq),
+                "--speed-eval-episodes",
+                str(args.speed_eval_episodes),
+                "--resume",
                 "--no-progress",
             ]
             for kv in args.env_kwarg:
@@ -109,9 +127,10 @@ def main(argv: list[str] | None = None) -> int:
                 targs += ["--n-envs", str(args.n_envs)]
             run = runs_dir / name
             out = run / "eval-report"
-            if not (args.reuse and (run / "model.zip").is_file()):
+            if not (run / "summary.json").is_file():
                 train.main(targs)
-            if not (args.reuse and (out / "metrics.json").is_file()):
+            summary = json.loads((run / "summary.json").read_text())
+            if not (out / "metrics.json").is_file():
                 evaluate.main(
                     [
                         str(run),
@@ -128,9 +147,11 @@ def main(argv: list[str] | None = None) -> int:
             speeds.append(m["mean_forward_speed_cm_s"])
             falls.append(m["falls"] / m["episodes"])
             distances.append(m["mean_distance_m"])
-            c = learning_curve(run / "monitor.csv", grid)
+            c = learning_curve(run, grid)
             curve.append(c)
             finals.append(float(c[-1]))
+            walked.append(speed_eval.first_walk(run / "speed_eval.csv", WALKING_CM_S))
+            walls.append(float(summary.get("wall_s", float("nan"))))
         curves[label] = np.array(curve)
         table.append(
             {
@@ -144,6 +165,9 @@ def main(argv: list[str] | None = None) -> int:
                 "distance_m_std": float(np.std(distances)),
                 "final_return_mean": float(np.mean(finals)),
                 "final_return_std": float(np.std(finals)),
+                "seeds_walking": sum(w is not None for w in walked),
+                "steps_to_walk": " ".join("-" if w is None else str(w) for w in walked),
+                "wall_s_mean": float(np.mean(walls)),
             }
         )
     args.out.mkdir(parents=True, exist_ok=True)
@@ -152,15 +176,17 @@ def main(argv: list[str] | None = None) -> int:
         w.writeheader()
         w.writerows(table)
     lines = [
-        "| configuration | speed (cm/s) | distance per episode (m) | fall rate | final return |",
-        "|---|---|---|---|---|",
+        "| configuration | speed (cm/s) | distance per episode (m) | fall rate | final return "
+        f"| steps to walk ({WALKING_CM_S} cm/s, no fall), per seed | training wall time (min) |",
+        "|---|---|---|---|---|---|---|",
     ]
     for r in table:
         lines.append(
             f"| {r['configuration']} | {r['speed_cm_s_mean']:.2f} ± {r['speed_cm_s_std']:.2f} "
             f"| {r['distance_m_mean']:.3f} ± {r['distance_m_std']:.3f} "
             f"| {r['fall_rate_mean']:.2f} "
-            f"| {r['final_return_mean']:.1f} ± {r['final_return_std']:.1f} |"
+            f"| {r['final_return_mean']:.1f} ± {r['final_return_std']:.1f} "
+            f"| {r['steps_to_walk']} | {r['wall_s_mean'] / 60:.1f} |"
         )
     (args.out / "table.md").write_text("\n".join(lines) + "\n")
     import matplotlib

@@ -29,6 +29,26 @@ def read_monitor(path: Path) -> tuple[np.ndarray, np.ndarray]:
     return np.array([float(r["r"]) for r in rows]), np.array([int(r["l"]) for r in rows])
 
 
+def read_monitors(run: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Episode returns and lengths of a run that may have been resumed (``train.py
+    --resume``): ``monitor.csv``, then each ``resumed-N.monitor.csv`` in order of N, each log cut
+    where the next one starts (the episodes an interrupted process logged after its last
+    checkpoint were trained again)."""
+    parts = [(0, run / "monitor.csv")]
+    for f in run.glob("resumed-*.monitor.csv"):
+        parts.append((int(f.name.removeprefix("resumed-").removesuffix(".monitor.csv")), f))
+    parts.sort()
+    returns, lengths = [], []
+    for k, (start, path) in enumerate(parts):
+        r, n = read_monitor(path)
+        if k + 1 < len(parts):
+            keep = np.cumsum(n) <= parts[k + 1][0] - start
+            r, n = r[keep], n[keep]
+        returns.append(r)
+        lengths.append(n)
+    return np.concatenate(returns), np.concatenate(lengths)
+
+
 def running_mean(values: np.ndarray, window: int) -> np.ndarray:
     """Mean of each value and the up to ``window - 1`` before it (defined from the first one)."""
     csum = np.concatenate([[0.0], np.cumsum(values)])
@@ -61,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--chunks", type=int, default=5)
     p.add_argument("--out", type=Path, default=None, help="default: RUN")
     args = p.parse_args(argv)
-    returns, lengths = read_monitor(args.run / "monitor.csv")
+    returns, lengths = read_monitors(args.run)
     if len(returns) == 0:
         raise SystemExit(f"{args.run}/monitor.csv has no finished episode yet")
     rows = summary(returns, lengths, max(1, args.chunks))

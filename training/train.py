@@ -18,13 +18,17 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from pathlib import Path
 from typing import Any
 
 import torch
 import yaml
+
+# speed_eval is a sibling (a script's folder is first on sys.path).
+from speed_eval import SpeedEvalCallback
 from stable_baselines3 import PPO, SAC
-from stable_baselines3.common.callbacks import CheckpointCallback, EvalCallback
+from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
 from littledog.sb3 import SB3CrawlVecEnv
@@ -82,6 +86,10 @@ def train(args: argparse.Namespace) -> Path:
 
     run = Path(args.runs_dir) / args.name
     run.mkdir(parents=True, exist_ok=True)
+    resume = latest_checkpoint(run) if args.resume else None
+    if resume and (run / "summary.json").is_file():
+        print(f"{run} is finished; nothing to resume")
+        return run
     config = {
         "env_id": args.env,
         "algo": args.algo,
@@ -99,7 +107,11 @@ def train(args: argparse.Namespace) -> Path:
         "log_std": args.log_std,
         "command": " ".join([Path(sys.executable).name, *sys.argv]),
     }
-    (run / "config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
+    if resume is None:
+        (run / "config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
+    # A resumed run logs its episodes from the checkpoint on in a file of their own
+    # (progress.read_monitors joins them).
+    monitor = run / (f"resumed-{resume[2]}.monitor.csv" if resume else "monitor.csv")
 
     venv = VecMonitor(
         SB3CrawlVecEnv(
@@ -109,10 +121,14 @@ def train(args: argparse.Namespace) -> Path:
             max_episode_steps=args.max_episode_steps,
             **kwargs,
         ),
-        filename=str(run / "monitor.csv"),
+        filename=str(monitor),
     )
     init = init_files(args.init_from) if args.init_from else None
-    if init:
+    if resume:
+        # The checkpoint's normalisation statistics, as they were (still being updated).
+        venv = VecNormalize.load(str(resume[1]), venv)
+        venv.training = True
+    elif init:
         # Continue from another run: its policy, value function and normalisation statistics.
         venv = VecNormalize.load(str(init[1]), venv)
         venv.training = True
@@ -125,18 +141,28 @@ def train(args: argparse.Namespace) -> Path:
         norm_reward=False,
         norm_obs=normalize.get("norm_obs", True),
     )
-    model = ALGOS[args.algo](
-        hp.get("policy", "MlpPolicy"),
-        venv,
-        seed=args.seed,
-        device="cpu",
-        verbose=0,
-        tensorboard_log=str(run / "tb"),
-        **algo_kwargs,
-    )
-    if init:
+    if resume:
+        # The checkpoint's policy, value function, optimiser state and step count; the
+        # environments restart from fresh episodes (seeded from the step count), so a resumed
+        # run is not bit for bit the uninterrupted one.
+        model = ALGOS[args.algo].load(
+            str(resume[0]), env=venv, device="cpu", tensorboard_log=str(run / "tb")
+        )
+        model.set_random_seed(args.seed + int(resume[2]))
+        venv.seed(args.seed + int(resume[2]))
+    else:
+        model = ALGOS[args.algo](
+            hp.get("policy", "MlpPolicy"),
+            venv,
+            seed=args.seed,
+            device="cpu",
+            verbose=0,
+            tensorboard_log=str(run / "tb"),
+            **algo_kwargs,
+        )
+    if init and not resume:
         model.set_parameters(str(init[0]), device="cpu")
-    if args.log_std is not None:
+    if args.log_std is not None and not resume:
         # The policy's action noise (a state-independent log standard deviation per action).
         with torch.no_grad():
             model.policy.log_std.fill_(args.log_std)
@@ -156,13 +182,74 @@ def train(args: argparse.Namespace) -> Path:
             save_vecnormalize=True,
         ),
     ]
-    model.learn(total_timesteps=timesteps, callback=callbacks, progress_bar=args.progress)
+    if args.speed_eval_freq:
+        callbacks.append(
+            SpeedEvalCallback(
+                run / "speed_eval.csv",
+                args.env,
+                kwargs,
+                freq=args.speed_eval_freq,
+                episodes=args.speed_eval_episodes,
+                max_steps=args.max_episode_steps,
+            )
+        )
+    callbacks.append(WallClock(run / "wall_s.txt"))
+    done = model.num_timesteps if resume else 0
+    model.learn(
+        total_timesteps=timesteps - done,
+        callback=callbacks,
+        progress_bar=args.progress,
+        reset_num_timesteps=not resume,
+    )
     model.save(run / "model.zip")
     venv.save(str(run / "vecnormalize.pkl"))
-    summary = {"timesteps": int(model.num_timesteps), "run": str(run)}
+    summary = {
+        "timesteps": int(model.num_timesteps),
+        "run": str(run),
+        "wall_s": float((run / "wall_s.txt").read_text()),
+        "resumed_from": int(resume[2]) if resume else None,
+    }
     (run / "summary.json").write_text(json.dumps(summary, indent=2))
     print(f"trained {model.num_timesteps} steps; run folder {run}")
     return run
+
+
+class WallClock(BaseCallback):
+    """Keeps ``path`` at the wall time the run has trained for, s: what earlier (interrupted)
+    processes recorded plus this one's, rewritten after every rollout and at the end."""
+
+    def __init__(self, path: Path):
+        super().__init__(verbose=0)
+        self.path = path
+        self.earlier = float(path.read_text()) if path.is_file() else 0.0
+        self.started = time.perf_counter()
+
+    def _write(self) -> None:
+        self.path.write_text(f"{self.earlier + time.perf_counter() - self.started:.1f}")
+
+    def _on_step(self) -> bool:
+        return True
+
+    def _on_rollout_end(self) -> None:
+        self._write()
+
+    def _on_training_end(self) -> None:
+        self._write()
+
+
+def latest_checkpoint(run: Path) -> tuple[Path, Path, int] | None:
+    """(model, normalisation statistics, timesteps) of the run's last checkpoint with both
+    files, or None."""
+    best = None
+    for f in (run / "checkpoints").glob("rl_model_*_steps.zip"):
+        try:
+            n = int(f.stem.removeprefix("rl_model_").removesuffix("_steps"))
+        except ValueError:
+            continue
+        stats = f.with_name(f"rl_model_vecnormalize_{n}_steps.pkl")
+        if stats.is_file() and (best is None or n > best[2]):
+            best = (f, stats, n)
+    return best
 
 
 def init_files(source: str) -> tuple[Path, Path]:
@@ -241,6 +328,20 @@ def parser() -> argparse.ArgumentParser:
         "e.g. to fine-tune with less exploration noise so that the deterministic policy is "
         "the one trained",
     )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue RUNS_DIR/NAME from its last checkpoint (policy, optimiser, statistics, "
+        "step count) up to --timesteps; a finished run is left as it is",
+    )
+    p.add_argument(
+        "--speed-eval-freq",
+        type=int,
+        default=0,
+        help="every this many steps, deterministic episodes of the policy; their speed and "
+        "falls go to RUN/speed_eval.csv (0: none)",
+    )
+    p.add_argument("--speed-eval-episodes", type=int, default=5)
     p.add_argument("--no-progress", dest="progress", action="store_false")
     return p
 
