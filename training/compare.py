@@ -92,11 +92,17 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     runs_dir = args.out / "runs"
     grid = np.linspace(0, args.timesteps, 50)
-    table, curves = [], {}
-    for label, env_id, controller in CONFIGS:
-        speeds, falls, finals, curve, distances, walked, walls = [], [], [], [], [], [], []
-        for seed in args.seeds:
-            name = f"{env_id.split('/')[-1]}-{controller or 'joint'}-{seed}"
+
+    def run_name(env_id: str, controller: str | None, seed: int) -> str:
+        return f"{env_id.split('/')[-1]}-{controller or 'joint'}-{seed}"
+
+    # Training first, seed by seed over the configurations, so that an interrupted comparison
+    # has every configuration at its first seeds.
+    for seed in args.seeds:
+        for _, env_id, controller in CONFIGS:
+            name = run_name(env_id, controller, seed)
+            if (runs_dir / name / "summary.json").is_file():
+                continue
             targs = [
                 "--env",
                 env_id,
@@ -125,10 +131,15 @@ def main(argv: list[str] | None = None) -> int:
                 targs += ["--controller", controller]
             if args.n_envs:
                 targs += ["--n-envs", str(args.n_envs)]
+            train.main(targs)
+
+    table, curves = [], {}
+    for label, env_id, controller in CONFIGS:
+        speeds, falls, finals, curve, distances, walked, walls = [], [], [], [], [], [], []
+        for seed in args.seeds:
+            name = run_name(env_id, controller, seed)
             run = runs_dir / name
             out = run / "eval-report"
-            if not (run / "summary.json").is_file():
-                train.main(targs)
             summary = json.loads((run / "summary.json").read_text())
             if not (out / "metrics.json").is_file():
                 evaluate.main(
