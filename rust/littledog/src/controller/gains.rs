@@ -3,7 +3,7 @@
 //!
 //! The paper gives no values; these are the project's choices, made once and used unchanged by
 //! all three controllers. The task gains were chosen from a sweep of the case table
-//! (`littledog cases --com-gain K --swing-gain K`, K = 1, 2, 4, 10; README, "How this compares with the paper"):
+//! (`littledog cases --com-gain K --swing-gain K`, K = 1, 2, 4, 10; README, "What was varied"):
 //! the simulated robot stands on compliant position servos (kp = 7.5 N·m/rad), and at
 //! K = 4 /s and above the three-foot cases rock the body until it tips over, for every
 //! controller; at 2 /s none of the tracking loops oscillates.
