@@ -77,3 +77,31 @@ fn bench_rejects_bad_settings_with_an_error() {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn cases_refuse_bad_options_before_running_or_writing_anything() {
+    let dir = std::env::temp_dir().join(format!("littledog-cli-{}", std::process::id()));
+    let out_dir = dir.to_str().unwrap();
+    for args in [
+        &["cases", "--conditions", "ideal", "--out", out_dir][..],
+        &[
+            "cases",
+            "--conditions",
+            "paper",
+            "--replay",
+            "--replay-friction=-1",
+            "--out",
+            out_dir,
+        ][..],
+        &["cases", "--mass-matrix", "sometimes", "--out", out_dir][..],
+        &["cases", "--sweep", "0.005:5:4:never", "--out", out_dir][..],
+    ] {
+        let out = littledog(args);
+        assert!(!out.status.success(), "{args:?} should fail");
+        assert!(
+            !String::from_utf8_lossy(&out.stderr).is_empty(),
+            "{args:?}: an error message"
+        );
+        assert!(!dir.exists(), "{args:?} wrote {out_dir}");
+    }
+}

@@ -129,6 +129,14 @@ pub fn run(args: CasesArgs) -> Result<(), String> {
     opts.sim.mass_matrix = args.mass_matrix;
     opts.sim.validate().map_err(|e| e.to_string())?;
     opts.controller.validate().map_err(|e| e.to_string())?;
+    if args.replay {
+        // Every replay friction is checked before anything runs or is written.
+        for &f in &args.replay_friction {
+            let mut o = opts.sim;
+            o.friction = Some(f);
+            o.validate().map_err(|e| e.to_string())?;
+        }
+    }
     let started = std::time::Instant::now();
     let results = table::run_all(&model, &opts, threads).map_err(|e| e.to_string())?;
     println!(
