@@ -150,6 +150,11 @@ def test_controller_swing_and_errors(robot):
         littledog.Controller("centering")
     with pytest.raises(ValueError, match="gains.com"):
         littledog.Controller("hybrid", com_gain=-1.0)
+    for bad in (0.0, -3.0, math.inf, math.nan):
+        with pytest.raises(ValueError, match="pinv.max_joint_rate"):
+            littledog.Controller("hybrid", pinv_max_joint_rate=bad)
+    with pytest.raises(TypeError):
+        littledog.Controller("hybrid", pinv_threshold=1e-3)  # the constant damping's, removed
     with pytest.raises(TypeError):
         littledog.Controller("hybrid", bogus=1.0)
 
