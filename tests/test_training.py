@@ -155,6 +155,10 @@ def test_an_interrupted_run_resumes_from_its_last_checkpoint(tmp_path):
 
     train.main(args(1024))
     run = tmp_path / "r"
+    # The interrupted process had also run a check past its checkpoint: the resumed run
+    # trains those steps again, and its check replaces that one.
+    with (run / "speed_eval.csv").open("a") as f:
+        f.write("1536,1,0,99.0,0.1\n")
     checkpoint = train.latest_checkpoint(run)
     assert checkpoint is not None and checkpoint[2] == 1024
     for f in ("model.zip", "vecnormalize.pkl", "summary.json"):
@@ -180,6 +184,7 @@ def test_an_interrupted_run_resumes_from_its_last_checkpoint(tmp_path):
     with (run / "speed_eval.csv").open() as f:
         rows = f.read().splitlines()
     assert rows[0] == ",".join(speed_eval.COLUMNS) and len(rows) == 3
+    assert [int(r.split(",")[0]) for r in rows[1:]] == [1024, 2048]
     # A finished run is left as it is.
     train.main(args(4096, "--resume"))
     assert json.loads((run / "summary.json").read_text()) == summary

@@ -35,6 +35,19 @@ def first_walk(path: Path, speed_cm_s: float = 7.2) -> int | None:
     return None
 
 
+def truncate(path: Path, timesteps: int) -> None:
+    """Drops the checks after ``timesteps`` from ``path`` (a run resumed from a checkpoint at
+    ``timesteps`` trains those steps again; its checks replace the interrupted process's)."""
+    if not path.is_file():
+        return
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, COLUMNS)
+        w.writeheader()
+        w.writerows(r for r in rows if int(r["timesteps"]) <= timesteps)
+
+
 class SpeedEvalCallback(BaseCallback):
     """Every ``freq`` steps, ``episodes`` deterministic episodes of at most ``max_steps``
     steps in a fresh ``env_id`` environment, observations normalised with the training

@@ -22,10 +22,10 @@ import time
 from pathlib import Path
 from typing import Any
 
+# speed_eval is a sibling (a script's folder is first on sys.path).
+import speed_eval
 import torch
 import yaml
-
-# speed_eval is a sibling (a script's folder is first on sys.path).
 from speed_eval import SpeedEvalCallback
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
@@ -183,6 +183,8 @@ def train(args: argparse.Namespace) -> Path:
         ),
     ]
     if args.speed_eval_freq:
+        if resume:
+            speed_eval.truncate(run / "speed_eval.csv", int(resume[2]))
         callbacks.append(
             SpeedEvalCallback(
                 run / "speed_eval.csv",
