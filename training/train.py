@@ -22,11 +22,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-# speed_eval is a sibling (a script's folder is first on sys.path).
-import speed_eval
+import speed_eval  # a sibling (a script's folder is first on sys.path)
 import torch
 import yaml
-from speed_eval import SpeedEvalCallback
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
@@ -186,7 +184,7 @@ def train(args: argparse.Namespace) -> Path:
         if resume:
             speed_eval.truncate(run / "speed_eval.csv", int(resume[2]))
         callbacks.append(
-            SpeedEvalCallback(
+            speed_eval.SpeedEvalCallback(
                 run / "speed_eval.csv",
                 args.env,
                 kwargs,
