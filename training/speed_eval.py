@@ -83,27 +83,24 @@ class SpeedEvalCallback(BaseCallback):
         return True
 
     def check(self) -> dict:
-        """Runs the episodes now and appends their row."""
+        """Runs the episodes now (``evaluate.run_episode``'s, with the training statistics as
+        the observation normaliser) and appends their row."""
+        # A sibling, imported here: evaluate imports train, which imports this module.
+        import evaluate
+
         if self._env is None:
             self._env = gym.make(self.env_id, **self.env_kwargs)
         norm = self.model.get_vec_normalize_env()
         started = time.perf_counter()
-        speeds, falls = [], 0
-        for i in range(self.episodes):
-            obs, info = self._env.reset(seed=SEED_BASE + i)
-            x0, dt, steps, fell = info["x_position"], self._env.unwrapped.dt, 0, False
-            for _ in range(self.max_steps):
-                o = norm.normalize_obs(obs[None, :]) if norm is not None else obs[None, :]
-                action, _ = self.model.predict(o, deterministic=True)
-                obs, _, terminated, truncated, info = self._env.step(action[0])
-                steps += 1
-                if terminated:
-                    fell = True
-                    break
-                if truncated:
-                    break
-            falls += int(fell)
-            speeds.append((info["x_position"] - x0) / (steps * dt))
+        episodes = [
+            evaluate.run_episode(self._env, self.model, norm, SEED_BASE + i, False, self.max_steps)
+            for i in range(self.episodes)
+        ]
+        falls = sum(ep["fell"] for ep in episodes)
+        speeds = [
+            (ep["rows"][-1]["x_position"] - ep["x0"]) / (len(ep["rows"]) * ep["dt"])
+            for ep in episodes
+        ]
         row = {
             "timesteps": int(self.num_timesteps),
             "episodes": self.episodes,

@@ -84,10 +84,10 @@ def train(args: argparse.Namespace) -> Path:
 
     run = Path(args.runs_dir) / args.name
     run.mkdir(parents=True, exist_ok=True)
-    resume = latest_checkpoint(run) if args.resume else None
-    if resume and (run / "summary.json").is_file():
+    if args.resume and (run / "summary.json").is_file():
         print(f"{run} is finished; nothing to resume")
         return run
+    resume = latest_checkpoint(run) if args.resume else None
     config = {
         "env_id": args.env,
         "algo": args.algo,
@@ -193,7 +193,7 @@ def train(args: argparse.Namespace) -> Path:
                 max_steps=args.max_episode_steps,
             )
         )
-    callbacks.append(WallClock(run / "wall_s.txt"))
+    callbacks.append(WallClock(run / "wall_s.txt", carry_over=resume is not None))
     done = model.num_timesteps if resume else 0
     model.learn(
         total_timesteps=timesteps - done,
@@ -215,13 +215,14 @@ def train(args: argparse.Namespace) -> Path:
 
 
 class WallClock(BaseCallback):
-    """Keeps ``path`` at the wall time the run has trained for, s: what earlier (interrupted)
-    processes recorded plus this one's, rewritten after every rollout and at the end."""
+    """Keeps ``path`` at the wall time the run has trained for, s: with ``carry_over`` (a
+    resumed run) what earlier, interrupted processes recorded plus this one's, rewritten after
+    every rollout and at the end."""
 
-    def __init__(self, path: Path):
+    def __init__(self, path: Path, carry_over: bool):
         super().__init__(verbose=0)
         self.path = path
-        self.earlier = float(path.read_text()) if path.is_file() else 0.0
+        self.earlier = float(path.read_text()) if carry_over and path.is_file() else 0.0
         self.started = time.perf_counter()
 
     def _write(self) -> None:

@@ -11,8 +11,9 @@
 //! ε = ‖ẋ‖/q̇_max: λ² = 0 while σ_min ≥ ε, and λ² = λ_max²·(1 − σ_min²/ε²) below it. The
 //! damped gain along σ is σ/(σ² + λ²), whose peak over σ < ε is 1/(2λ_max·√(1 − λ_max²/ε²));
 //! λ_max = ε/√2 makes that peak exactly 1/ε, so the rate is at most ‖ẋ‖/ε = q̇_max at every
-//! σ, continuous in σ and in ẋ. Away from singularities (the gaits' singular values are
-//! 0.02–0.2 m/rad, their task speeds below 1 m/s) the task is tracked exactly.
+//! σ, continuous in σ and in ẋ. The task is tracked exactly wherever ‖ẋ‖/σ_min ≤ q̇_max; where
+//! it is not, the speed scaling of [`crate::controller::joint_limits`] would have slowed the
+//! whole q̇ anyway.
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 

@@ -7,8 +7,9 @@ use crate::model::Model;
 
 /// How much stiffer (kp, kd) and stronger (torque limit) than LittleDog's the paper's
 /// near-ideal servos are. Project choice: the paper's SDFast simulation had near-ideal joint
-/// control. At 40× the hardware gains (kp 300 N·m/rad at the hips) the servos' static error under the same load is 40× smaller, so the robot's standing sag of
-/// about 3 mm becomes under 0.1 mm, and rapier's implicit motors stay stable at the 1 ms
+/// control. At 40× the hardware gains (kp 300 N·m/rad at the hips) the servos' static error
+/// under the same load is 40× smaller, so the robot's standing sag of about 3 mm becomes under
+/// 0.1 mm, and rapier's implicit motors stay stable at the 1 ms
 /// substep (`littledog cases --servo-scale 10` and `40` ran every case without a solver
 /// failure). The torque limit is raised with the gains so that the servo saturates at the
 /// same angle error as the hardware's.

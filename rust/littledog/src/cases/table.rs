@@ -26,6 +26,37 @@ pub const TABLE_COLUMNS: [&str; 13] = [
     "measured_s",
 ];
 
+/// `f` of every item, on up to `threads` threads (item i on thread i mod threads), in order.
+fn map_on_threads<T: Sync, R: Send>(
+    items: &[T],
+    threads: usize,
+    f: impl Fn(&T) -> R + Sync,
+) -> Vec<R> {
+    let threads = threads.clamp(1, items.len().max(1));
+    let mut out: Vec<Option<R>> = (0..items.len()).map(|_| None).collect();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let f = &f;
+                scope.spawn(move || {
+                    (t..items.len())
+                        .step_by(threads)
+                        .map(|i| (i, f(&items[i])))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            for (i, r) in h.join().expect("case worker panicked") {
+                out[i] = Some(r);
+            }
+        }
+    });
+    out.into_iter()
+        .map(|r| r.expect("every item ran"))
+        .collect()
+}
+
 /// Runs every case with every controller, on up to `threads` threads (results do not depend
 /// on the thread count: each run is independent and deterministic).
 pub fn run_all(model: &Model, opts: &RunOptions, threads: usize) -> Result<Vec<RunResult>, Error> {
@@ -33,34 +64,11 @@ pub fn run_all(model: &Model, opts: &RunOptions, threads: usize) -> Result<Vec<R
         .into_iter()
         .flat_map(|c| ControllerKind::ALL.into_iter().map(move |k| (c, k)))
         .collect();
-    let threads = threads.clamp(1, jobs.len());
-    let mut results: Vec<Option<Result<RunResult, Error>>> =
-        (0..jobs.len()).map(|_| None).collect();
-    std::thread::scope(|scope| {
-        let chunks: Vec<Vec<usize>> = (0..threads)
-            .map(|t| (t..jobs.len()).step_by(threads).collect())
-            .collect();
-        let handles: Vec<_> = chunks
-            .into_iter()
-            .map(|idx| {
-                let jobs = &jobs;
-                scope.spawn(move || {
-                    idx.into_iter()
-                        .map(|i| (i, run_case(model, jobs[i].0, jobs[i].1, opts)))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        for h in handles {
-            for (i, r) in h.join().expect("case worker panicked") {
-                results[i] = Some(r);
-            }
-        }
-    });
-    results
-        .into_iter()
-        .map(|r| r.expect("every job ran"))
-        .collect()
+    map_on_threads(&jobs, threads, |&(case, kind)| {
+        run_case(model, case, kind, opts)
+    })
+    .into_iter()
+    .collect()
 }
 
 /// Plays each of `recorded`'s runs of `controller` back feed-forward in `model` and `opts`
@@ -76,28 +84,8 @@ pub fn replay_all(
         .iter()
         .filter(|r| r.controller == controller && !r.replayed)
         .collect();
-    let threads = threads.clamp(1, runs.len().max(1));
-    let mut out: Vec<Option<Result<RunResult, Error>>> = (0..runs.len()).map(|_| None).collect();
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let runs = &runs;
-                scope.spawn(move || {
-                    (t..runs.len())
-                        .step_by(threads)
-                        .map(|i| (i, replay_case(model, runs[i], opts)))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        for h in handles {
-            for (i, r) in h.join().expect("replay worker panicked") {
-                out[i] = Some(r);
-            }
-        }
-    });
-    out.into_iter()
-        .map(|r| r.expect("every replay ran"))
+    map_on_threads(&runs, threads, |r| replay_case(model, r, opts))
+        .into_iter()
         .collect()
 }
 

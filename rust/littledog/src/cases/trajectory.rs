@@ -63,21 +63,16 @@ impl Figure8 {
     /// Sample at time `t` ≥ 0 since the figure started.
     pub fn sample(&self, t: f64) -> Sample {
         let two_pi = 2.0 * std::f64::consts::PI;
-        let (e, de, phase, dphase) = if self.fade_in {
-            let (e, de) = min_jerk(t / self.period);
-            let de = if t < self.period {
-                de / self.period
-            } else {
-                0.0
-            };
-            (e, de, two_pi * t / self.period, two_pi / self.period)
+        let (s, ds) = min_jerk(t / self.period);
+        let ds = if t < self.period {
+            ds / self.period
         } else {
-            let (s, ds) = min_jerk(t / self.period);
-            let ds = if t < self.period {
-                ds / self.period
-            } else {
-                0.0
-            };
+            0.0
+        };
+        // Fading in: the envelope blends, the phase is uniform. Once: the phase blends.
+        let (e, de, phase, dphase) = if self.fade_in {
+            (s, ds, two_pi * t / self.period, two_pi / self.period)
+        } else {
             (1.0, 0.0, two_pi * s, two_pi * ds)
         };
         let shape = self.axis1 * (self.amplitude1 * (2.0 * phase).sin())

@@ -79,16 +79,6 @@ impl LockedJoints {
             rates: JointVector::zeros(),
         }
     }
-
-    /// 1 for free joints, 0 for locked ones: multiply a Jacobian's columns by it.
-    pub fn free(&self) -> JointVector {
-        JointVector::from_fn(|j, _| if self.mask[j] { 0.0 } else { 1.0 })
-    }
-
-    /// True when no joint is locked.
-    pub fn is_empty(&self) -> bool {
-        !self.mask.iter().any(|&m| m)
-    }
 }
 
 /// Runs `solve` under the position-limit task: `solve(locked)` must return rates that equal

@@ -124,18 +124,16 @@ impl Controller for WholeBodyController {
             }
             Redundancy::WorkspaceCentering => None,
         };
+        let centering = -opts.gains.centering * (state.q - self.posture);
         let reference = |locked: &LockedJoints| match &foot_rates {
             Some(pdot) => SingleLegController::leg_rates(&ctx, pdot, locked, &opts),
-            None => {
-                let centering = -opts.gains.centering * (state.q - self.posture);
-                JointVector::from_fn(|j, _| {
-                    if locked.mask[j] {
-                        locked.rates[j]
-                    } else {
-                        centering[j]
-                    }
-                })
-            }
+            None => JointVector::from_fn(|j, _| {
+                if locked.mask[j] {
+                    locked.rates[j]
+                } else {
+                    centering[j]
+                }
+            }),
         };
         let (qdot, limited) = solve_with_limits(&self.model, &opts.limits, &state.q, |locked| {
             let j_com = without_columns(&jac.com, &locked.mask);

@@ -41,7 +41,7 @@ pub enum MassMatrixUpdate {
     /// integrator that computes the mass matrix once per step does (MuJoCo's). The default:
     /// project choice, from `littledog cases --sweep` (docs/cases/sweep.csv,
     /// docs/PERFORMANCE.md "The mass matrix once per step"): at the default 5 ms step of five
-    /// 1 ms substeps the table is that of every substep's, and a step costs about 1.3× less.
+    /// 1 ms substeps the table is that of every substep's, and a step is 1.38–1.46× faster.
     #[default]
     Step,
     /// At every substep (rapier's own behaviour).
@@ -86,8 +86,8 @@ pub struct SimOptions {
     /// of `physics_dt`.
     pub control_dt: f64,
     /// rapier's `num_solver_iterations`: substeps per physics step, each of which rebuilds
-    /// the constraints (and the mass matrix, with [`MassMatrixUpdate::Substep`]). Default 5 (1 ms substeps, see
-    /// [`Self::physics_dt`]). Project choice, with [`Self::pgs_iterations`], from
+    /// the constraints (and the mass matrix, with [`MassMatrixUpdate::Substep`]). Default 5
+    /// (1 ms substeps, see [`Self::physics_dt`]). Project choice, with [`Self::pgs_iterations`], from
     /// `littledog cases` at each setting (docs/PERFORMANCE.md, "The solver"): 1 ms substeps
     /// of 4 PGS sweeps give the case table of the finest setting, as 0.25 ms substeps of 1
     /// sweep (rapier's default) did, at about 3× the speed; the cheaper settings had lost the

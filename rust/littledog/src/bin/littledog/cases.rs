@@ -178,12 +178,12 @@ fn replay_tables(
 ) -> Result<(), String> {
     use littledog::cases::table;
     use littledog::controller::ControllerKind;
-    let (hardware, hw_opts) = Conditions::Hardware.apply(&Model::littledog(), opts);
+    // The hardware's servos; the recording's protocol and physics (`run` checked every
+    // friction before anything ran).
+    let (hardware, _) = Conditions::Hardware.apply(&Model::littledog(), opts);
     for &friction in frictions {
-        let mut o = hw_opts;
-        o.params = opts.params;
+        let mut o = *opts;
         o.sim.friction = Some(friction);
-        o.sim.validate().map_err(|e| e.to_string())?;
         let mut results = table::run_all(&hardware, &o, threads).map_err(|e| e.to_string())?;
         results.extend(
             table::replay_all(&hardware, &o, recorded, ControllerKind::Hybrid, threads)
