@@ -195,7 +195,7 @@ def test_vector_env_equals_single_envs():
 
 def test_observation_table_is_the_cores():
     """The docstring's observation table is a copy of the Rust core's (observation.rs): the
-    same index ranges with the same units, covering 0..OBS_DIM-1 once."""
+    same index ranges with the same units, covering 0..OBS_DIM+PERCEPTION_DIM-1 once."""
     root = Path(__file__).resolve().parents[1]
     rust = (root / "rust/littledog/src/env/observation.rs").read_text()
     core = re.findall(r"^//! \| ([\d–]+) \| \d+ \| [^|]+ \|\s*([^|]*?)\s*\|$", rust, re.M)
@@ -207,7 +207,7 @@ def test_observation_table_is_the_cores():
     for r, _ in doc:
         a, _, b = r.partition("-")
         covered += list(range(int(a), int(b or a) + 1))
-    assert covered == list(range(littledog.envs.OBS_DIM))
+    assert covered == list(range(littledog.envs.OBS_DIM + littledog.envs.PERCEPTION_DIM))
 
 
 def test_same_step_autoreset_reports_final_observation():

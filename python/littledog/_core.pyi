@@ -11,12 +11,16 @@ __version__: str
 LegName = Literal["FL", "FR", "HL", "HR"]
 ControllerName = Literal["single_leg", "workspace_centering", "hybrid"]
 
+#: The blind observation's length, and the entries perception appends.
 OBS_DIM: int
+PERCEPTION_DIM: int
 OBS_BOUND: float
+#: The terrain names (``terrain=``), the flat ground first.
+TERRAINS: tuple[str, ...]
 #: The controller names, in the paper's order (ControllerName lists the same for type checkers).
 CONTROLLERS: tuple[str, str, str]
 #: Every keyword of CrawlEnv/CrawlBatch but ``mode``, with the core's default.
-ENV_DEFAULTS: dict[str, float | int | str]
+ENV_DEFAULTS: dict[str, float | int | str | bool]
 #: The reward terms' info keys and the gait and body facts' info keys.
 REWARD_TERMS: tuple[str, ...]
 INFO_KEYS: tuple[str, ...]
@@ -90,7 +94,7 @@ class Controller:
 class CrawlEnv:
     """One Rust crawl environment (wrapped by littledog.envs.CrawlEnv)."""
 
-    def __init__(self, **kwargs: float | int | str) -> None:
+    def __init__(self, **kwargs: float | int | str | bool) -> None:
         """Keywords: ``mode`` ("task" or "joint") and those of ENV_DEFAULTS."""
     @property
     def dt(self) -> float: ...
@@ -105,6 +109,11 @@ class CrawlEnv:
     def render(self) -> NDArray[np.uint8]: ...
     def episode(self) -> tuple[int, NDArray[np.float64]]: ...
     def push(self, impulse: ArrayLike) -> None: ...
+    def set_terrain_difficulty(self, difficulty: float) -> None: ...
+    @property
+    def terrain_difficulty(self) -> float: ...
+    def ground_height(self, x: float, y: float) -> float: ...
+    def terrain_map(self) -> tuple[NDArray[np.float64], float, float, float] | None: ...
     def timings(self) -> dict[str, float]:
         """Only when PROFILE."""
     def reset_timings(self) -> None:
@@ -119,7 +128,7 @@ class CrawlBatch:
         same_step_autoreset: bool,
         max_episode_steps: int | None,
         threads: int,
-        **kwargs: float | int | str,
+        **kwargs: float | int | str | bool,
     ) -> None:
         """Keywords: as CrawlEnv's, without width and height."""
     @property
@@ -128,6 +137,9 @@ class CrawlBatch:
     def num_envs(self) -> int: ...
     @property
     def action_dim(self) -> int: ...
+    @property
+    def obs_dim(self) -> int: ...
+    def set_terrain_difficulty(self, index: int, difficulty: float) -> None: ...
     def reset(self, seeds: list[int | None]) -> tuple[NDArray[np.float32], dict]: ...
     def step(self, actions: ArrayLike) -> dict[str, NDArray]: ...
     def push(self, index: int, impulse: ArrayLike) -> None: ...

@@ -24,6 +24,10 @@ from littledog import _core
 #: names: the core's, as the binding exposes them.
 OBS_DIM = _core.OBS_DIM
 OBS_BOUND = _core.OBS_BOUND
+#: Entries perception appends to the observation (``perception=True``).
+PERCEPTION_DIM = _core.PERCEPTION_DIM
+#: The terrain boards (``terrain=``), the flat ground first.
+TERRAINS = tuple(_core.TERRAINS)
 CONTROLLERS = tuple(_core.CONTROLLERS)
 #: The ``info`` keys of the reward terms and of the gait and body facts (the core's names).
 REWARD_TERMS = tuple(_core.REWARD_TERMS)
@@ -55,7 +59,8 @@ def _invalid(name: str, message: str) -> InvalidArgument:
 
 
 class CrawlEnv(gym.Env):
-    """LittleDog crawling forward on flat ground, commanded through whole-body IK.
+    """LittleDog crawling forward on flat ground or a terrain board, commanded through
+    whole-body IK.
 
     ## Description
     LittleDog is a 2.75 kg point-foot quadruped (Boston Dynamics). Each control step the
@@ -67,6 +72,14 @@ class CrawlEnv(gym.Env):
     phase of 0.1 s in which only the COM moves, then a swing that ends when the foot touches
     down (after at least 0.1 s) or after 0.8 s. The goal is to walk forward (+x) without
     falling.
+
+    ``terrain`` puts a board in the robot's way, in the spirit of DARPA Learning Locomotion's
+    (whose goal was 7.2 cm/s over obstacles up to 10.7 cm): ``"rough"`` (rocks 4-12 cm
+    across), ``"steps"`` (three up, three down), ``"slope"`` (a ramp, a plateau and a ramp
+    down), ``"barrier"`` (a bar across the path) or ``"course"`` (the four in sequence), each
+    1.2 m long and 0.8 m wide after a flat start pad, its obstacle height
+    ``terrain_difficulty`` × 10.7 cm, a new board every episode, generated from the episode's
+    seed. Beyond the board the ground is flat.
 
     ## Action Space
     ``Box(-1, 1, (6,), float32)``; any real array-like of shape (6,) is accepted and clipped
@@ -85,13 +98,13 @@ class CrawlEnv(gym.Env):
     measured ones by at most 2 cm.
 
     ## Observation Space
-    ``Box(-100, 100, (60,), float32)``; always finite (entries are clipped to ±100, which
-    only a diverging simulation reaches). "Heading frame": the world turned by
-    the body's yaw.
+    ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
+    finite (entries are clipped to ±100, which only a diverging simulation reaches).
+    "Heading frame": the world turned by the body's yaw.
 
     | Num | Observation | Unit |
     |-----|-------------|------|
-    | 0 | body height above the ground | m |
+    | 0 | body height above the local ground (the mean ground height under the feet) | m |
     | 1-4 | body orientation quaternion (w, x, y, z), w ≥ 0 | |
     | 5-7 | body linear velocity, body frame | m/s |
     | 8-10 | body angular velocity, body frame | rad/s |
@@ -104,6 +117,8 @@ class CrawlEnv(gym.Env):
     | 56 | phase progress in [0, 1] | |
     | 57-58 | COM relative to the stance feet's centroid, heading frame (x, y) | m |
     | 59 | static stability margin of the COM over the stance feet | m |
+    | 60-95 | perception: body height above the ground, 3 × 3 grid 4 cm apart at each foot | m |
+    | 96-144 | perception: the same on x = 0, 5, …, 30 cm × y = −15, …, 15 cm ahead | m |
 
     ## Rewards
     ``reward = forward + survive + ctrl + tilt + stability``, each in ``info``
@@ -139,13 +154,14 @@ class CrawlEnv(gym.Env):
 
     ## Starting State
     The home standing pose plus uniform noise of ±``reset_noise_scale`` rad on every joint,
-    level, facing +x at the origin, settled for 50 ms; the gait starts in a four-foot phase
-    before the HR swing.
+    level, facing +x at the origin (on a terrain, on the board's flat start pad), settled for
+    50 ms; the gait starts in a four-foot phase before the HR swing.
 
     ## Episode End
-    Terminates when the robot falls (tilt above 40°, body below 7 cm, or the body or a knee
-    touching the ground) or the simulation diverges (``info["diverged"]``). Truncates after
-    ``max_episode_steps`` = 2000 steps (20 s at 100 Hz) when made with ``gymnasium.make``.
+    Terminates when the robot falls (tilt above 40°, body below 7 cm above the local ground,
+    or the body or a knee touching the ground) or the simulation diverges
+    (``info["diverged"]``). Truncates after ``max_episode_steps`` = 2000 steps (20 s at
+    100 Hz) when made with ``gymnasium.make``.
 
     ## Arguments
     | Argument | Default | Meaning |
@@ -158,6 +174,9 @@ class CrawlEnv(gym.Env):
     | ``mass_matrix`` | ``"step"`` | mass matrix rebuilt per physics ``"step"`` or ``"substep"`` |
     | ``friction`` | 1.0 | foot-ground friction coefficient |
     | ``reset_noise_scale`` | 0.02 | joint noise at reset, rad |
+    | ``terrain`` | ``"flat"`` | or a board: rough, steps, slope, barrier, course (all four) |
+    | ``terrain_difficulty`` | 0.4 | obstacle height / 10.7 cm, in [0, 1] (0.4: 4.3 cm) |
+    | ``perception`` | False | append the terrain heights to the observation |
     | ``forward_reward_weight`` | 10.0 | per m/s forward |
     | ``forward_speed_cap`` | 0.15 | largest rewarded forward speed, m/s (> 0) |
     | ``healthy_reward`` | 0.5 | per step |
@@ -169,8 +188,10 @@ class CrawlEnv(gym.Env):
 
     Invalid values raise ``littledog.InvalidArgument`` (a ``ValueError``) naming the argument
     in its message and its ``argument`` attribute; the Rust core checks every range.
-    ``reset(options=...)`` takes no options (``None`` or ``{}``); any key raises
-    ``ValueError``. ``reset(seed=None)`` continues
+    ``reset(options={"terrain_difficulty": d})`` sets the difficulty from that episode on (a
+    curriculum's level; ``set_terrain_difficulty(d)`` does the same from the next reset);
+    any other key raises ``ValueError``. ``ground_height(x, y)`` and ``terrain_map()`` give
+    the episode's ground. ``reset(seed=None)`` continues
     the environment's own seed sequence, so a run is reproducible from its first seed. The
     ``dt`` property is the simulated time per step, 1/``control_hz`` s, as MujocoEnv's.
 
@@ -198,7 +219,10 @@ class CrawlEnv(gym.Env):
       by the joint speed limit instead of a constant 1e-3, a servo command that cannot lead
       the joints by more than the servos' saturation error), so the same action maps to
       other joint rates near limits and singularities; the committed policy was fine-tuned
-      for it (``policies/crawl-hybrid/REPRODUCE.md``).
+      for it (``policies/crawl-hybrid/REPRODUCE.md``). Then the terrain boards
+      (``terrain``, ``terrain_difficulty``) and ``perception`` were added, and the body
+      height (observation 0 and the 7 cm fall rule) became the height above the local
+      ground; on the flat ground (the default) the environment is unchanged, bit for bit.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -215,6 +239,9 @@ class CrawlEnv(gym.Env):
         mass_matrix: str = _D["mass_matrix"],
         friction: float = _D["friction"],
         reset_noise_scale: float = _D["reset_noise_scale"],
+        terrain: str = _D["terrain"],
+        terrain_difficulty: float = _D["terrain_difficulty"],
+        perception: bool = _D["perception"],
         forward_reward_weight: float = _D["forward_reward_weight"],
         forward_speed_cap: float = _D["forward_speed_cap"],
         healthy_reward: float = _D["healthy_reward"],
@@ -236,7 +263,7 @@ class CrawlEnv(gym.Env):
         self._env = _core.CrawlEnv(**self._core_kwargs(args))
         self._dim = self._env.action_dim
         self.action_space = spaces.Box(-1.0, 1.0, (self._dim,), np.float32)
-        self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_DIM,), np.float32)
+        self.observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (self._env.obs_dim,), np.float32)
         self.render_mode = render_mode
         self.width, self.height = int(width), int(height)
         self.metadata = {**type(self).metadata, "render_fps": int(round(1.0 / self.dt))}
@@ -260,12 +287,11 @@ class CrawlEnv(gym.Env):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         self._check_open()
-        if options:
-            raise _invalid(
-                "options", f"options: no reset options are accepted, got {sorted(options)}"
-            )
+        difficulty = _reset_difficulty(options)
         if seed is not None and (isinstance(seed, bool) or not 0 <= int(seed) < 2**64):
             raise _invalid("seed", f"seed must be an int in [0, 2**64), got {seed!r}")
+        if difficulty is not None:
+            self._env.set_terrain_difficulty(difficulty)
         obs = self._env.reset(None if seed is None else int(seed))
         return obs, self._env.info()
 
@@ -283,6 +309,20 @@ class CrawlEnv(gym.Env):
         step (a disturbance for robustness tests; not replayed when pickling)."""
         self._check_open()
         self._env.push(np.asarray(impulse, dtype=np.float64))
+
+    def set_terrain_difficulty(self, difficulty: float) -> None:
+        """Sets the terrain difficulty, in [0, 1], from the next reset on."""
+        self._check_open()
+        self._env.set_terrain_difficulty(_real("terrain_difficulty", difficulty))
+
+    def ground_height(self, x: float, y: float) -> float:
+        """The ground's height at (x, y) this episode, m (0 on the flat ground)."""
+        return self._env.ground_height(float(x), float(y))
+
+    def terrain_map(self):
+        """This episode's board as ``(heights, x0, y0, cell)``, ``heights[i, j]`` the ground at
+        x = x0 + j·cell, y = y0 + i·cell (float64, m); None on the flat ground."""
+        return self._env.terrain_map()
 
     def render(self):
         if self.render_mode != "rgb_array":
@@ -324,6 +364,26 @@ class JointCrawlEnv(CrawlEnv):
         super().__init__(controller=kwargs.pop("controller", None), **kwargs)
 
 
+def _real(name: str, value: Any) -> float:
+    """A real number (not a bool), or InvalidArgument naming the argument."""
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise _invalid(name, f"{name} must be a real number, got {value!r}")
+    return float(value)
+
+
+def _reset_difficulty(options: dict | None) -> float | None:
+    """The terrain difficulty ``reset(options=...)`` sets, if any; any other key raises."""
+    if not options:
+        return None
+    unknown = sorted(set(options) - {"terrain_difficulty"})
+    if unknown:
+        raise _invalid(
+            "options",
+            f"options: the only reset option is 'terrain_difficulty', got {unknown}",
+        )
+    return _real("terrain_difficulty", options["terrain_difficulty"])
+
+
 def _autoreset_mode(mode: Any) -> AutoresetMode:
     if isinstance(mode, AutoresetMode):
         return mode
@@ -354,7 +414,9 @@ class CrawlVectorEnv(VectorEnv):
     ``info`` has every key of :class:`CrawlEnv`'s, one array entry per environment (``feet``
     (N, 4, 3), ``com_position`` (N, 3), ``contacts`` (N, 4), ``swing_leg`` an array of str),
     each with gymnasium's ``_key`` mask (all True: every environment reports every key);
-    ``reset`` gives the facts without the reward terms. The facts are those of the step taken,
+    ``reset`` gives the facts without the reward terms; ``reset(options={"terrain_difficulty":
+    d})`` sets every environment's difficulty, ``set_terrain_difficulty(i, d)`` one's from its
+    next reset. The facts are those of the step taken,
     like the rewards: in SAME_STEP mode, of the episode that ended (the observation is the new
     episode's); after a NEXT_STEP autoreset, of the new episode.
     """
@@ -394,7 +456,9 @@ class CrawlVectorEnv(VectorEnv):
         self.num_envs = num_envs
         dim = self._batch.action_dim
         self.single_action_space = spaces.Box(-1.0, 1.0, (dim,), np.float32)
-        self.single_observation_space = spaces.Box(-OBS_BOUND, OBS_BOUND, (OBS_DIM,), np.float32)
+        self.single_observation_space = spaces.Box(
+            -OBS_BOUND, OBS_BOUND, (self._batch.obs_dim,), np.float32
+        )
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.metadata = {
@@ -420,10 +484,7 @@ class CrawlVectorEnv(VectorEnv):
         super().reset(seed=seed if seed is None or isinstance(seed, int | np.integer) else None)
         if self._closed:
             raise RuntimeError("the environment is closed")
-        if options:
-            raise _invalid(
-                "options", f"options: no reset options are accepted, got {sorted(options)}"
-            )
+        difficulty = _reset_difficulty(options)
         if seed is None:
             seeds = [None] * self.num_envs
         elif isinstance(seed, int | np.integer) and not isinstance(seed, bool):
@@ -432,6 +493,9 @@ class CrawlVectorEnv(VectorEnv):
             seeds = list(seed)
             if len(seeds) != self.num_envs:
                 raise _invalid("seed", f"seed: expected {self.num_envs} seeds, got {len(seeds)}")
+        if difficulty is not None:
+            for i in range(self.num_envs):
+                self._batch.set_terrain_difficulty(i, difficulty)
         obs, facts = self._batch.reset(seeds)
         return obs, self._infos(facts, INFO_KEYS)
 
@@ -458,6 +522,14 @@ class CrawlVectorEnv(VectorEnv):
             raise RuntimeError("the environment is closed")
         index = _int("index", index, 0, self.num_envs - 1)
         self._batch.push(index, np.asarray(impulse, dtype=np.float64))
+
+    def set_terrain_difficulty(self, index: int, difficulty: float) -> None:
+        """Sets environment ``index``'s terrain difficulty, in [0, 1], from its next reset on
+        (a curriculum: an environment whose policy succeeds moves up)."""
+        if self._closed:
+            raise RuntimeError("the environment is closed")
+        index = _int("index", index, 0, self.num_envs - 1)
+        self._batch.set_terrain_difficulty(index, _real("terrain_difficulty", difficulty))
 
     def close_extras(self, **kwargs):
         self._closed = True

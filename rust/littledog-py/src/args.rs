@@ -8,6 +8,7 @@ use littledog::env::{ActionMode, EnvOptions};
 use littledog::model::Model;
 use littledog::render::RenderOptions;
 use littledog::sim::MassMatrixUpdate;
+use littledog::terrain::TerrainKind;
 use littledog::Error;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict};
@@ -39,6 +40,12 @@ fn count(name: &str, v: &Bound<'_, PyAny>) -> PyResult<u64> {
     }
     v.extract::<u64>()
         .map_err(|_| invalid(name, format!("must be an int >= 0, got {v}")))
+}
+
+/// A bool (numpy bools included; not an int).
+fn flag(name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
+    v.extract::<bool>()
+        .map_err(|_| invalid(name, format!("must be a bool, got {v}")))
 }
 
 fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
@@ -112,6 +119,11 @@ impl EnvArgs {
                     }
                     "friction" => o.sim.friction = Some(real(name, &v)?),
                     "reset_noise_scale" => o.reset_noise_scale = real(name, &v)?,
+                    "terrain" => {
+                        o.terrain.kind = text(name, &v)?.parse::<TerrainKind>().map_err(to_py)?
+                    }
+                    "terrain_difficulty" => o.terrain.difficulty = real(name, &v)?,
+                    "perception" => o.perception = flag(name, &v)?,
                     "forward_reward_weight" => o.reward.forward_reward_weight = real(name, &v)?,
                     "forward_speed_cap" => o.reward.forward_speed_cap = real(name, &v)?,
                     "healthy_reward" => o.reward.healthy_reward = real(name, &v)?,
@@ -186,6 +198,9 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
         o.sim.friction.unwrap_or(Model::littledog().friction),
     )?;
     d.set_item("reset_noise_scale", o.reset_noise_scale)?;
+    d.set_item("terrain", o.terrain.kind.name())?;
+    d.set_item("terrain_difficulty", o.terrain.difficulty)?;
+    d.set_item("perception", o.perception)?;
     d.set_item("forward_reward_weight", w.forward_reward_weight)?;
     d.set_item("forward_speed_cap", w.forward_speed_cap)?;
     d.set_item("healthy_reward", w.healthy_reward)?;

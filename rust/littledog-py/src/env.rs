@@ -2,7 +2,7 @@
 //! for the Python wrappers in `littledog.envs` and `littledog.sb3`. Conversions and errors only;
 //! batched steps release the GIL.
 
-use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, RewardTerms, StepInfo, OBS_DIM};
+use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, RewardTerms, StepInfo};
 use littledog::model::Leg;
 use littledog::render::{RenderOptions, Renderer};
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
@@ -106,10 +106,45 @@ impl PyCrawlEnv {
         self.inner.action_dim()
     }
 
-    /// Observation dimension.
+    /// Observation dimension (60, or 145 with perception).
     #[getter]
     fn obs_dim(&self) -> usize {
-        OBS_DIM
+        self.inner.obs_dim()
+    }
+
+    /// Sets the terrain difficulty (in [0, 1]) from the next reset on.
+    fn set_terrain_difficulty(&mut self, difficulty: f64) -> PyResult<()> {
+        self.inner.set_terrain_difficulty(difficulty).map_err(to_py)
+    }
+
+    /// The terrain difficulty in the options (what the next reset uses).
+    #[getter]
+    fn terrain_difficulty(&self) -> f64 {
+        self.inner.options().terrain.difficulty
+    }
+
+    /// The ground's height at (x, y), m (0 on the flat ground).
+    fn ground_height(&self, x: f64, y: f64) -> f64 {
+        self.inner.ground_height(x, y)
+    }
+
+    /// This episode's terrain as (heights (ny, nx) float64, x0, y0, cell): heights[i, j] at
+    /// x = x0 + j·cell, y = y0 + i·cell; None on the flat ground.
+    fn terrain_map<'py>(&self, py: Python<'py>) -> PyResult<Option<TerrainMap<'py>>> {
+        let Some(map) = self.inner.terrain() else {
+            return Ok(None);
+        };
+        let (nx, ny) = map.size();
+        let heights: Vec<f64> = (0..ny)
+            .flat_map(|i| (0..nx).map(move |j| map.height(i, j)))
+            .collect();
+        let [x0, y0, _] = map.vertex(0, 0);
+        Ok(Some((
+            PyArray1::from_vec(py, heights).reshape([ny, nx])?,
+            x0,
+            y0,
+            map.cell(),
+        )))
     }
 
     /// Simulated seconds per step (the control period).
@@ -131,7 +166,7 @@ impl PyCrawlEnv {
 
     /// The current observation (float32, fresh array).
     fn observation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
-        let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
+        let obs = PyArray1::<f32>::zeros(py, self.inner.obs_dim(), false);
         self.observe_into(&obs);
         obs
     }
@@ -151,7 +186,7 @@ impl PyCrawlEnv {
         // (`littledog.bench`'s dict probe), so only values are written after the step. The
         // dict is a copy of a template that holds every key (one table, none of the resizes
         // of a dict grown key by key). If the step fails they are dropped; nothing changed.
-        let obs = PyArray1::<f32>::zeros(py, OBS_DIM, false);
+        let obs = PyArray1::<f32>::zeros(py, self.inner.obs_dim(), false);
         let info = info_keys(py).template.bind(py).copy()?;
         let arrays = InfoArrays::new(py);
         let out = self.inner.step(&a).map_err(to_py)?;
@@ -218,6 +253,13 @@ impl PyCrawlEnv {
         d.set_item("seed", seed)?;
         d.set_item("actions", actions.to_vec())?;
         d.set_item("done", self.inner.done())?;
+        d.set_item(
+            "terrain_difficulty",
+            (
+                self.inner.episode_terrain_difficulty(),
+                self.inner.options().terrain.difficulty,
+            ),
+        )?;
         Ok(d)
     }
 
@@ -230,7 +272,10 @@ impl PyCrawlEnv {
         };
         let seed: u64 = get("seed")?.extract()?;
         let actions: Vec<f64> = get("actions")?.extract()?;
-        self.inner.replay(seed, &actions).map_err(to_py)
+        let (episode, pending): (f64, f64) = get("terrain_difficulty")?.extract()?;
+        self.inner.set_terrain_difficulty(episode).map_err(to_py)?;
+        self.inner.replay(seed, &actions).map_err(to_py)?;
+        self.inner.set_terrain_difficulty(pending).map_err(to_py)
     }
 
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> (Bound<'py, PyTuple>, Bound<'py, PyDict>) {
@@ -239,7 +284,7 @@ impl PyCrawlEnv {
 }
 
 impl PyCrawlEnv {
-    /// Writes the current observation in place into `obs`, a 1-D float32 array of `OBS_DIM`
+    /// Writes the current observation in place into `obs`, a 1-D float32 array of `obs_dim`
     /// this binding has just created (no Rust Vec and no owner object behind it).
     fn observe_into(&self, obs: &Bound<'_, PyArray1<f32>>) {
         // SAFETY: callers pass an array they created and have not shared yet; a new 1-D
@@ -288,6 +333,9 @@ impl PyCrawlEnv {
         &self.inner
     }
 }
+
+/// A terrain as Python sees it: heights (ny, nx), x0, y0, cell.
+type TerrainMap<'py> = (Bound<'py, PyArray2<f64>>, f64, f64, f64);
 
 /// A leg's name as an interned Python string.
 fn leg_name(py: Python<'_>, leg: Leg) -> &Bound<'_, PyString> {
@@ -351,6 +399,19 @@ impl PyCrawlBatch {
         self.inner.action_dim()
     }
 
+    /// Observation dimension of each environment.
+    #[getter]
+    fn obs_dim(&self) -> usize {
+        self.inner.obs_dim()
+    }
+
+    /// Sets environment `index`'s terrain difficulty (in [0, 1]) from its next reset on.
+    fn set_terrain_difficulty(&mut self, index: usize, difficulty: f64) -> PyResult<()> {
+        self.inner
+            .set_terrain_difficulty(index, difficulty)
+            .map_err(to_py)
+    }
+
     /// Pushes environment `index` with a linear impulse (3,) in N·s, world frame.
     fn push(&mut self, index: usize, impulse: &Bound<'_, PyAny>) -> PyResult<()> {
         let v = crate::convert::vector3(impulse, "impulse")?;
@@ -358,7 +419,7 @@ impl PyCrawlBatch {
     }
 
     /// Resets all; `seeds` a list of `num_envs` ints or Nones. Returns the observations,
-    /// (num_envs, 60) float32, and a dict of the gait and body facts, one array per key.
+    /// (num_envs, obs_dim) float32, and a dict of the gait and body facts, one array per key.
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
@@ -368,7 +429,10 @@ impl PyCrawlBatch {
         let n = self.inner.len();
         let d = PyDict::new(py);
         set_infos(&d, &self.inner.infos())?;
-        Ok((PyArray1::from_vec(py, obs).reshape([n, OBS_DIM])?, d))
+        Ok((
+            PyArray1::from_vec(py, obs).reshape([n, self.inner.obs_dim()])?,
+            d,
+        ))
     }
 
     /// One step of every environment with `actions` (num_envs, action_dim). Returns a dict of
@@ -389,7 +453,7 @@ impl PyCrawlBatch {
         let d = PyDict::new(py);
         d.set_item(
             "obs",
-            PyArray1::from_vec(py, out.obs).reshape([n, OBS_DIM])?,
+            PyArray1::from_vec(py, out.obs).reshape([n, self.inner.obs_dim()])?,
         )?;
         d.set_item("rewards", PyArray1::from_vec(py, out.rewards))?;
         d.set_item("terminated", flags(py, &out.terminated))?;
@@ -397,7 +461,7 @@ impl PyCrawlBatch {
         d.set_item("reset", flags(py, &out.reset))?;
         d.set_item(
             "final_obs",
-            PyArray1::from_vec(py, out.final_obs).reshape([n, OBS_DIM])?,
+            PyArray1::from_vec(py, out.final_obs).reshape([n, self.inner.obs_dim()])?,
         )?;
         for (k, name) in RewardTerms::NAMES.iter().enumerate() {
             let v: Vec<f64> = out.terms.iter().map(|t| t.values()[k]).collect();

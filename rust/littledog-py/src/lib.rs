@@ -29,10 +29,15 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("INFO_KEYS", littledog::env::StepInfo::NAMES)?;
     m.add("PROFILE", cfg!(feature = "profile"))?;
     m.add("OBS_DIM", littledog::env::OBS_DIM)?;
+    m.add("PERCEPTION_DIM", littledog::env::PERCEPTION_DIM)?;
     m.add("OBS_BOUND", f64::from(littledog::env::OBS_BOUND))?;
     m.add(
         "CONTROLLERS",
         littledog::controller::ControllerKind::ALL.map(|k| k.name()),
+    )?;
+    m.add(
+        "TERRAINS",
+        littledog::terrain::TerrainKind::ALL.map(|k| k.name()),
     )?;
     Ok(())
 }

@@ -26,6 +26,7 @@ pub mod render;
 pub mod sim;
 pub mod stance;
 pub mod support;
+pub mod terrain;
 pub mod urdf;
 pub mod whole_body;
 

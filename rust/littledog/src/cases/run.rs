@@ -30,7 +30,8 @@ pub struct FallCriteria {
     /// Body tilt (angle between body z and world z) above which it fell, rad. Default 0.7
     /// (40°; project choice: far beyond anything a controlled crawl needs).
     pub max_tilt: f64,
-    /// Body origin height below which it fell, m. Default 0.07 (half the standing height).
+    /// Body origin height above the local ground ([`SimState::body_height`]) below which it
+    /// fell, m. Default 0.07 (half the standing height).
     pub min_height: f64,
 }
 
@@ -48,7 +49,7 @@ impl FallCriteria {
     pub fn fell(&self, state: &SimState) -> bool {
         state.non_foot_contact
             || state.tilt() > self.max_tilt
-            || state.base_position.z < self.min_height
+            || state.body_height() < self.min_height
     }
 }
 

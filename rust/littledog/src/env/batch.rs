@@ -20,7 +20,6 @@
 
 use super::crawl::{CrawlEnv, RewardTerms};
 use super::info::StepInfo;
-use super::observation::OBS_DIM;
 use super::options::EnvOptions;
 use crate::error::Error;
 use std::sync::Mutex;
@@ -37,7 +36,7 @@ pub enum AutoReset {
 /// Results of one batched step (row-major over environments).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct BatchStep {
-    /// Observations, `n × OBS_DIM`.
+    /// Observations, `n × obs_dim`.
     pub obs: Vec<f32>,
     /// Rewards.
     pub rewards: Vec<f64>,
@@ -49,7 +48,7 @@ pub struct BatchStep {
     pub terms: Vec<RewardTerms>,
     /// This step was an autoreset (NextStep mode): action ignored, `obs` is a first observation.
     pub reset: Vec<bool>,
-    /// Same-step mode: last observations of episodes that ended this step, `n × OBS_DIM`
+    /// Same-step mode: last observations of episodes that ended this step, `n × obs_dim`
     /// (zeros where nothing ended).
     pub final_obs: Vec<f32>,
     /// Gait and body facts after the step, as the rewards: of the step taken (in same-step
@@ -146,6 +145,21 @@ impl CrawlBatch {
         self.envs[0].action_dim()
     }
 
+    /// Observation length of each environment.
+    pub fn obs_dim(&self) -> usize {
+        self.envs[0].obs_dim()
+    }
+
+    /// Sets environment `index`'s terrain difficulty from its next reset on (a curriculum's
+    /// level); fails, changing nothing, on a bad index or a difficulty outside [0, 1].
+    pub fn set_terrain_difficulty(&mut self, index: usize, difficulty: f64) -> Result<(), Error> {
+        let n = self.envs.len();
+        self.envs
+            .get_mut(index)
+            .ok_or_else(|| Error::invalid("index", format!("must be in 0..{n}, got {index}")))?
+            .set_terrain_difficulty(difficulty)
+    }
+
     /// The environments.
     pub fn envs(&self) -> &[CrawlEnv] {
         &self.envs
@@ -161,7 +175,7 @@ impl CrawlBatch {
     }
 
     /// Resets every environment; `seeds[i]` seeds environment i (None: continue its stream).
-    /// Returns the observations, `n × OBS_DIM`.
+    /// Returns the observations, `n × obs_dim`.
     pub fn reset(&mut self, seeds: &[Option<u64>]) -> Result<Vec<f32>, Error> {
         if seeds.len() != self.envs.len() {
             return Err(Error::invalid(
@@ -169,8 +183,9 @@ impl CrawlBatch {
                 format!("expected {} seeds, got {}", self.envs.len(), seeds.len()),
             ));
         }
-        let mut obs = vec![0.0f32; self.envs.len() * OBS_DIM];
-        for ((env, seed), out) in self.envs.iter_mut().zip(seeds).zip(obs.chunks_mut(OBS_DIM)) {
+        let d = self.obs_dim();
+        let mut obs = vec![0.0f32; self.envs.len() * d];
+        for ((env, seed), out) in self.envs.iter_mut().zip(seeds).zip(obs.chunks_mut(d)) {
             env.reset(*seed)?;
             env.observe(out);
         }
@@ -200,13 +215,13 @@ impl CrawlBatch {
         }
         crate::error::ensure_finite("actions", actions.iter())?;
         let mut out = BatchStep {
-            obs: vec![0.0; n * OBS_DIM],
+            obs: vec![0.0; n * self.obs_dim()],
             rewards: vec![0.0; n],
             terminated: vec![false; n],
             truncated: vec![false; n],
             terms: vec![RewardTerms::default(); n],
             reset: vec![false; n],
-            final_obs: vec![0.0; n * OBS_DIM],
+            final_obs: vec![0.0; n * self.obs_dim()],
             info: vec![StepInfo::default(); n],
         };
         let (mode, limit) = (self.mode, self.max_episode_steps);
@@ -282,8 +297,9 @@ impl<'a> Slot<'a> {
     ) -> Vec<Slot<'a>> {
         let a = actions.len() / envs.len().max(1);
         let mut slots = Vec::with_capacity(envs.len());
-        let mut obs = out.obs.chunks_mut(OBS_DIM);
-        let mut final_obs = out.final_obs.chunks_mut(OBS_DIM);
+        let d = out.obs.len() / envs.len().max(1);
+        let mut obs = out.obs.chunks_mut(d);
+        let mut final_obs = out.final_obs.chunks_mut(d);
         let mut rewards = out.rewards.iter_mut();
         let mut terms = out.terms.iter_mut();
         let mut terminated = out.terminated.iter_mut();

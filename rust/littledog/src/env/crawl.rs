@@ -15,7 +15,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
-use super::observation::{write_observation, OBS_DIM};
+use super::observation::write_observation;
 use super::options::{ActionMode, EnvOptions};
 #[cfg(feature = "profile")]
 use super::profile::StepTimings;
@@ -118,6 +118,8 @@ pub struct CrawlEnv {
     last_margin: f64,
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
+    /// The terrain difficulty this episode's board was made with.
+    episode_difficulty: f64,
     history: Vec<f64>,
     #[cfg(feature = "profile")]
     timings: StepTimings,
@@ -149,6 +151,7 @@ impl CrawlEnv {
             last_margin: 0.0,
             last_outcome: None,
             episode_seed: 0,
+            episode_difficulty: options.terrain.difficulty,
             history: Vec::new(),
             #[cfg(feature = "profile")]
             timings: StepTimings::default(),
@@ -171,6 +174,35 @@ impl CrawlEnv {
     /// Action dimension (6 or 12).
     pub fn action_dim(&self) -> usize {
         self.options.mode.dim()
+    }
+
+    /// Observation length ([`EnvOptions::obs_dim`]).
+    pub fn obs_dim(&self) -> usize {
+        self.options.obs_dim()
+    }
+
+    /// The ground's height at (x, y), m (0 on the flat ground).
+    pub fn ground_height(&self, x: f64, y: f64) -> f64 {
+        self.sim.ground_height(x, y)
+    }
+
+    /// This episode's terrain (`None` on the flat ground).
+    pub fn terrain(&self) -> Option<&crate::terrain::HeightMap> {
+        self.sim.terrain()
+    }
+
+    /// The terrain difficulty of this episode's board (the options' may have changed since its
+    /// reset: [`CrawlEnv::set_terrain_difficulty`]).
+    pub fn episode_terrain_difficulty(&self) -> f64 {
+        self.episode_difficulty
+    }
+
+    /// Sets the terrain's difficulty from the next reset on (a curriculum's level); fails,
+    /// changing nothing, outside [0, 1].
+    pub fn set_terrain_difficulty(&mut self, difficulty: f64) -> Result<(), Error> {
+        crate::terrain::options::validate_difficulty(difficulty)?;
+        self.options.terrain.difficulty = difficulty;
+        Ok(())
     }
 
     /// The simulation state.
@@ -231,9 +263,13 @@ impl CrawlEnv {
     /// Starts an episode. Every episode has a seed: `seed`, or without one the next number of
     /// the generator seeded by the previous episode's seed, so a sequence of resets is
     /// reproducible from the first seed. The robot stands at the home pose plus uniform joint
-    /// noise of ±`reset_noise_scale`, level, facing +x at the origin.
+    /// noise of ±`reset_noise_scale`, level, facing +x at the origin; on a terrain, on the
+    /// flat start pad of the episode's board, generated from the same seed.
     pub fn reset(&mut self, seed: Option<u64>) -> Result<(), Error> {
         let s = seed.unwrap_or_else(|| self.rng.random());
+        let board = self.options.terrain.board(s)?;
+        self.sim.set_terrain(board.map(std::sync::Arc::new));
+        self.episode_difficulty = self.options.terrain.difficulty;
         self.rng = ChaCha8Rng::seed_from_u64(s);
         self.episode_seed = s;
         self.history.clear();
@@ -517,10 +553,17 @@ impl CrawlEnv {
         Ok(())
     }
 
-    /// Writes the observation (see [`super::observation`]) into `out` (length [`OBS_DIM`]).
+    /// Writes the observation (see [`super::observation`]) into `out` (length
+    /// [`CrawlEnv::obs_dim`]).
     pub fn observe(&self, out: &mut [f32]) {
-        assert_eq!(out.len(), OBS_DIM, "observation buffer length");
-        write_observation(self.sim.state(), &self.gait, self.last_margin, out);
+        assert_eq!(out.len(), self.obs_dim(), "observation buffer length");
+        let ground = |x: f64, y: f64| self.sim.ground_height(x, y);
+        let terrain: Option<&dyn Fn(f64, f64) -> f64> = if self.options.perception {
+            Some(&ground)
+        } else {
+            None
+        };
+        write_observation(self.sim.state(), &self.gait, self.last_margin, terrain, out);
     }
 }
 

@@ -8,13 +8,15 @@ pub mod gait;
 pub mod info;
 pub mod observation;
 pub mod options;
+pub mod perception;
 mod profile;
 
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
 pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
 pub use gait::{GaitOptions, GaitScheduler, Phase, SwingEnd};
 pub use info::StepInfo;
-pub use observation::{OBS_BOUND, OBS_DIM};
+pub use observation::{obs_dim, OBS_BOUND, OBS_DIM};
 pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};
+pub use perception::PERCEPTION_DIM;
 #[cfg(feature = "profile")]
 pub use profile::StepTimings;

@@ -4,7 +4,7 @@
 //!
 //! | index | entries | what | unit |
 //! |---|---|---|---|
-//! | 0 | 1 | body height (origin above the ground) | m |
+//! | 0 | 1 | body height (origin above the local ground: `SimState::body_height`) | m |
 //! | 1–4 | 4 | body orientation quaternion (w, x, y, z), w ≥ 0 | – |
 //! | 5–7 | 3 | body linear velocity, body frame | m/s |
 //! | 8–10 | 3 | body angular velocity, body frame | rad/s |
@@ -17,29 +17,44 @@
 //! | 56 | 1 | phase progress in [0, 1] | – |
 //! | 57–58 | 2 | COM relative to the centroid of the stance feet, heading frame (x, y) | m |
 //! | 59 | 1 | static stability margin over the stance feet (negative outside) | m |
+//! | 60–95 | 36 | perception only: the body's height above the ground around each foot ([`super::perception`]) | m |
+//! | 96–144 | 49 | perception only: the same on a grid ahead of the body | m |
 
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 
 use super::gait::GaitScheduler;
+use super::perception::{push_heights, PERCEPTION_DIM};
 use crate::model::NUM_LEGS;
 use crate::sim::SimState;
 
-/// Length of the observation vector.
+/// Length of the blind observation vector.
 pub const OBS_DIM: usize = 60;
+
+/// Length of the observation: [`OBS_DIM`], plus [`PERCEPTION_DIM`] with perception.
+pub fn obs_dim(perception: bool) -> usize {
+    OBS_DIM + if perception { PERCEPTION_DIM } else { 0 }
+}
 
 /// Every entry is clipped to ±this bound (the observation space's box); only a diverging
 /// simulation reaches it (joint rates of 100 rad/s).
 pub const OBS_BOUND: f32 = 100.0;
 
-/// Writes the observation of `state` into `out` (length [`OBS_DIM`]); non-finite values are
-/// written as 0 and every value is clipped to ±[`OBS_BOUND`], so observations always stay in
-/// the observation space.
-pub fn write_observation(state: &SimState, gait: &GaitScheduler, margin: f64, out: &mut [f32]) {
+/// Writes the observation of `state` into `out` (length [`obs_dim`]: with `terrain`, the
+/// ground's height at (x, y), the perception entries too); non-finite values are written as 0
+/// and every value is clipped to ±[`OBS_BOUND`], so observations always stay in the
+/// observation space.
+pub fn write_observation(
+    state: &SimState,
+    gait: &GaitScheduler,
+    margin: f64,
+    terrain: Option<&dyn Fn(f64, f64) -> f64>,
+    out: &mut [f32],
+) {
     let r = state.base_orientation;
     let yaw = r.euler_angles().2;
     let heading_inv = UnitQuaternion::from_euler_angles(0.0, 0.0, -yaw);
-    let mut v: Vec<f64> = Vec::with_capacity(OBS_DIM);
-    v.push(state.base_position.z);
+    let mut v: Vec<f64> = Vec::with_capacity(obs_dim(terrain.is_some()));
+    v.push(state.body_height());
     let q = r.coords; // (i, j, k, w)
     let sign = if q.w < 0.0 { -1.0 } else { 1.0 };
     v.extend([q.w * sign, q.x * sign, q.y * sign, q.z * sign]);
@@ -66,6 +81,10 @@ pub fn write_observation(state: &SimState, gait: &GaitScheduler, margin: f64, ou
     v.extend([rel.x, rel.y]);
     v.push(margin);
     debug_assert_eq!(v.len(), OBS_DIM);
+    if let Some(height_at) = terrain {
+        push_heights(state, height_at, &mut v);
+    }
+    debug_assert_eq!(v.len(), out.len());
     for (o, x) in out.iter_mut().zip(v) {
         *o = if x.is_finite() {
             (x as f32).clamp(-OBS_BOUND, OBS_BOUND)

@@ -6,6 +6,7 @@ use crate::cases::FallCriteria;
 use crate::controller::{ControllerKind, ControllerOptions};
 use crate::error::Error;
 use crate::sim::SimOptions;
+use crate::terrain::TerrainOptions;
 
 /// How actions drive the robot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -115,6 +116,11 @@ pub struct EnvOptions {
     /// Uniform noise added to every home-pose joint angle at reset, rad (Gymnasium's
     /// `reset_noise_scale`). Default 0.02.
     pub reset_noise_scale: f64,
+    /// The ground: flat (the default) or a seeded board per episode.
+    pub terrain: TerrainOptions,
+    /// Terrain heights around the feet and ahead appended to the observation
+    /// ([`super::perception`]). Default false (the blind observation).
+    pub perception: bool,
 }
 
 impl Default for EnvOptions {
@@ -128,14 +134,22 @@ impl Default for EnvOptions {
             reward: RewardWeights::default(),
             fall: FallCriteria::default(),
             reset_noise_scale: 0.02,
+            terrain: TerrainOptions::default(),
+            perception: false,
         }
     }
 }
 
 impl EnvOptions {
+    /// Length of the observation (blind, or with perception).
+    pub fn obs_dim(&self) -> usize {
+        super::observation::obs_dim(self.perception)
+    }
+
     /// Fails on any value out of its domain.
     pub fn validate(&self) -> Result<(), Error> {
         self.sim.validate()?;
+        self.terrain.validate()?;
         self.controller.validate()?;
         self.gait.validate()?;
         let s = &self.scale;

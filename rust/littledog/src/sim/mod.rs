@@ -2,6 +2,7 @@
 //! engine. [`Simulation`] steps the world at the control rate and reads out a [`SimState`].
 
 mod command;
+mod ground;
 mod options;
 mod state;
 mod world;

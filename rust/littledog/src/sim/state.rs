@@ -39,8 +39,10 @@ pub struct SimState {
     pub feet: [Vector3<f64>; NUM_LEGS],
     /// Normal contact force on each foot from the ground, averaged over the control step, N.
     pub foot_forces: [Vector3<f64>; NUM_LEGS],
-    /// Whether each foot touches the ground (mean normal force above
-    /// [`CONTACT_FORCE_THRESHOLD`]).
+    /// Whether each foot touches the ground: the vertical part of its mean contact force is
+    /// above [`CONTACT_FORCE_THRESHOLD`]. On a terrain the contact normal tilts on a rock's
+    /// edge or a slope; the rule asks that the foot bears weight, so a foot landing on an edge
+    /// counts (`tests/terrain.rs`) and one brushing a rock's side does not.
     pub contacts: [bool; NUM_LEGS],
     /// Whole-robot centre of mass, m.
     pub com: Vector3<f64>,
@@ -49,6 +51,10 @@ pub struct SimState {
     pub zmp: Option<Vector2<f64>>,
     /// Whether the body box or a knee touches the ground.
     pub non_foot_contact: bool,
+    /// The local ground's height, m: the mean of the ground's heights under the four feet
+    /// (0 on the flat ground). Body heights (the fall rule, the observation) are measured
+    /// from it.
+    pub ground_height: f64,
     /// The physics blew up (non-finite state, or the engine failed): the readout is the last
     /// finite one and stepping does nothing until the next reset.
     pub diverged: bool,
@@ -74,6 +80,7 @@ impl Default for SimState {
             com: Vector3::zeros(),
             zmp: None,
             non_foot_contact: false,
+            ground_height: 0.0,
             diverged: false,
         }
     }
@@ -94,6 +101,11 @@ impl SimState {
                 .sum();
             moment / total
         });
+    }
+
+    /// Height of the body origin above the local ground ([`SimState::ground_height`]), m.
+    pub fn body_height(&self) -> f64 {
+        self.base_position.z - self.ground_height
     }
 
     /// Body tilt: the angle between the body's z axis and the world's, rad.

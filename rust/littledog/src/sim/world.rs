@@ -1,8 +1,9 @@
 //! The LittleDog in a rapier3d world: a reduced-coordinate multibody with a floating body and
 //! 12 revolute joints (the hip-roll link is its own body: rapier has no two-axis multibody
 //! joint), position-controlled by force-based PD motors with the model's gains and torque
-//! limit, spherical point feet with friction on a flat ground, and massless sensors on the body
-//! box and the knees that detect any non-foot contact with the ground. Only the feet collide.
+//! limit, spherical point feet with friction on the ground (flat, or a terrain's height field:
+//! `super::ground`), and massless sensors on the body box and the knees that detect any
+//! non-foot contact with the ground. Only the feet collide.
 //!
 //! rapier's maths types are glam `f32`; the conversions to the project's `f64` nalgebra types
 //! happen here and nowhere else. Settings found by the prototypes (docs/DESIGN.md §4):
@@ -26,14 +27,18 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
+use std::sync::Arc;
+
 use super::command::JointCommand;
+use super::ground::{add_ground, TerrainGround};
 use super::options::{JointModel, MassMatrixUpdate, SimOptions};
 use super::state::SimState;
 use crate::error::Error;
 use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_JOINTS, NUM_LEGS};
+use crate::terrain::HeightMap;
 
-const GROUND_GROUP: Group = Group::GROUP_1;
+pub(crate) const GROUND_GROUP: Group = Group::GROUP_1;
 const FOOT_GROUP: Group = Group::GROUP_2;
 const SENSOR_GROUP: Group = Group::GROUP_3;
 /// Radius of the knee sensors that flag a knee touching the ground, m (the lower-leg
@@ -100,7 +105,8 @@ struct Handles {
     joints: Joints,
     feet: [ColliderHandle; NUM_LEGS],
     sensors: Vec<ColliderHandle>,
-    ground: ColliderHandle,
+    /// The ground's colliders (`super::ground`).
+    ground: Vec<ColliderHandle>,
 }
 
 /// Height of the body at the zero configuration, before [`Simulation::reset`] places it, m.
@@ -117,24 +123,6 @@ fn configure_solver(ip: &mut IntegrationParameters, options: &SimOptions) {
     ip.num_internal_stabilization_iterations = 1;
     ip.contact_recycling = false;
     ip.static_contact_softness.natural_frequency = CONTACT_NATURAL_FREQUENCY;
-}
-
-/// The flat ground: a fixed box whose top face is z = 0.
-fn add_ground(world: &mut PhysicsWorld, friction: f32) -> ColliderHandle {
-    let ground_body = world
-        .bodies
-        .insert(RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -0.5)));
-    world.colliders.insert_with_parent(
-        ColliderBuilder::cuboid(100.0, 100.0, 0.5)
-            .friction(friction)
-            .collision_groups(InteractionGroups::new(
-                GROUND_GROUP,
-                Group::ALL,
-                InteractionTestMode::And,
-            )),
-        ground_body,
-        &mut world.bodies,
-    )
 }
 
 fn mass_properties(i: &crate::model::Inertial) -> MassProperties {
@@ -309,12 +297,14 @@ fn add_leg(
     })
 }
 
-/// A LittleDog standing on flat ground, stepped at the control rate.
+/// A LittleDog standing on the ground (flat, or a terrain: [`Simulation::set_terrain`]),
+/// stepped at the control rate.
 pub struct Simulation {
     world: PhysicsWorld,
     handles: Handles,
     model: Model,
     options: SimOptions,
+    terrain: Option<TerrainGround>,
     kp: JointVector,
     kd: JointVector,
     state: SimState,
@@ -328,12 +318,13 @@ impl Simulation {
     pub fn new(model: &Model, options: SimOptions) -> Result<Simulation, Error> {
         model.validate()?;
         options.validate()?;
-        let (world, handles) = Self::build(model, &options)?;
+        let (world, handles) = Self::build(model, &options, None)?;
         let mut sim = Simulation {
             world,
             handles,
             model: model.clone(),
             options,
+            terrain: None,
             kp: JointVector::from_fn(|j, _| model.servo.kp[j % JOINTS_PER_LEG]),
             kd: JointVector::from_fn(|j, _| model.servo.kd[j % JOINTS_PER_LEG]),
             state: SimState::default(),
@@ -347,12 +338,16 @@ impl Simulation {
     /// pose is applied by [`Simulation::reset`]). Bodies, colliders and joints are inserted in
     /// a fixed order (the ground, the body, then leg by leg), which is rapier's solver order:
     /// the same order gives the same trajectory, bit for bit.
-    fn build(model: &Model, options: &SimOptions) -> Result<(PhysicsWorld, Handles), Error> {
+    fn build(
+        model: &Model,
+        options: &SimOptions,
+        terrain: Option<&TerrainGround>,
+    ) -> Result<(PhysicsWorld, Handles), Error> {
         let friction = options.friction.unwrap_or(model.friction) as f32;
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -model.gravity as f32);
         configure_solver(&mut world.integration_parameters, options);
-        let ground = add_ground(&mut world, friction);
+        let ground = add_ground(&mut world, friction, terrain);
         let body = add_body(&mut world, model);
         let mut sensors = vec![world.colliders.insert_with_parent(
             sensor(ColliderBuilder::cuboid(
@@ -380,6 +375,50 @@ impl Simulation {
             ground,
         };
         Ok((world, handles))
+    }
+
+    /// The ground the next [`Simulation::reset`] builds: a terrain's height map, or `None`
+    /// for the flat ground at z = 0 (the default). The world in use keeps its ground until
+    /// then.
+    pub fn set_terrain(&mut self, map: Option<Arc<HeightMap>>) {
+        let same = match (&self.terrain, &map) {
+            (Some(t), Some(m)) => Arc::ptr_eq(&t.map, m),
+            (None, None) => true,
+            _ => false,
+        };
+        if !same {
+            self.terrain = map.map(TerrainGround::new);
+        }
+    }
+
+    /// The terrain's height map (`None` on the flat ground).
+    pub fn terrain(&self) -> Option<&HeightMap> {
+        self.terrain.as_ref().map(|t| t.map.as_ref())
+    }
+
+    /// The ground's height at (`x`, `y`), m (0 on the flat ground).
+    pub fn ground_height(&self, x: f64, y: f64) -> f64 {
+        self.terrain.as_ref().map_or(0.0, |t| t.map.height_at(x, y))
+    }
+
+    /// The top of the ground as rapier has it at (`x`, `y`): where a ray cast straight down
+    /// from 10 m first meets one of the world's ground colliders, m. An independent check of
+    /// [`Simulation::ground_height`] (`tests/terrain.rs`).
+    pub fn ground_surface_at(&self, x: f64, y: f64) -> Option<f64> {
+        let top = 10.0f32;
+        let ray = Ray::new(
+            Vector::new(x as f32, y as f32, top),
+            Vector::new(0.0, 0.0, -1.0),
+        );
+        self.handles
+            .ground
+            .iter()
+            .filter_map(|h| {
+                let c = &self.world.colliders[*h];
+                c.shape().cast_ray(c.position(), &ray, 2.0 * top, true)
+            })
+            .reduce(f32::min)
+            .map(|toi| (top - toi) as f64)
     }
 
     /// The options in use.
@@ -415,7 +454,8 @@ impl Simulation {
     }
 
     /// Places the robot at rest with joint angles `q`, its body level at yaw `yaw` over
-    /// (`x`, `y`), and its lowest foot just above the ground; servo targets are set to `q`.
+    /// (`x`, `y`), and its lowest foot just above the ground (on a terrain, above the highest
+    /// ground under a foot); servo targets are set to `q`.
     /// The world is rebuilt from scratch (rapier keeps warm-start impulses and contact caches
     /// across steps), so what follows a reset does not depend on what came before it.
     pub fn reset(&mut self, q: &JointVector, x: f64, y: f64, yaw: f64) -> Result<(), Error> {
@@ -427,13 +467,25 @@ impl Simulation {
                 "joint angles outside the position limits",
             ));
         }
-        let (world, handles) = Self::build(&self.model, &self.options)?;
+        let (world, handles) = Self::build(&self.model, &self.options, self.terrain.as_ref())?;
         self.world = world;
         self.handles = handles;
         self.pending_push = Vector3::zeros();
         let kin = Kinematics::new(&self.model, q);
         let lowest = kin.feet.iter().map(|f| f.z).fold(f64::INFINITY, f64::min);
-        let z = -lowest + self.model.foot_radius + PLACEMENT_GAP;
+        let mut z = -lowest + self.model.foot_radius + PLACEMENT_GAP;
+        if let Some(t) = &self.terrain {
+            let yawed = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
+            let under = kin
+                .feet
+                .iter()
+                .map(|f| {
+                    let p = yawed * f;
+                    t.map.height_at(x + p.x, y + p.y)
+                })
+                .fold(f64::NEG_INFINITY, f64::max);
+            z += under;
+        }
         self.place_body(&Vector3::new(x, y, z), yaw);
         match &self.handles.joints {
             Joints::Multibody(_) => self.pose_multibody(q),
@@ -616,13 +668,11 @@ impl Simulation {
                     break;
                 }
                 for (i, foot) in self.handles.feet.iter().enumerate() {
-                    if let Some(pair) = self
-                        .world
-                        .narrow_phase
-                        .contact_pair(*foot, self.handles.ground)
-                    {
-                        let sign = if pair.collider2 == *foot { 1.0 } else { -1.0 };
-                        force_sum[i] += v64(pair.total_impulse()) * (sign * inv_dt);
+                    for ground in &self.handles.ground {
+                        if let Some(pair) = self.world.narrow_phase.contact_pair(*foot, *ground) {
+                            let sign = if pair.collider2 == *foot { 1.0 } else { -1.0 };
+                            force_sum[i] += v64(pair.total_impulse()) * (sign * inv_dt);
+                        }
                     }
                 }
             }
@@ -683,11 +733,12 @@ impl Simulation {
         if !finite {
             return false;
         }
-        let non_foot_contact = self
-            .handles
-            .sensors
-            .iter()
-            .any(|s| w.narrow_phase.intersection_pair(*s, self.handles.ground) == Some(true));
+        let non_foot_contact = self.handles.sensors.iter().any(|s| {
+            self.handles
+                .ground
+                .iter()
+                .any(|g| w.narrow_phase.intersection_pair(*s, *g) == Some(true))
+        });
         let limit = self.model.servo.torque_limit;
         let s = &mut self.state;
         s.time = time;
@@ -704,6 +755,10 @@ impl Simulation {
         s.foot_forces = forces;
         s.non_foot_contact = non_foot_contact;
         s.update_derived(&self.model);
+        if let Some(t) = &self.terrain {
+            let sum: f64 = s.feet.iter().map(|f| t.map.height_at(f.x, f.y)).sum();
+            s.ground_height = sum / NUM_LEGS as f64;
+        }
         true
     }
 }
