@@ -347,7 +347,10 @@ class JointCrawlEnv(CrawlEnv):
 
     ## Action Space
     ``Box(-1, 1, (12,), float32)``: joint position targets, ``home + 0.6 rad × action``
-    (clipped to the joint limits), FL FR HL HR × (hip roll, hip pitch, knee). Any real
+    (clipped to the joint limits), FL FR HL HR × (hip roll, hip pitch, knee). The servo
+    targets move towards them at no more than the joint speed limits (7, 7 and 10 rad/s for
+    hip roll, hip pitch and knee; 0.07 or 0.1 rad per step) and lead the measured angles by
+    at most the servos' saturation error, as the task action's targets do. Any real
     array-like of shape (12,) is accepted and clipped; NaN or infinite values raise
     ``ValueError``.
 
@@ -356,6 +359,9 @@ class JointCrawlEnv(CrawlEnv):
 
     ## Version History
     - v0: initial version; its default physics changed with :class:`CrawlEnv`'s (see there).
+      Then its servo targets became rate-limited at the joint speed limits: a policy trained
+      without the limit moved its joints at up to 17 rad/s (above 7 rad/s in half its steps),
+      which LittleDog's servos cannot, and the task action's controllers never asked for.
     """
 
     _mode = "joint"

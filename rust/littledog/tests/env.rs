@@ -255,3 +255,54 @@ fn a_blow_up_ends_the_episode_as_diverged_and_spares_the_other_envs() {
     fresh.observe(&mut first);
     assert_eq!(pushed[21].obs[..OBS_DIM], first[..]);
 }
+
+#[test]
+fn joint_actions_move_the_servo_targets_within_the_joint_speed_limits() {
+    let opts = EnvOptions {
+        mode: ActionMode::Joint,
+        ..EnvOptions::default()
+    };
+    let mut env = CrawlEnv::new(opts).unwrap();
+    env.reset(Some(3)).unwrap();
+    let model = littledog::Model::littledog();
+    let limits = model.speed_limit_vector();
+    let dt = opts.sim.control_dt;
+    let home = model.home_pose();
+    let mut before = env.state().q_target;
+    // Bang-bang: the whole action range every step, which a step of the targets to
+    // home ± 0.6 rad would follow at up to 120 rad/s.
+    for k in 0..60 {
+        let sign = if (k / 3) % 2 == 0 { 1.0 } else { -1.0 };
+        let a = [sign; 12];
+        env.step(&a).unwrap();
+        let after = env.state().q_target;
+        for j in 0..12 {
+            let rate = (after[j] - before[j]) / dt;
+            assert!(
+                rate.abs() <= limits[j] * (1.0 + 1e-9),
+                "step {k}, joint {j}: the target moved at {rate} rad/s"
+            );
+        }
+        before = after;
+        if env.done() {
+            break;
+        }
+    }
+    // One step from the reset towards home + 0.18 rad: each target moves by its speed limit
+    // times the step, or reaches the goal if nearer (the lead over the measured angle, at most
+    // 0.1 rad here, is within the servo's 0.4 rad saturation error).
+    env.reset(Some(3)).unwrap();
+    let before = env.state().q_target;
+    env.step(&[0.3; 12]).unwrap();
+    let after = env.state().q_target;
+    for j in 0..12 {
+        let goal = home[j] + 0.3 * opts.scale.joint_offset;
+        let max = limits[j] * dt;
+        let expected = before[j] + (goal - before[j]).clamp(-max, max);
+        assert!(
+            (after[j] - expected).abs() < 1e-12,
+            "joint {j}: target {} expected {expected}",
+            after[j]
+        );
+    }
+}

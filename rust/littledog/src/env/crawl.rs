@@ -403,15 +403,25 @@ impl CrawlEnv {
         crate::error::ensure_finite("action", action.iter())
     }
 
-    /// Turns the clipped action `a` into the joint command the servos track this step:
-    /// joint targets around the home pose (joint action), or the controller's q̇ for the task
-    /// command integrated into it (task action; on an IK failure the targets are held).
+    /// Turns the clipped action `a` into the joint command the servos track this step: the
+    /// controller's q̇ for the task command (task action; on an IK failure the targets are
+    /// held), or for the joint action the rate that moves the targets towards home + a·scale
+    /// at no more than the joint speed limits; either is integrated into the command the same
+    /// way ([`JointCommand::integrate`]). So both action spaces drive the same servos within
+    /// the same limits: the controllers' pseudo-inverse keeps their rates within 7 rad/s,
+    /// and joint targets that jumped 0.6 rad in a step asked the servos for up to 17 rad/s
+    /// (the speed limits are 7, 7 and 10 rad/s, `Model::speed_limits`).
     fn actuate(&mut self, a: &[f64], watch: &mut Stopwatch) -> Result<Actuation, Error> {
         let ActionMode::Task(_) = self.options.mode else {
             let home = self.model.home_pose();
             let scale = self.options.scale.joint_offset;
-            self.command
-                .set_position(&JointVector::from_fn(|j, _| home[j] + a[j] * scale))?;
+            let dt = self.options.sim.control_dt;
+            let limits = self.model.speed_limit_vector();
+            let current = self.command.position();
+            let qdot = JointVector::from_fn(|j, _| {
+                ((home[j] + a[j] * scale - current[j]) / dt).clamp(-limits[j], limits[j])
+            });
+            self.command.integrate(&qdot, dt, &self.sim.state().q)?;
             return Ok(Actuation::default());
         };
         let cmd = self.task_command(a);

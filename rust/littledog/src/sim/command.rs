@@ -42,8 +42,8 @@ impl JointCommand {
         Ok(c)
     }
 
-    /// Position targets `q`, clamped to the limits, with a zero velocity reference (the joint
-    /// action). Fails on a NaN or infinite angle and then changes nothing.
+    /// Position targets `q`, clamped to the limits, with a zero velocity reference (a hold).
+    /// Fails on a NaN or infinite angle and then changes nothing.
     pub fn set_position(&mut self, q: &JointVector) -> Result<(), Error> {
         ensure_finite("q_target", q.iter())?;
         self.position = self.clamped(q);
