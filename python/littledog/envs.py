@@ -28,6 +28,8 @@ OBS_BOUND = _core.OBS_BOUND
 PERCEPTION_DIM = _core.PERCEPTION_DIM
 #: The terrain boards (``terrain=``), the flat ground first.
 TERRAINS = tuple(_core.TERRAINS)
+#: What ``domain_randomization=True`` randomises, and over which ranges.
+RANDOMIZATION_DEFAULTS = dict(_core.RANDOMIZATION_DEFAULTS)
 CONTROLLERS = tuple(_core.CONTROLLERS)
 #: The ``info`` keys of the reward terms and of the gait and body facts (the core's names).
 REWARD_TERMS = tuple(_core.REWARD_TERMS)
@@ -177,6 +179,7 @@ class CrawlEnv(gym.Env):
     | ``terrain`` | ``"flat"`` | or a board: rough, steps, slope, barrier, course (all four) |
     | ``terrain_difficulty`` | 0.4 | obstacle height / 10.7 cm, in [0, 1] (0.4: 4.3 cm) |
     | ``perception`` | False | append the terrain heights to the observation |
+    | ``domain_randomization`` | False | True, or a dict of parts to change (below) |
     | ``forward_reward_weight`` | 10.0 | per m/s forward |
     | ``forward_speed_cap`` | 0.15 | largest rewarded forward speed, m/s (> 0) |
     | ``healthy_reward`` | 0.5 | per step |
@@ -194,6 +197,19 @@ class CrawlEnv(gym.Env):
     the episode's ground. ``reset(seed=None)`` continues
     the environment's own seed sequence, so a run is reproducible from its first seed. The
     ``dt`` property is the simulated time per step, 1/``control_hz`` s, as MujocoEnv's.
+
+    ## Domain Randomisation
+    Off by default. ``domain_randomization=True`` draws, each episode from its seed, the
+    ground friction (uniform in [0.5, 1.25]), the body's mass and inertia (× [0.9, 1.1]) and
+    its COM offset (±1 cm in x and y), and the servos' kp and kd (each × [0.8, 1.2]); and
+    each step it applies the action one control step late, adds uniform noise to every
+    observation entry (±5 mm heights and positions, ±0.01 quaternion and joint angles,
+    ±0.05 m/s, ±0.1 rad/s, ±0.3 rad/s joint rates, ±1 cm perception; none on contacts and the
+    gait's state) and pushes the body horizontally by up to 0.3 N·s every 2-5 s. A dict
+    changes parts of that set (``RANDOMIZATION_DEFAULTS`` lists them): ``{"friction": (0.3,
+    1.0), "push_impulse": 0}``, with ``None`` or 0 turning a part off. Only the simulated
+    physics varies; the controllers use the nominal model. ``physics_variation()`` gives the
+    episode's draw. The same seed gives the same draws.
 
     ## Version History
     - v0: initial version. Before the first release its reward was revised (forward speed
@@ -220,7 +236,8 @@ class CrawlEnv(gym.Env):
       the joints by more than the servos' saturation error), so the same action maps to
       other joint rates near limits and singularities; the committed policy was fine-tuned
       for it (``policies/crawl-hybrid/REPRODUCE.md``). Then the terrain boards
-      (``terrain``, ``terrain_difficulty``) and ``perception`` were added, and the body
+      (``terrain``, ``terrain_difficulty``), ``perception`` and ``domain_randomization``
+      (off by default) were added, and the body
       height (observation 0 and the 7 cm fall rule) became the height above the local
       ground; on the flat ground (the default) the environment is unchanged, bit for bit.
     """
@@ -242,6 +259,7 @@ class CrawlEnv(gym.Env):
         terrain: str = _D["terrain"],
         terrain_difficulty: float = _D["terrain_difficulty"],
         perception: bool = _D["perception"],
+        domain_randomization: bool | dict = _D["domain_randomization"],
         forward_reward_weight: float = _D["forward_reward_weight"],
         forward_speed_cap: float = _D["forward_speed_cap"],
         healthy_reward: float = _D["healthy_reward"],
@@ -314,6 +332,12 @@ class CrawlEnv(gym.Env):
         """Sets the terrain difficulty, in [0, 1], from the next reset on."""
         self._check_open()
         self._env.set_terrain_difficulty(_real("terrain_difficulty", difficulty))
+
+    def physics_variation(self) -> dict:
+        """This episode's drawn physics (domain randomisation): ``friction`` (None: not
+        randomised), ``body_mass_scale``, ``body_com_offset`` (3,), ``kp_scale``,
+        ``kd_scale``."""
+        return self._env.physics_variation()
 
     def ground_height(self, x: float, y: float) -> float:
         """The ground's height at (x, y) this episode, m (0 on the flat ground)."""

@@ -4,7 +4,7 @@
 //! `RenderOptions::validate`), and its errors name the Python argument.
 
 use littledog::controller::ControllerKind;
-use littledog::env::{ActionMode, EnvOptions};
+use littledog::env::{ActionMode, EnvOptions, RandomizationOptions};
 use littledog::model::Model;
 use littledog::render::RenderOptions;
 use littledog::sim::MassMatrixUpdate;
@@ -46,6 +46,92 @@ fn count(name: &str, v: &Bound<'_, PyAny>) -> PyResult<u64> {
 fn flag(name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
     v.extract::<bool>()
         .map_err(|_| invalid(name, format!("must be a bool, got {v}")))
+}
+
+/// A (lo, hi) pair of real numbers, or None.
+fn range(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Option<(f64, f64)>> {
+    if v.is_none() {
+        return Ok(None);
+    }
+    let pair: Vec<Bound<'_, PyAny>> = v
+        .try_iter()
+        .and_then(|it| it.collect())
+        .map_err(|_| invalid(name, format!("must be a (lo, hi) pair or None, got {v}")))?;
+    match pair.as_slice() {
+        [lo, hi] => Ok(Some((real(name, lo)?, real(name, hi)?))),
+        _ => Err(invalid(
+            name,
+            format!("must be a (lo, hi) pair or None, got {v}"),
+        )),
+    }
+}
+
+/// `domain_randomization`: False (none), True (the full set) or a dict of the full set's
+/// parts to change (`None` or 0 turns a part off).
+fn randomization(v: &Bound<'_, PyAny>) -> PyResult<RandomizationOptions> {
+    let name = "domain_randomization";
+    if let Ok(on) = v.extract::<bool>() {
+        return Ok(if on {
+            RandomizationOptions::full()
+        } else {
+            RandomizationOptions::off()
+        });
+    }
+    let dict = v
+        .cast::<PyDict>()
+        .map_err(|_| invalid(name, format!("must be a bool or a dict, got {v}")))?;
+    let mut r = RandomizationOptions::full();
+    for (k, v) in dict.iter() {
+        let key = text(name, &k)?;
+        let full = format!("{name}.{key}");
+        let n = full.as_str();
+        let amount = |v: &Bound<'_, PyAny>| -> PyResult<f64> {
+            if v.is_none() {
+                Ok(0.0)
+            } else {
+                real(n, v)
+            }
+        };
+        match key.as_str() {
+            "friction" => r.friction = range(n, &v)?,
+            "body_mass_scale" => r.body_mass_scale = range(n, &v)?,
+            "body_com_offset" => r.body_com_offset = amount(&v)?,
+            "servo_gain_scale" => r.servo_gain_scale = range(n, &v)?,
+            "action_latency" => r.action_latency = flag(n, &v)?,
+            "observation_noise" => r.observation_noise = amount(&v)?,
+            "push_impulse" => r.push_impulse = amount(&v)?,
+            "push_interval" => {
+                r.push_interval =
+                    range(n, &v)?.ok_or_else(|| invalid(n, "must be a (lo, hi) pair"))?
+            }
+            other => {
+                return Err(invalid(
+                    name,
+                    format!(
+                        "unknown part {other:?}; expected friction, body_mass_scale, \
+                         body_com_offset, servo_gain_scale, action_latency, observation_noise, \
+                         push_impulse or push_interval"
+                    ),
+                ))
+            }
+        }
+    }
+    Ok(r)
+}
+
+/// The full set of domain randomisation as a dict (`RANDOMIZATION_DEFAULTS`).
+pub fn randomization_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let r = RandomizationOptions::full();
+    let d = PyDict::new(py);
+    d.set_item("friction", r.friction)?;
+    d.set_item("body_mass_scale", r.body_mass_scale)?;
+    d.set_item("body_com_offset", r.body_com_offset)?;
+    d.set_item("servo_gain_scale", r.servo_gain_scale)?;
+    d.set_item("action_latency", r.action_latency)?;
+    d.set_item("observation_noise", r.observation_noise)?;
+    d.set_item("push_impulse", r.push_impulse)?;
+    d.set_item("push_interval", r.push_interval)?;
+    Ok(d)
 }
 
 fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
@@ -124,6 +210,7 @@ impl EnvArgs {
                     }
                     "terrain_difficulty" => o.terrain.difficulty = real(name, &v)?,
                     "perception" => o.perception = flag(name, &v)?,
+                    "domain_randomization" => o.randomization = randomization(&v)?,
                     "forward_reward_weight" => o.reward.forward_reward_weight = real(name, &v)?,
                     "forward_speed_cap" => o.reward.forward_speed_cap = real(name, &v)?,
                     "healthy_reward" => o.reward.healthy_reward = real(name, &v)?,
@@ -201,6 +288,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("terrain", o.terrain.kind.name())?;
     d.set_item("terrain_difficulty", o.terrain.difficulty)?;
     d.set_item("perception", o.perception)?;
+    d.set_item("domain_randomization", o.randomization.any())?;
     d.set_item("forward_reward_weight", w.forward_reward_weight)?;
     d.set_item("forward_speed_cap", w.forward_speed_cap)?;
     d.set_item("healthy_reward", w.healthy_reward)?;

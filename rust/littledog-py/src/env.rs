@@ -123,6 +123,22 @@ impl PyCrawlEnv {
         self.inner.options().terrain.difficulty
     }
 
+    /// This episode's physical variation (domain randomisation): friction (None: the
+    /// options'), body_mass_scale, body_com_offset (3,), kp_scale, kd_scale.
+    fn physics_variation<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let v = self.inner.physics_variation();
+        let d = PyDict::new(py);
+        d.set_item("friction", v.friction)?;
+        d.set_item("body_mass_scale", v.body_mass_scale)?;
+        d.set_item(
+            "body_com_offset",
+            PyArray1::from_slice(py, v.body_com_offset.as_slice()),
+        )?;
+        d.set_item("kp_scale", v.kp_scale)?;
+        d.set_item("kd_scale", v.kd_scale)?;
+        Ok(d)
+    }
+
     /// The ground's height at (x, y), m (0 on the flat ground).
     fn ground_height(&self, x: f64, y: f64) -> f64 {
         self.inner.ground_height(x, y)

@@ -25,6 +25,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.py().get_type::<convert::InvalidArgument>(),
     )?;
     m.add("ENV_DEFAULTS", args::env_defaults(m.py())?)?;
+    m.add(
+        "RANDOMIZATION_DEFAULTS",
+        args::randomization_defaults(m.py())?,
+    )?;
     m.add("REWARD_TERMS", littledog::env::RewardTerms::NAMES)?;
     m.add("INFO_KEYS", littledog::env::StepInfo::NAMES)?;
     m.add("PROFILE", cfg!(feature = "profile"))?;

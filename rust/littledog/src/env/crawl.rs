@@ -15,15 +15,16 @@ use rand_chacha::ChaCha8Rng;
 
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
-use super::observation::write_observation;
+use super::observation::{write_observation, OBS_BOUND};
 use super::options::{ActionMode, EnvOptions};
 #[cfg(feature = "profile")]
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
+use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
 use crate::model::{JointVector, Model, NUM_JOINTS};
-use crate::sim::{JointCommand, SimState, Simulation};
+use crate::sim::{JointCommand, PhysicsVariation, SimState, Simulation};
 use crate::support::stance_margin;
 
 /// Largest speed of the body before a step counts as a numerical blow-up, m/s.
@@ -121,8 +122,20 @@ pub struct CrawlEnv {
     /// The terrain difficulty this episode's board was made with.
     episode_difficulty: f64,
     history: Vec<f64>,
+    /// Domain randomisation's draws ([`super::randomization`]): its random stream, the
+    /// action waiting one step (latency), the time of the next push, and the noise on the
+    /// current observation.
+    randomization: RandomizationState,
     #[cfg(feature = "profile")]
     timings: StepTimings,
+}
+
+/// What domain randomisation keeps between steps.
+struct RandomizationState {
+    rng: ChaCha8Rng,
+    delayed_action: [f64; NUM_JOINTS],
+    next_push: f64,
+    noise: Vec<f32>,
 }
 
 impl CrawlEnv {
@@ -153,6 +166,12 @@ impl CrawlEnv {
             episode_seed: 0,
             episode_difficulty: options.terrain.difficulty,
             history: Vec::new(),
+            randomization: RandomizationState {
+                rng: ChaCha8Rng::seed_from_u64(0),
+                delayed_action: [0.0; NUM_JOINTS],
+                next_push: f64::INFINITY,
+                noise: Vec::new(),
+            },
             #[cfg(feature = "profile")]
             timings: StepTimings::default(),
         };
@@ -270,6 +289,21 @@ impl CrawlEnv {
         let board = self.options.terrain.board(s)?;
         self.sim.set_terrain(board.map(std::sync::Arc::new));
         self.episode_difficulty = self.options.terrain.difficulty;
+        let dr = self.options.randomization;
+        if dr.any() {
+            let r = &mut self.randomization;
+            r.rng = ChaCha8Rng::seed_from_u64(s);
+            r.rng.set_stream(RANDOMIZATION_STREAM);
+            self.sim.set_variation(dr.draw_physics(&mut r.rng))?;
+            r.delayed_action = [0.0; NUM_JOINTS];
+            r.next_push = if dr.push_impulse > 0.0 {
+                dr.draw_push_delay(&mut r.rng)
+            } else {
+                f64::INFINITY
+            };
+        } else {
+            self.sim.set_variation(PhysicsVariation::default())?;
+        }
         self.rng = ChaCha8Rng::seed_from_u64(s);
         self.episode_seed = s;
         self.history.clear();
@@ -300,7 +334,27 @@ impl CrawlEnv {
         self.done = false;
         self.last_margin = self.margin();
         self.last_outcome = None;
+        self.draw_observation_noise();
         Ok(())
+    }
+
+    /// Draws the noise on the observation about to be read (domain randomisation).
+    fn draw_observation_noise(&mut self) {
+        let amount = self.options.randomization.observation_noise;
+        let r = &mut self.randomization;
+        r.noise.clear();
+        if amount > 0.0 {
+            let n = self.options.obs_dim();
+            r.noise.extend((0..n).map(|i| {
+                let u: f64 = r.rng.random_range(-1.0..=1.0);
+                (u * amount * observation_noise_scale(i)) as f32
+            }));
+        }
+    }
+
+    /// The physical variation of this episode (none without domain randomisation).
+    pub fn physics_variation(&self) -> &PhysicsVariation {
+        self.sim.variation()
     }
 
     fn heading(&self) -> UnitQuaternion<f64> {
@@ -343,12 +397,24 @@ impl CrawlEnv {
         let mut watch = Stopwatch::start();
         // The clipped action, on the stack (no allocation per step).
         let mut clipped = [0.0; NUM_JOINTS];
-        let a = &mut clipped[..action.len()];
-        for (c, x) in a.iter_mut().zip(action) {
+        for (c, x) in clipped.iter_mut().zip(action) {
             *c = x.clamp(-1.0, 1.0);
         }
+        let a = &clipped[..action.len()];
         let com_x_before = self.sim.state().com.x;
-        let actuation = self.actuate(a, &mut watch)?;
+        let dr = self.options.randomization;
+        let applied = if dr.action_latency {
+            // The previous step's action acts now; this one waits a step.
+            std::mem::replace(&mut self.randomization.delayed_action, clipped)
+        } else {
+            clipped
+        };
+        let actuation = self.actuate(&applied[..action.len()], &mut watch)?;
+        if self.sim.state().time >= self.randomization.next_push {
+            let impulse = dr.draw_push(&mut self.randomization.rng);
+            self.sim.push(&impulse)?;
+            self.randomization.next_push += dr.draw_push_delay(&mut self.randomization.rng);
+        }
         watch.begin();
         self.sim.step(&self.command)?;
         watch.end(Phase::Physics);
@@ -376,6 +442,7 @@ impl CrawlEnv {
             limit_activations: actuation.limit_activations,
         };
         self.last_outcome = Some(outcome);
+        self.draw_observation_noise();
         #[cfg(feature = "profile")]
         watch.finish(&mut self.timings);
         Ok(outcome)
@@ -574,6 +641,9 @@ impl CrawlEnv {
             None
         };
         write_observation(self.sim.state(), &self.gait, self.last_margin, terrain, out);
+        for (o, n) in out.iter_mut().zip(&self.randomization.noise) {
+            *o = (*o + n).clamp(-OBS_BOUND, OBS_BOUND);
+        }
     }
 }
 

@@ -10,6 +10,7 @@ pub mod observation;
 pub mod options;
 pub mod perception;
 mod profile;
+pub mod randomization;
 
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
 pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
@@ -20,3 +21,4 @@ pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};
 pub use perception::PERCEPTION_DIM;
 #[cfg(feature = "profile")]
 pub use profile::StepTimings;
+pub use randomization::RandomizationOptions;

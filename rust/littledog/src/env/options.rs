@@ -2,6 +2,7 @@
 //! value out of its domain with an error naming it.
 
 use super::gait::GaitOptions;
+use super::randomization::RandomizationOptions;
 use crate::cases::FallCriteria;
 use crate::controller::{ControllerKind, ControllerOptions};
 use crate::error::Error;
@@ -121,6 +122,8 @@ pub struct EnvOptions {
     /// Terrain heights around the feet and ahead appended to the observation
     /// ([`super::perception`]). Default false (the blind observation).
     pub perception: bool,
+    /// Domain randomisation ([`super::randomization`]). Default none.
+    pub randomization: RandomizationOptions,
 }
 
 impl Default for EnvOptions {
@@ -136,6 +139,7 @@ impl Default for EnvOptions {
             reset_noise_scale: 0.02,
             terrain: TerrainOptions::default(),
             perception: false,
+            randomization: RandomizationOptions::default(),
         }
     }
 }
@@ -150,6 +154,7 @@ impl EnvOptions {
     pub fn validate(&self) -> Result<(), Error> {
         self.sim.validate()?;
         self.terrain.validate()?;
+        self.randomization.validate()?;
         self.controller.validate()?;
         self.gait.validate()?;
         let s = &self.scale;

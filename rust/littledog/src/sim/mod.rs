@@ -5,9 +5,11 @@ mod command;
 mod ground;
 mod options;
 mod state;
+mod variation;
 mod world;
 
 pub use command::JointCommand;
 pub use options::{JointModel, MassMatrixUpdate, SimOptions};
 pub use state::SimState;
+pub use variation::PhysicsVariation;
 pub use world::{Simulation, CONTACT_FORCE_THRESHOLD};

@@ -33,6 +33,7 @@ use super::command::JointCommand;
 use super::ground::{add_ground, TerrainGround};
 use super::options::{JointModel, MassMatrixUpdate, SimOptions};
 use super::state::SimState;
+use super::variation::PhysicsVariation;
 use crate::error::Error;
 use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_JOINTS, NUM_LEGS};
@@ -129,13 +130,23 @@ fn mass_properties(i: &crate::model::Inertial) -> MassProperties {
     MassProperties::new(v32(&i.com), i.mass as f32, v32(&i.inertia))
 }
 
-/// The floating body (the multibody's root).
-fn add_body(world: &mut PhysicsWorld, model: &Model) -> RigidBodyHandle {
+/// The floating body (the multibody's root), with the episode's physical variation.
+fn add_body(
+    world: &mut PhysicsWorld,
+    model: &Model,
+    variation: &PhysicsVariation,
+) -> RigidBodyHandle {
+    let mut body = model.body;
+    if *variation != PhysicsVariation::default() {
+        body.mass *= variation.body_mass_scale;
+        body.inertia *= variation.body_mass_scale;
+        body.com += variation.body_com_offset;
+    }
     world.bodies.insert(
         RigidBodyBuilder::dynamic()
             .translation(Vector::new(0.0, 0.0, BUILD_HEIGHT))
             .can_sleep(false)
-            .additional_mass_properties(mass_properties(&model.body)),
+            .additional_mass_properties(mass_properties(&body)),
     )
 }
 
@@ -305,6 +316,7 @@ pub struct Simulation {
     model: Model,
     options: SimOptions,
     terrain: Option<TerrainGround>,
+    variation: PhysicsVariation,
     kp: JointVector,
     kd: JointVector,
     state: SimState,
@@ -318,13 +330,14 @@ impl Simulation {
     pub fn new(model: &Model, options: SimOptions) -> Result<Simulation, Error> {
         model.validate()?;
         options.validate()?;
-        let (world, handles) = Self::build(model, &options, None)?;
+        let (world, handles) = Self::build(model, &options, None, &PhysicsVariation::default())?;
         let mut sim = Simulation {
             world,
             handles,
             model: model.clone(),
             options,
             terrain: None,
+            variation: PhysicsVariation::default(),
             kp: JointVector::from_fn(|j, _| model.servo.kp[j % JOINTS_PER_LEG]),
             kd: JointVector::from_fn(|j, _| model.servo.kd[j % JOINTS_PER_LEG]),
             state: SimState::default(),
@@ -342,13 +355,17 @@ impl Simulation {
         model: &Model,
         options: &SimOptions,
         terrain: Option<&TerrainGround>,
+        variation: &PhysicsVariation,
     ) -> Result<(PhysicsWorld, Handles), Error> {
-        let friction = options.friction.unwrap_or(model.friction) as f32;
+        let friction = variation
+            .friction
+            .or(options.friction)
+            .unwrap_or(model.friction) as f32;
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -model.gravity as f32);
         configure_solver(&mut world.integration_parameters, options);
         let ground = add_ground(&mut world, friction, terrain);
-        let body = add_body(&mut world, model);
+        let body = add_body(&mut world, model, variation);
         let mut sensors = vec![world.colliders.insert_with_parent(
             sensor(ColliderBuilder::cuboid(
                 (model.body_size.x / 2.0) as f32,
@@ -389,6 +406,20 @@ impl Simulation {
         if !same {
             self.terrain = map.map(TerrainGround::new);
         }
+    }
+
+    /// The physical variation the next [`Simulation::reset`] builds (domain randomisation);
+    /// fails, changing nothing, on a value out of its domain. The world in use keeps its
+    /// physics until then.
+    pub fn set_variation(&mut self, variation: PhysicsVariation) -> Result<(), Error> {
+        variation.validate()?;
+        self.variation = variation;
+        Ok(())
+    }
+
+    /// The physical variation in use.
+    pub fn variation(&self) -> &PhysicsVariation {
+        &self.variation
     }
 
     /// The terrain's height map (`None` on the flat ground).
@@ -467,7 +498,15 @@ impl Simulation {
                 "joint angles outside the position limits",
             ));
         }
-        let (world, handles) = Self::build(&self.model, &self.options, self.terrain.as_ref())?;
+        let (world, handles) = Self::build(
+            &self.model,
+            &self.options,
+            self.terrain.as_ref(),
+            &self.variation,
+        )?;
+        let v = &self.variation;
+        self.kp = JointVector::from_fn(|j, _| self.model.servo.kp[j % JOINTS_PER_LEG] * v.kp_scale);
+        self.kd = JointVector::from_fn(|j, _| self.model.servo.kd[j % JOINTS_PER_LEG] * v.kd_scale);
         self.world = world;
         self.handles = handles;
         self.pending_push = Vector3::zeros();
