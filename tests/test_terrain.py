@@ -222,3 +222,21 @@ def test_vector_env_on_boards_equals_single_envs_and_sets_levels_per_env():
     np.testing.assert_array_equal(obs[0], CrawlEnv(**kwargs).reset(seed=10)[0])
     hard = CrawlEnv(terrain_difficulty=1.0, **kwargs)
     np.testing.assert_array_equal(obs[1], hard.reset(seed=11)[0])
+
+
+def test_evaluate_reports_the_gait_on_a_board_and_draws_its_height_map(tmp_path):
+    import json
+
+    import evaluate
+
+    out = tmp_path / "eval"
+    evaluate.main(
+        [str(POLICY), "--episodes", "1", "--max-seconds", "2", "--no-gif", "--out", str(out)]
+        + ["--env-kwarg", "terrain=steps", "--env-kwarg", "terrain_difficulty=0.2"]
+    )
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["env_overrides"] == {"terrain": "steps", "terrain_difficulty": 0.2}
+    # A crawl: each foot touches down and lifts off about twice a stride, not every step.
+    assert 0 < m["contact_changes_hz"] < 20
+    assert m["stance_slide_per_m"] >= 0
+    assert (out / "com_path.png").stat().st_size > 10_000

@@ -9,8 +9,10 @@ RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the ru
 for at most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls, mean
 forward speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor,
 stride frequency, mean and minimum stability margin, cost of transport (mechanical work Σ|τ·q̇|
-dt over m·g·distance), joint-limit activations. Draws ``OUT/com_path.png`` (top view of the COM
-with the footholds), ``OUT/gait.png`` (which foot is down over time) and
+dt over m·g·distance), joint-limit activations, contact changes (touch-downs and lift-offs per
+foot per second) and stance slide (horizontal travel of the feet while on the ground, per foot
+per metre of body travel). Draws ``OUT/com_path.png`` (top view of the COM with the footholds,
+over the episode's height map on a terrain), ``OUT/gait.png`` (which foot is down over time) and
 ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
@@ -69,6 +71,7 @@ def load_run(run: Path, overrides: dict | None = None):
 
 def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
     obs, info = env.reset(seed=seed)
+    terrain = env.unwrapped.terrain_map()
     dt = env.unwrapped.dt
     rows, frames = [], []
     x0 = info["x_position"]
@@ -84,7 +87,15 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
             break
         if truncated:
             break
-    return {"rows": rows, "frames": frames, "fell": fell, "x0": x0, "dt": dt, "seed": seed}
+    return {
+        "rows": rows,
+        "frames": frames,
+        "fell": fell,
+        "x0": x0,
+        "dt": dt,
+        "seed": seed,
+        "terrain": terrain,
+    }
 
 
 def run_episodes(
@@ -114,6 +125,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         [],
         [],
     )
+    changes, slides = [], []
     falls = 0
     for ep in episodes:
         rows, dt = ep["rows"], ep["dt"]
@@ -132,6 +144,8 @@ def metrics(episodes, mass_kg: float) -> dict:
         work = sum(r["mechanical_power"] for r in rows) * dt
         cots.append(work / (mass_kg * 9.81 * distance) if distance > 1e-3 else float("inf"))
         limits.append(sum(r["limit_activations"] for r in rows if "limit_activations" in r))
+        changes.append(contact_changes_hz(rows, dt))
+        slides.append(stance_slide(rows, distance))
     speed = float(np.mean(speeds))
     return {
         "episodes": len(episodes),
@@ -145,6 +159,8 @@ def metrics(episodes, mass_kg: float) -> dict:
         "min_stability_margin_m": float(np.min(min_margins)),
         "cost_of_transport": float(np.median(cots)),
         "joint_limit_activations": int(np.sum(limits)),
+        "contact_changes_hz": float(np.mean(changes)),
+        "stance_slide_per_m": float(np.median(slides)),
         "per_episode": [
             {
                 "seed": ep["seed"],
@@ -155,6 +171,26 @@ def metrics(episodes, mass_kg: float) -> dict:
             for ep, v in zip(episodes, speeds, strict=True)
         ],
     }
+
+
+def contact_changes_hz(rows, dt: float) -> float:
+    """Touch-downs plus lift-offs per foot per second: about 2 strides/s in a crawl, far more
+    when the feet chatter on the ground."""
+    if len(rows) < 2:
+        return 0.0
+    c = np.array([r["contacts"] for r in rows], dtype=int)
+    return float(np.abs(np.diff(c, axis=0)).sum() / c.shape[1] / (len(rows) * dt))
+
+
+def stance_slide(rows, distance: float) -> float:
+    """How far the feet move horizontally while on the ground (on two consecutive steps), per
+    foot and per metre the body travels: 0 for feet that stay where they land."""
+    if len(rows) < 2 or distance <= 1e-3:
+        return float("inf") if len(rows) >= 2 else 0.0
+    feet = np.array([r["feet"] for r in rows])[:, :, :2]
+    c = np.array([r["contacts"] for r in rows], dtype=bool)
+    moved = np.linalg.norm(np.diff(feet, axis=0), axis=2) * (c[1:] & c[:-1])
+    return float(moved.sum() / feet.shape[1] / distance)
 
 
 def plots(ep, out: Path) -> None:
@@ -169,6 +205,14 @@ def plots(ep, out: Path) -> None:
     contacts = np.array([r["contacts"] for r in rows], dtype=bool)
     feet = np.array([r["feet"] for r in rows])
     fig, ax = plt.subplots(figsize=(8, 3.5))
+    if ep.get("terrain") is not None:
+        heights, x0, y0, cell = ep["terrain"]
+        ny, nx = heights.shape
+        extent = (x0, x0 + (nx - 1) * cell, y0, y0 + (ny - 1) * cell)
+        shown = ax.imshow(
+            100 * heights, origin="lower", extent=extent, cmap="Greys", interpolation="nearest"
+        )
+        fig.colorbar(shown, ax=ax, label="ground height (cm)", shrink=0.8)
     ax.plot(com[:, 0], com[:, 1], color="tab:blue", label="COM")
     for i, leg in enumerate(LEGS):
         down = contacts[1:, i] & ~contacts[:-1, i]
@@ -177,7 +221,10 @@ def plots(ep, out: Path) -> None:
     ax.set_ylabel("y (m)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.legend(fontsize=7, ncol=5)
-    ax.set_title("COM path and footholds (top view)")
+    ax.set_title(
+        "COM path and footholds (top view)"
+        + (", over the episode's board" if ep.get("terrain") is not None else "")
+    )
     fig.tight_layout()
     fig.savefig(out / "com_path.png", dpi=110)
     plt.close(fig)

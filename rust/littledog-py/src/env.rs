@@ -226,7 +226,13 @@ impl PyCrawlEnv {
             self.renderer = Some(Renderer::new(self.render.clone()).map_err(to_py)?);
         }
         let renderer = self.renderer.as_mut().expect("renderer just built");
-        let frame = renderer.render(self.inner.model(), self.inner.state());
+        let mut frame = Vec::new();
+        renderer.render_into(
+            self.inner.model(),
+            self.inner.state(),
+            self.inner.terrain(),
+            &mut frame,
+        );
         let (w, h) = (self.render.width as usize, self.render.height as usize);
         PyArray1::from_vec(py, frame).reshape([h, w, 3])
     }

@@ -105,6 +105,21 @@ impl Canvas<'_> {
         }
     }
 
+    /// Fills a world polygon without anti-aliasing: polygons sharing edges (a mesh) then tile
+    /// the screen exactly, with no light seams where anti-aliased edges would blend twice.
+    pub(super) fn fill_polygon_solid(
+        &mut self,
+        points: impl IntoIterator<Item = V3>,
+        rgba: [u8; 4],
+    ) {
+        if let Some(path) = self.polygon_path(points) {
+            let mut p = paint(rgba);
+            p.anti_alias = false;
+            self.pixmap
+                .fill_path(&path, &p, FillRule::Winding, Transform::identity(), None);
+        }
+    }
+
     pub(super) fn stroke_polygon(
         &mut self,
         points: impl IntoIterator<Item = V3>,

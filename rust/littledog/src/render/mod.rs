@@ -7,6 +7,7 @@
 //!
 //! 1. the ground plane with a grid under a plain sky: the sky/ground split row by row, the
 //!    grid as anti-aliased 1-px lines clipped to the view and faded out with depth;
+//!    then a terrain's relief, if there is one (`terrain`), shaded triangles back to front;
 //! 2. the support polygon of the feet in contact (translucent fill and outline);
 //! 3. the robot's shadow: body box and legs projected straight down onto z = 0;
 //! 4. the COM's ground projection (a cross) and the ZMP (a ring), when known;
@@ -26,6 +27,7 @@
 //! - `canvas`: the `tiny-skia` drawing primitives (paint and stroke helpers; clipped, projected
 //!   polygons, segments and discs);
 //! - `ground`: the sky, the ground and its grid (pass 1);
+//! - `terrain`: a terrain's relief (pass 1, after the ground);
 //! - `overlay`: the support polygon and the COM/ZMP markers (passes 2 and 4);
 //! - `robot`: the robot's pose, its shadow and the robot itself (passes 3 and 5).
 
@@ -35,6 +37,7 @@ mod ground;
 mod overlay;
 mod robot;
 mod style;
+mod terrain;
 
 use nalgebra::Vector3;
 use tiny_skia::{Mask, Pixmap};
@@ -42,6 +45,7 @@ use tiny_skia::{Mask, Pixmap};
 use crate::error::Error;
 use crate::model::Model;
 use crate::sim::SimState;
+use crate::terrain::HeightMap;
 use camera::Camera;
 use canvas::Canvas;
 use robot::Pose;
@@ -220,13 +224,20 @@ impl Renderer {
     /// (row-major, top row first, 8 bits per channel).
     pub fn render(&mut self, model: &Model, state: &SimState) -> Vec<u8> {
         let mut out = Vec::new();
-        self.render_into(model, state, &mut out);
+        self.render_into(model, state, None, &mut out);
         out
     }
 
-    /// Like [`Renderer::render`], writing into `out` (cleared first) to reuse its allocation.
-    pub fn render_into(&mut self, model: &Model, state: &SimState, out: &mut Vec<u8>) {
-        self.draw(model, state);
+    /// Like [`Renderer::render`], over `terrain` if given, writing into `out` (cleared first)
+    /// to reuse its allocation.
+    pub fn render_into(
+        &mut self,
+        model: &Model,
+        state: &SimState,
+        terrain: Option<&HeightMap>,
+        out: &mut Vec<u8>,
+    ) {
+        self.draw(model, state, terrain);
         let data = self.pixmap.data();
         out.clear();
         out.resize(data.len() / 4 * 3, 0);
@@ -236,7 +247,7 @@ impl Renderer {
         }
     }
 
-    fn draw(&mut self, model: &Model, state: &SimState) {
+    fn draw(&mut self, model: &Model, state: &SimState, terrain: Option<&HeightMap>) {
         let o = &self.options;
         let base = state.base_position;
         let (tx, ty) = if base.x.is_finite() && base.y.is_finite() {
@@ -254,6 +265,9 @@ impl Renderer {
             poly: &mut self.poly,
             scratch: &mut self.scratch,
         };
+        if let Some(map) = terrain {
+            terrain::draw_terrain(&mut canvas, map, &target);
+        }
         overlay::draw_support(&mut canvas, state);
         let pose = Pose::new(model, state);
         robot::draw_shadow(&mut canvas, &mut self.shadow, &pose);
@@ -319,6 +333,41 @@ mod tests {
             }
         }
         (sx / n.max(1) as f64, sy / n.max(1) as f64, n)
+    }
+
+    #[test]
+    fn a_terrain_block_is_drawn_with_its_lambert_shade_and_flat_ground_without_it() {
+        let (model, state) = settled();
+        let mut map = HeightMap::flat(-0.5, -0.5, 0.01, 101, 101).unwrap();
+        map.raise_block((0.15, 0.4), (-0.2, 0.2), 0.05);
+        let mut r = Renderer::new(RenderOptions::default()).unwrap();
+        let (mut flat, mut board) = (Vec::new(), Vec::new());
+        r.render_into(&model, &state, None, &mut flat);
+        r.render_into(&model, &state, Some(&map), &mut board);
+        assert_eq!(
+            flat,
+            r.render(&model, &state),
+            "no terrain, the plain frame"
+        );
+        // The block's top faces up: its colour is the terrain's at the Lambert shade of the
+        // world z normal, computed here.
+        use style::{palette, size};
+        let light = V3::from(size::LIGHT).normalize();
+        let top = canvas::scaled(palette::TERRAIN, size::AMBIENT + size::DIFFUSE * light.z);
+        let count = |f: &[u8], c: [u8; 4]| f.chunks_exact(3).filter(|px| px[..] == c[..3]).count();
+        assert_eq!(count(&flat, top), 0);
+        assert!(
+            count(&board, top) > 2000,
+            "top face pixels: {}",
+            count(&board, top)
+        );
+        // The robot is drawn over the relief: its body is as visible (to its anti-aliased
+        // edge, blended over another background).
+        let (a, b) = (body_centroid(&flat, 480).2, body_centroid(&board, 480).2);
+        assert!(
+            a.abs_diff(b) * 200 < a,
+            "body pixels {a} on flat ground, {b} on the board"
+        );
     }
 
     #[test]

@@ -93,6 +93,12 @@ pub(super) mod size {
     pub const AMBIENT: f64 = 0.45;
     /// See [`AMBIENT`].
     pub const DIFFUSE: f64 = 0.55;
+    /// The terrain's relief is drawn within this distance of the look-at point, m (beyond
+    /// the default camera's view).
+    pub const TERRAIN_RADIUS: f64 = 1.2;
+    /// Resolution of the drawn relief, m (the physics' is 1 cm; 2 cm draws a quarter of the
+    /// triangles and still shows a rock's edge).
+    pub const TERRAIN_STEP: f64 = 0.02;
 }
 
 /// Colours, RGBA (straight alpha).
@@ -101,6 +107,8 @@ pub(super) mod palette {
     pub const SKY: [u8; 4] = [206, 221, 236, 255];
     /// Ground plane.
     pub const GROUND: [u8; 4] = [236, 236, 231, 255];
+    /// Terrain relief (shaded per triangle): the program's boards were wood and rock.
+    pub const TERRAIN: [u8; 4] = [186, 160, 122, 255];
     /// Minor grid lines.
     pub const GRID_MINOR: [u8; 4] = [208, 208, 203, 255];
     /// Major grid lines.
