@@ -201,3 +201,58 @@ def test_first_walk_is_the_first_check_at_speed_without_a_fall(tmp_path):
     assert speed_eval.first_walk(path) == 150000
     assert speed_eval.first_walk(path, 12.0) is None
     assert speed_eval.first_walk(tmp_path / "missing.csv") is None
+
+
+def test_a_perception_policy_starts_as_the_blind_policy_it_widens(tmp_path):
+    """transfer.widen: before any update the new policy's actions and values are the old one's
+    on the old entries, whatever the new entries hold, and the new entries' statistics are
+    measured, not left at 0 and 1; train.py --init-from takes that path for a perception
+    environment."""
+    import pickle
+
+    import numpy as np
+    import torch
+    import transfer
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.save_util import load_from_zip_file
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from littledog.sb3 import SB3CrawlVecEnv
+
+    venv = VecNormalize(
+        SB3CrawlVecEnv("littledog/Crawl-v0", num_envs=1, seed=0, terrain="rough", perception=True)
+    )
+    arch = {"net_arch": {"pi": [128, 128], "vf": [128, 128]}}
+    new = PPO("MlpPolicy", venv, policy_kwargs=arch, device="cpu", seed=0)
+    _, params, _ = load_from_zip_file(str(POLICY / "model.zip"), device="cpu")
+    old_norm = pickle.loads((POLICY / "vecnormalize.pkl").read_bytes())
+    transfer.widen(new, params, old_norm, venv)
+    _, old, old_norm = evaluate.load_run(POLICY)
+    assert transfer.obs_dim(venv) == 145 and transfer.obs_dim(old_norm) == 60
+    np.testing.assert_array_equal(venv.obs_rms.mean[:60], old_norm.obs_rms.mean)
+    heights = venv.obs_rms.mean[60:]
+    assert np.all((heights > 0.1) & (heights < 0.2)), "the body's height above the ground"
+    assert np.all(venv.obs_rms.var[60:] < 0.01)
+    venv.training = False
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        raw = old_norm.obs_rms.mean + rng.normal(size=60) * np.sqrt(old_norm.obs_rms.var)
+        full = np.concatenate([raw, rng.normal(0.14, 0.05, size=85)])[None]
+        a_old, _ = old.predict(old_norm.normalize_obs(raw[None]), deterministic=True)
+        a_new, _ = new.predict(venv.normalize_obs(full), deterministic=True)
+        np.testing.assert_allclose(a_new, a_old, atol=1e-6)
+        with torch.no_grad():
+            v_old = old.policy.predict_values(torch.as_tensor(old_norm.normalize_obs(raw[None])))
+            v_new = new.policy.predict_values(torch.as_tensor(venv.normalize_obs(full)))
+        np.testing.assert_allclose(v_new.numpy(), v_old.numpy(), atol=1e-5)
+    # The training script takes the same path.
+    train.main(
+        ["--env-kwarg", "terrain=rough", "--env-kwarg", "perception=true"]
+        + ["--init-from", str(POLICY), "--timesteps", "8", "--n-envs", "1"]
+        + ["--set", "n_steps=8", "--set", "batch_size=8", "--set", "n_epochs=1"]
+        + ["--name", "widened", "--runs-dir", str(tmp_path), "--eval-freq", "1000000000"]
+        + ["--no-progress"]
+    )
+    _, trained, norm = evaluate.load_run(tmp_path / "widened")
+    assert transfer.obs_dim(norm) == 145
+    assert trained.policy.mlp_extractor.policy_net[0].weight.shape == (128, 145)

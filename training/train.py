@@ -10,23 +10,29 @@ Hyperparameters come from ``training/hyperparams/{algo}.yml`` (rl-baselines3-zoo
 final model (``model.zip``), the normalisation statistics (``vecnormalize.pkl``), the exact
 configuration (``config.yml``), the episode log (``monitor.csv``), TensorBoard logs (``tb/``),
 periodic evaluations (``eval/``) and checkpoints (``checkpoints/``). Same seed, same run.
-``--init-from RUN`` continues training from another run's final model and statistics.
+``--init-from RUN`` continues training from another run's final model and statistics; if RUN's
+observation is shorter (a blind policy for a ``perception=True`` environment), the new policy
+starts as RUN's exactly, with zero weights on the new inputs (``transfer.py``).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import pickle
 import sys
 import time
 from pathlib import Path
 from typing import Any
 
-import speed_eval  # a sibling (a script's folder is first on sys.path)
+import numpy as np
+import speed_eval  # siblings (a script's folder is first on sys.path)
 import torch
+import transfer
 import yaml
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
+from stable_baselines3.common.save_util import load_from_zip_file
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
 from littledog.sb3 import SB3CrawlVecEnv
@@ -122,10 +128,17 @@ def train(args: argparse.Namespace) -> Path:
         filename=str(monitor),
     )
     init = init_files(args.init_from) if args.init_from else None
+    old_stats = pickle.loads(init[1].read_bytes()) if init else None
+    widening = bool(
+        init and transfer.obs_dim(old_stats) < int(np.prod(venv.observation_space.shape))
+    )
     if resume:
         # The checkpoint's normalisation statistics, as they were (still being updated).
         venv = VecNormalize.load(str(resume[1]), venv)
         venv.training = True
+    elif init and widening:
+        # A policy on a longer observation (perception) from a blind one: transfer.widen.
+        venv = VecNormalize(venv, **normalize)
     elif init:
         # Continue from another run: its policy, value function and normalisation statistics.
         venv = VecNormalize.load(str(init[1]), venv)
@@ -158,7 +171,10 @@ def train(args: argparse.Namespace) -> Path:
             tensorboard_log=str(run / "tb"),
             **algo_kwargs,
         )
-    if init and not resume:
+    if init and not resume and widening:
+        _, params, _ = load_from_zip_file(str(init[0]), device="cpu")
+        transfer.widen(model, params, old_stats, venv)
+    elif init and not resume:
         model.set_parameters(str(init[0]), device="cpu")
     if args.log_std is not None and not resume:
         # The policy's action noise (a state-independent log standard deviation per action).
