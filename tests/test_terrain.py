@@ -240,3 +240,10 @@ def test_evaluate_reports_the_gait_on_a_board_and_draws_its_height_map(tmp_path)
     assert 0 < m["contact_changes_hz"] < 20
     assert m["stance_slide_per_m"] >= 0
     assert (out / "com_path.png").stat().st_size > 10_000
+
+
+def test_the_board_pictures_are_drawn(tmp_path):
+    from littledog import boards
+
+    assert boards.main(["--out", str(tmp_path), "--difficulty", "0.3", "--seed", "4"]) == 0
+    assert (tmp_path / "boards.png").stat().st_size > 50_000
