@@ -95,8 +95,8 @@ fn the_robot_stands_on_a_rock_edge_and_is_judged_against_the_local_ground() {
     // foot's centre: that foot (radius 1 cm) rests on the edge, the others on the top.
     let edge = flat.feet[0].x + 0.004;
     let mut map = HeightMap::flat(-0.5, -0.4, 0.01, 121, 81).unwrap();
-    map.raise_block((-0.4, edge), (0.0, 0.3), 0.03);
-    map.raise_block((-0.4, 0.6), (-0.3, 0.0), 0.03);
+    map.raise_block((-0.4, edge), (0.0, 0.3), 0.03).unwrap();
+    map.raise_block((-0.4, 0.6), (-0.3, 0.0), 0.03).unwrap();
     sim.set_terrain(Some(Arc::new(map)));
     stand(&mut sim, &model, 0.0, 2.0);
     let s = sim.state();

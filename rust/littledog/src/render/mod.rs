@@ -339,7 +339,7 @@ mod tests {
     fn a_terrain_block_is_drawn_with_its_lambert_shade_and_flat_ground_without_it() {
         let (model, state) = settled();
         let mut map = HeightMap::flat(-0.5, -0.5, 0.01, 101, 101).unwrap();
-        map.raise_block((0.15, 0.4), (-0.2, 0.2), 0.05);
+        map.raise_block((0.15, 0.4), (-0.2, 0.2), 0.05).unwrap();
         let mut r = Renderer::new(RenderOptions::default()).unwrap();
         let (mut flat, mut board) = (Vec::new(), Vec::new());
         r.render_into(&model, &state, None, &mut flat);

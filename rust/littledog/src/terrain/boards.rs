@@ -105,7 +105,7 @@ pub fn generate(kind: TerrainKind, difficulty: f64, seed: u64) -> Result<HeightM
     map.set_with(|x, _| parts.iter().map(|b| b.ramp_height(x)).fold(0.0, f64::max))?;
     for part in &parts {
         for [x_min, x_max, y_min, y_max, height] in part.blocks() {
-            map.raise_block((x_min, x_max), (y_min, y_max), height);
+            map.raise_block((x_min, x_max), (y_min, y_max), height)?;
         }
     }
     Ok(map)

@@ -72,17 +72,18 @@ impl HeightMap {
         )
     }
 
-    /// Sets every vertex's height to `f(x, y)`; fails, changing nothing, if any is not finite.
+    /// Sets every vertex's height to `f(x, y)`; fails, changing nothing, if any is not finite
+    /// or negative (a board stands on the ground at z = 0, which goes on around it).
     pub fn set_with(&mut self, f: impl Fn(f64, f64) -> f64) -> Result<(), Error> {
         let mut heights = Vec::with_capacity(self.heights.len());
         for i in 0..self.ny {
             for j in 0..self.nx {
                 let [x, y, _] = self.vertex(i, j);
                 let z = f(x, y);
-                if !z.is_finite() {
+                if !(z.is_finite() && z >= 0.0) {
                     return Err(Error::invalid(
                         "height",
-                        format!("not finite at ({x}, {y})"),
+                        format!("must be finite and >= 0, got {z} at ({x}, {y})"),
                     ));
                 }
                 heights.push(z);
@@ -98,8 +99,18 @@ impl HeightMap {
     }
 
     /// Raises every vertex in the rectangle [x_min, x_max] × [y_min, y_max] to at least
-    /// `height` (a block standing on the map).
-    pub fn raise_block(&mut self, x: (f64, f64), y: (f64, f64), height: f64) {
+    /// `height` (a block standing on the map); fails, changing nothing, on a negative or
+    /// non-finite height or bounds.
+    pub fn raise_block(&mut self, x: (f64, f64), y: (f64, f64), height: f64) -> Result<(), Error> {
+        if !(height.is_finite() && height >= 0.0) {
+            return Err(Error::invalid(
+                "height",
+                format!("must be finite and >= 0, got {height}"),
+            ));
+        }
+        if ![x.0, x.1, y.0, y.1].iter().all(|v| v.is_finite()) {
+            return Err(Error::invalid("block", "bounds must be finite"));
+        }
         let cols = self.index_range(x, self.x0, self.nx);
         let rows = self.index_range(y, self.y0, self.ny);
         for i in rows {
@@ -108,6 +119,7 @@ impl HeightMap {
                 *z = z.max(height);
             }
         }
+        Ok(())
     }
 
     /// The vertex indices whose coordinate (origin `o`, `n` vertices) lies in [lo, hi].
@@ -151,9 +163,9 @@ mod tests {
     #[test]
     fn a_plane_is_interpolated_exactly_and_the_border_extends() {
         let mut m = HeightMap::flat(-0.5, -0.3, 0.05, 21, 13).unwrap();
-        m.set_with(|x, y| 0.1 * x - 0.2 * y + 0.03).unwrap();
+        m.set_with(|x, y| 0.1 * x - 0.2 * y + 0.2).unwrap();
         for (x, y) in [(0.0, 0.0), (0.123, -0.077), (0.47, 0.29), (-0.5, -0.3)] {
-            assert!((m.height_at(x, y) - (0.1 * x - 0.2 * y + 0.03)).abs() < 1e-12);
+            assert!((m.height_at(x, y) - (0.1 * x - 0.2 * y + 0.2)).abs() < 1e-12);
         }
         // Outside: the nearest border point's height.
         assert!((m.height_at(5.0, 0.0) - m.height_at(0.5, 0.0)).abs() < 1e-12);
@@ -172,6 +184,9 @@ mod tests {
         assert!(m
             .set_with(|x, _| if x > 0.15 { f64::NAN } else { 0.0 })
             .is_err());
+        assert!(m.set_with(|x, _| x - 0.1).is_err(), "negative heights");
+        assert!(m.raise_block((0.0, 0.2), (0.0, 0.2), -0.01).is_err());
+        assert!(m.raise_block((0.0, f64::NAN), (0.0, 0.2), 0.01).is_err());
         assert_eq!(m, before);
     }
 }
