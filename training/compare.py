@@ -9,7 +9,8 @@ Usage::
 Trains every (configuration, seed) with ``train.py``'s settings into ``OUT/runs/``, evaluates
 each final policy over ``--episodes`` deterministic episodes on seeds 1000 and up (not used in
 training), and writes ``OUT/table.csv`` (one row per configuration: mean ± std over seeds of
-forward speed, distance per episode, fall rate and final episode return; the steps at which
+forward speed, distance per episode, fall rate and final episode return, and the mean of the
+gait's contact changes and stance slide (evaluate.py's); the steps at which
 each seed's policy first walked, the target speed with no fall in ``--speed-eval-episodes``
 deterministic episodes, from ``train.py --speed-eval-freq``'s checks; the training wall
 time), ``OUT/table.md`` and ``OUT/learning_curves.png`` (episode return vs environment steps, a
@@ -67,6 +68,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     p.add_argument("--n-envs", type=int, default=None)
     p.add_argument("--episodes", type=int, default=20)
+    p.add_argument(
+        "--workers", type=int, default=1, help="processes for each final evaluation (evaluate.py)"
+    )
     p.add_argument("--checkpoint-freq", type=int, default=100_000)
     p.add_argument(
         "--speed-eval-freq",
@@ -136,6 +140,7 @@ def main(argv: list[str] | None = None) -> int:
     table, curves = [], {}
     for label, env_id, controller in CONFIGS:
         speeds, falls, finals, curve, distances, walked, walls = [], [], [], [], [], [], []
+        changes, slides = [], []
         for seed in args.seeds:
             name = run_name(env_id, controller, seed)
             run = runs_dir / name
@@ -152,12 +157,16 @@ def main(argv: list[str] | None = None) -> int:
                         "--out",
                         str(out),
                         "--no-gif",
+                        "--workers",
+                        str(args.workers),
                     ]
                 )
             m = json.loads((out / "metrics.json").read_text())
             speeds.append(m["mean_forward_speed_cm_s"])
             falls.append(m["falls"] / m["episodes"])
             distances.append(m["mean_distance_m"])
+            changes.append(m["contact_changes_hz"])
+            slides.append(m["stance_slide_per_m"])
             c = learning_curve(run, grid)
             curve.append(c)
             finals.append(float(c[-1]))
@@ -172,6 +181,7 @@ def main(argv: list[str] | None = None) -> int:
                 "speed_cm_s_mean": float(np.mean(speeds)),
                 "speed_cm_s_std": float(np.std(speeds)),
                 "fall_rate_mean": float(np.mean(falls)),
+                "fall_rate_std": float(np.std(falls)),
                 "distance_m_mean": float(np.mean(distances)),
                 "distance_m_std": float(np.std(distances)),
                 "final_return_mean": float(np.mean(finals)),
@@ -179,6 +189,8 @@ def main(argv: list[str] | None = None) -> int:
                 "seeds_walking": sum(w is not None for w in walked),
                 "steps_to_walk": " ".join("-" if w is None else str(w) for w in walked),
                 "wall_s_mean": float(np.mean(walls)),
+                "contact_changes_hz_mean": float(np.mean(changes)),
+                "stance_slide_per_m_mean": float(np.mean(slides)),
             }
         )
     args.out.mkdir(parents=True, exist_ok=True)
@@ -188,16 +200,18 @@ def main(argv: list[str] | None = None) -> int:
         w.writerows(table)
     lines = [
         "| configuration | speed (cm/s) | distance per episode (m) | fall rate | final return "
-        f"| steps to walk ({WALKING_CM_S} cm/s, no fall), per seed | training wall time (min) |",
-        "|---|---|---|---|---|---|---|",
+        f"| steps to walk ({WALKING_CM_S} cm/s, no fall), per seed | training wall time (min) "
+        "| contact changes (per foot per s) | stance slide (m per m) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in table:
         lines.append(
             f"| {r['configuration']} | {r['speed_cm_s_mean']:.2f} ± {r['speed_cm_s_std']:.2f} "
             f"| {r['distance_m_mean']:.3f} ± {r['distance_m_std']:.3f} "
-            f"| {r['fall_rate_mean']:.2f} "
+            f"| {r['fall_rate_mean']:.2f} ± {r['fall_rate_std']:.2f} "
             f"| {r['final_return_mean']:.1f} ± {r['final_return_std']:.1f} "
-            f"| {r['steps_to_walk']} | {r['wall_s_mean'] / 60:.1f} |"
+            f"| {r['steps_to_walk']} | {r['wall_s_mean'] / 60:.1f} "
+            f"| {r['contact_changes_hz_mean']:.1f} | {r['stance_slide_per_m_mean']:.2f} |"
         )
     (args.out / "table.md").write_text("\n".join(lines) + "\n")
     import matplotlib
