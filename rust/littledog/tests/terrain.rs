@@ -1,6 +1,6 @@
 //! Terrain against independent computations: the height maps' `height_at` against rapier's
-//! own ray casts onto the ground colliders the simulation builds (parry's height field and
-//! its frame), and the robot standing, placed and judged on a terrain.
+//! own ray casts onto the ground colliders the simulation builds (parry's triangle mesh on
+//! the flat box), and the robot standing, placed and judged on a terrain.
 
 use std::sync::Arc;
 

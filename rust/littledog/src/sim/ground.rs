@@ -1,18 +1,18 @@
-//! The ground the robot stands on, in the rapier world: without a terrain, one fixed box whose
-//! top face is z = 0; with a terrain ([`crate::terrain::HeightMap`]), parry's height field of
-//! the map, framed by four flat boxes whose top faces are z = 0, so that the ground goes on
-//! past the map's edges (the boards' borders are at height 0) and no point has two ground
-//! surfaces under it.
+//! The ground the robot stands on, in the rapier world: one fixed box whose top face is z = 0,
+//! and with a terrain ([`crate::terrain::HeightMap`]) parry's triangle mesh of the map's raised
+//! cells on it (a cell whose four corners are at 0 is the box's top face; no point has two
+//! surfaces under it but the rims where the mesh meets the box).
 //!
-//! parry's 3-D height field is y-up, its rows along its local z and its columns along its
-//! local x, centred on its origin. The collider turns it by 120° about (1, 1, 1), which takes
-//! local (x, y, z) to world (y, z, x): rows along world x, columns along world y, heights up.
-//! Its cells are split along the diagonal [`HeightMap::height_at`] interpolates on.
+//! Why a mesh and not parry's height field, which is the same surface. A ball's intersection
+//! test (the knee sensors') projects its centre on the shape; the height field searches for the
+//! nearest point in a square that grows fourfold until it finds one, about 2,000 triangles for
+//! a knee 6 cm above the ground, and steps were 8 times slower than on flat ground. The mesh
+//! answers through its bounding-volume tree. Its internal edges are fixed (`FIX_INTERNAL_EDGES`:
+//! contacts on a flat patch take the face's normal, not an edge's): without it steps were half
+//! as fast again, the feet meeting more contact points.
 
 use std::sync::Arc;
 
-use rapier3d::parry::shape::HeightFieldFlags;
-use rapier3d::parry::utils::Array2;
 use rapier3d::prelude::*;
 
 use super::world::GROUND_GROUP;
@@ -29,26 +29,40 @@ const GROUND_HALF_THICKNESS: f32 = 0.5;
 pub struct TerrainGround {
     /// The map.
     pub map: Arc<HeightMap>,
-    shape: SharedShape,
-    /// Where the height field's centre is, world frame.
-    centre: Vector,
+    /// The raised cells' mesh (`None` where the map is flat).
+    shape: Option<SharedShape>,
 }
 
 impl TerrainGround {
-    /// parry's height field of `map`.
+    /// parry's triangle mesh of `map`'s raised cells, split as [`HeightMap::height_at`]
+    /// interpolates.
     pub fn new(map: Arc<HeightMap>) -> TerrainGround {
         let (nx, ny) = map.size();
-        // Rows along world x (parry's local z), columns along world y (its local x).
-        let heights = Array2::from_fn(nx, ny, |ix, iy| map.height(iy, ix) as f32);
-        let ((x0, x1), (y0, y1)) = map.extent();
-        let scale = Vector::new((y1 - y0) as f32, 1.0, (x1 - x0) as f32);
-        let shape = SharedShape::heightfield_with_flags(
-            heights,
-            scale,
-            HeightFieldFlags::FIX_INTERNAL_EDGES,
-        );
-        let centre = Vector::new(((x0 + x1) / 2.0) as f32, ((y0 + y1) / 2.0) as f32, 0.0);
-        TerrainGround { map, shape, centre }
+        let mut vertices = Vec::with_capacity(nx * ny);
+        for i in 0..ny {
+            for j in 0..nx {
+                let [x, y, z] = map.vertex(i, j);
+                vertices.push(Vector::new(x as f32, y as f32, z as f32));
+            }
+        }
+        let id = |i: usize, j: usize| (i * nx + j) as u32;
+        let mut triangles = Vec::new();
+        for i in 0..ny - 1 {
+            for j in 0..nx - 1 {
+                let corners = [(i, j), (i, j + 1), (i + 1, j), (i + 1, j + 1)];
+                if corners.iter().all(|&(a, b)| map.height(a, b) == 0.0) {
+                    continue;
+                }
+                // Counter-clockwise from above, split along (x₁, y₀)–(x₀, y₁).
+                triangles.push([id(i, j), id(i, j + 1), id(i + 1, j)]);
+                triangles.push([id(i + 1, j + 1), id(i + 1, j), id(i, j + 1)]);
+            }
+        }
+        let shape = (!triangles.is_empty()).then(|| {
+            SharedShape::trimesh_with_flags(vertices, triangles, TriMeshFlags::FIX_INTERNAL_EDGES)
+                .expect("triangles of a height map's grid make a valid mesh")
+        });
+        TerrainGround { map, shape }
     }
 }
 
@@ -63,66 +77,37 @@ fn ground_collider(shape: ColliderBuilder, friction: f32) -> ColliderBuilder {
         ))
 }
 
-/// Adds the ground to `world`: the flat box, or `terrain`'s height field and its frame.
-/// Returns its colliders.
+/// Adds the ground to `world`: the flat box, and `terrain`'s mesh on it. Returns its colliders.
 pub fn add_ground(
     world: &mut PhysicsWorld,
     friction: f32,
     terrain: Option<&TerrainGround>,
 ) -> Vec<ColliderHandle> {
-    let Some(terrain) = terrain else {
-        let body = world
-            .bodies
-            .insert(RigidBodyBuilder::fixed().translation(Vector::new(
+    let body = world
+        .bodies
+        .insert(RigidBodyBuilder::fixed().translation(Vector::new(
+            0.0,
+            0.0,
+            -GROUND_HALF_THICKNESS,
+        )));
+    let mut colliders = vec![world.colliders.insert_with_parent(
+        ground_collider(
+            ColliderBuilder::cuboid(GROUND_HALF_SIZE, GROUND_HALF_SIZE, GROUND_HALF_THICKNESS),
+            friction,
+        ),
+        body,
+        &mut world.bodies,
+    )];
+    if let Some(shape) = terrain.and_then(|t| t.shape.clone()) {
+        colliders.push(world.colliders.insert_with_parent(
+            ground_collider(ColliderBuilder::new(shape), friction).translation(Vector::new(
                 0.0,
                 0.0,
-                -GROUND_HALF_THICKNESS,
-            )));
-        return vec![world.colliders.insert_with_parent(
-            ground_collider(
-                ColliderBuilder::cuboid(GROUND_HALF_SIZE, GROUND_HALF_SIZE, GROUND_HALF_THICKNESS),
-                friction,
-            ),
+                GROUND_HALF_THICKNESS,
+            )),
             body,
             &mut world.bodies,
-        )];
-    };
-    let body = world.bodies.insert(RigidBodyBuilder::fixed());
-    let ((x0, x1), (y0, y1)) = terrain.map.extent();
-    let (x0, x1, y0, y1) = (x0 as f32, x1 as f32, y0 as f32, y1 as f32);
-    let s = GROUND_HALF_SIZE;
-    // Behind, ahead (full width), then right and left of the map (its length).
-    let boxes = [
-        (-s, x0, -s, s),
-        (x1, s, -s, s),
-        (x0, x1, -s, y0),
-        (x0, x1, y1, s),
-    ];
-    let parts: Vec<(Pose, SharedShape)> = boxes
-        .iter()
-        .map(|&(xa, xb, ya, yb)| {
-            (
-                Pose::from_translation(Vector::new(
-                    (xa + xb) / 2.0,
-                    (ya + yb) / 2.0,
-                    -GROUND_HALF_THICKNESS,
-                )),
-                SharedShape::cuboid((xb - xa) / 2.0, (yb - ya) / 2.0, GROUND_HALF_THICKNESS),
-            )
-        })
-        .collect();
-    let frame = world.colliders.insert_with_parent(
-        ground_collider(ColliderBuilder::compound(parts), friction),
-        body,
-        &mut world.bodies,
-    );
-    // Local (x, y, z) to world (y, z, x): 120° about (1, 1, 1).
-    let turn = Rotation::from_xyzw(0.5, 0.5, 0.5, 0.5);
-    let field = world.colliders.insert_with_parent(
-        ground_collider(ColliderBuilder::new(terrain.shape.clone()), friction)
-            .position(Pose::from_parts(terrain.centre, turn)),
-        body,
-        &mut world.bodies,
-    );
-    vec![frame, field]
+        ));
+    }
+    colliders
 }

@@ -1,7 +1,7 @@
 //! The LittleDog in a rapier3d world: a reduced-coordinate multibody with a floating body and
 //! 12 revolute joints (the hip-roll link is its own body: rapier has no two-axis multibody
 //! joint), position-controlled by force-based PD motors with the model's gains and torque
-//! limit, spherical point feet with friction on the ground (flat, or a terrain's height field:
+//! limit, spherical point feet with friction on the ground (flat, or with a terrain's mesh:
 //! `super::ground`), and massless sensors on the body box and the knees that detect any
 //! non-foot contact with the ground. Only the feet collide.
 //!

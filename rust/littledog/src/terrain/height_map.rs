@@ -1,5 +1,5 @@
 //! A terrain as a regular grid of heights over the ground plane, z up. The simulation collides
-//! with it as parry's height field (`sim::ground`), which splits each cell into two triangles
+//! with it as a parry triangle mesh (`sim::ground`) that splits each cell into two triangles
 //! along its (x₁, y₀)–(x₀, y₁) diagonal; [`HeightMap::height_at`] interpolates on those same
 //! triangles, so what perception reads is exactly the surface the feet touch
 //! (`tests/terrain.rs` checks it against parry's ray casts).

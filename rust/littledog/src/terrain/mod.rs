@@ -1,5 +1,5 @@
 //! Terrain for LittleDog: the boards ([`boards`]), generated as height maps ([`height_map`])
-//! that the simulation collides with as parry's height field (`sim::ground`), and the options
+//! that the simulation collides with as a parry triangle mesh (`sim::ground`), and the options
 //! that choose them ([`options`]).
 
 pub mod boards;
