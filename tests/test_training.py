@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 import evaluate  # training/, on pytest's pythonpath (pyproject.toml)
+import numpy as np
 import pytest
 import train
 
@@ -256,3 +257,57 @@ def test_a_perception_policy_starts_as_the_blind_policy_it_widens(tmp_path):
     _, trained, norm = evaluate.load_run(tmp_path / "widened")
     assert transfer.obs_dim(norm) == 145
     assert trained.policy.mlp_extractor.policy_net[0].weight.shape == (128, 145)
+
+
+def test_the_terrain_curriculum_moves_levels_by_the_episodes_outcome(tmp_path):
+    """curriculum.TerrainCurriculum on a fake training loop: crossing the board moves an
+    environment up, falling before its middle moves it down, anything else keeps it; the
+    levels reach the environments and survive a resume."""
+    import curriculum
+
+    class FakeVenv:
+        num_envs = 3
+
+        def __init__(self):
+            self.set = {}
+
+        def env_method(self, name, value, indices):
+            assert name == "set_terrain_difficulty"
+            self.set[indices[0]] = value
+
+    def model(venv):
+        return type("Model", (), {"get_env": lambda self: venv, "num_timesteps": 0})()
+
+    venv = FakeVenv()
+    cb = curriculum.TerrainCurriculum(tmp_path, 0.2, 0.1, 0.3, resume=False)
+    cb.init_callback(model(venv))
+    cb._on_training_start()
+    assert venv.set == {0: 0.2, 1: 0.2, 2: 0.2}
+    crossed = {"x_position": 1.6, "TimeLimit.truncated": True}
+    fell_early = {"x_position": 0.5, "TimeLimit.truncated": False}
+    slow = {"x_position": 1.0, "TimeLimit.truncated": True}
+    for _ in range(2):  # twice: the second crossing is capped at MAX
+        cb.locals = {"dones": [True, True, True], "infos": [crossed, fell_early, slow]}
+        cb._on_step()
+    assert np.allclose(cb.levels, [0.3, 0.0, 0.2]) and venv.set[0] == pytest.approx(0.3)
+    cb.locals = {"dones": [False, True, False], "infos": [crossed, crossed, fell_early]}
+    cb._on_step()
+    assert np.allclose(cb.levels, [0.3, 0.1, 0.2])
+    cb._on_rollout_end()
+    again = curriculum.TerrainCurriculum(tmp_path, 0.2, 0.1, 0.3, resume=True)
+    again.init_callback(model(FakeVenv()))
+    again._on_training_start()
+    assert np.allclose(again.levels, [0.3, 0.1, 0.2])
+    assert (tmp_path / "curriculum.csv").read_text().count("\n") == 2
+    with pytest.raises(ValueError):
+        curriculum.parse("0.5:0.1:0.2")
+
+
+def test_sb3_env_method_sets_each_environments_difficulty():
+    from littledog.sb3 import SB3CrawlVecEnv
+
+    venv = SB3CrawlVecEnv("littledog/Crawl-v0", num_envs=2, seed=0, terrain="steps")
+    venv.env_method("set_terrain_difficulty", 1.0, indices=[1])
+    assert venv._venv.terrain_difficulties() == [0.4, 1.0]
+    with pytest.raises(AttributeError):
+        venv.env_method("reset")

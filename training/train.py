@@ -25,8 +25,9 @@ import time
 from pathlib import Path
 from typing import Any
 
+import curriculum  # siblings (a script's folder is first on sys.path)
 import numpy as np
-import speed_eval  # siblings (a script's folder is first on sys.path)
+import speed_eval
 import torch
 import transfer
 import yaml
@@ -109,6 +110,7 @@ def train(args: argparse.Namespace) -> Path:
         },
         "init_from": str(args.init_from) if args.init_from else None,
         "log_std": args.log_std,
+        "terrain_curriculum": list(args.terrain_curriculum) if args.terrain_curriculum else None,
         "command": " ".join([Path(sys.executable).name, *sys.argv]),
     }
     if resume is None:
@@ -208,6 +210,10 @@ def train(args: argparse.Namespace) -> Path:
                 episodes=args.speed_eval_episodes,
                 max_steps=args.max_episode_steps,
             )
+        )
+    if args.terrain_curriculum:
+        callbacks.append(
+            curriculum.TerrainCurriculum(run, *args.terrain_curriculum, resume=resume is not None)
         )
     callbacks.append(WallClock(run / "wall_s.txt", carry_over=resume is not None))
     done = model.num_timesteps if resume else 0
@@ -350,6 +356,14 @@ def parser() -> argparse.ArgumentParser:
         action="store_true",
         help="continue RUNS_DIR/NAME from its last checkpoint (policy, optimiser, statistics, "
         "step count) up to --timesteps; a finished run is left as it is",
+    )
+    p.add_argument(
+        "--terrain-curriculum",
+        type=curriculum.parse,
+        default=None,
+        metavar="START:STEP:MAX",
+        help="a terrain curriculum (curriculum.py): each environment starts at difficulty START "
+        "and moves up or down by STEP, at most MAX",
     )
     p.add_argument(
         "--speed-eval-freq",

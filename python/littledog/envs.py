@@ -561,6 +561,10 @@ class CrawlVectorEnv(VectorEnv):
         index = _int("index", index, 0, self.num_envs - 1)
         self._batch.set_terrain_difficulty(index, _real("terrain_difficulty", difficulty))
 
+    def terrain_difficulties(self) -> list[float]:
+        """Each environment's terrain difficulty (what its next reset uses)."""
+        return self._batch.terrain_difficulties()
+
     def close_extras(self, **kwargs):
         self._closed = True
 

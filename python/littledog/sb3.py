@@ -112,7 +112,15 @@ class SB3CrawlVecEnv(VecEnv):
     def env_method(
         self, method_name: str, *method_args, indices=None, **method_kwargs
     ) -> list[Any]:
-        raise AttributeError(f"SB3CrawlVecEnv environments have no method {method_name!r}")
+        """Only ``set_terrain_difficulty(d)`` (a terrain curriculum's level, from each
+        environment's next episode on): ``venv.env_method("set_terrain_difficulty", 0.5,
+        indices=[i])`` through any SB3 wrappers."""
+        if method_name != "set_terrain_difficulty":
+            raise AttributeError(f"SB3CrawlVecEnv environments have no method {method_name!r}")
+        return [
+            self._venv.set_terrain_difficulty(i, *method_args, **method_kwargs)
+            for i in self._indices(indices)
+        ]
 
     def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
         return [False for _ in self._indices(indices)]

@@ -434,6 +434,15 @@ impl PyCrawlBatch {
             .map_err(to_py)
     }
 
+    /// Each environment's terrain difficulty in its options (what its next reset uses).
+    fn terrain_difficulties(&self) -> Vec<f64> {
+        self.inner
+            .envs()
+            .iter()
+            .map(|e| e.options().terrain.difficulty)
+            .collect()
+    }
+
     /// Pushes environment `index` with a linear impulse (3,) in N·s, world frame.
     fn push(&mut self, index: usize, impulse: &Bound<'_, PyAny>) -> PyResult<()> {
         let v = crate::convert::vector3(impulse, "impulse")?;
