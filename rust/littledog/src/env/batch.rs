@@ -1,13 +1,14 @@
 //! Many crawl environments stepped together in one call, with autoreset: the calling thread
-//! and `threads - 1` workers of the batch's own thread pool take the environments one at a time
-//! from a shared queue until none is left. The pool (rayon's) is made on first use and lives as
-//! long as the batch, so a step costs a wake-up instead of a thread start (at about 0.35 ms per
-//! environment step, starting threads on every call held two threads to about 1.55x one, the
-//! pool to about 1.7x; docs/PERFORMANCE.md). A forked child process (gymnasium's
-//! `AsyncVectorEnv`) inherits the pool's state but not its threads: the batch notices the new
-//! process id and makes a new pool. Results do not depend on the thread count or on which
-//! thread took which environment: each environment is stepped by exactly one thread and
-//! environments share nothing.
+//! and `threads - 1` workers of the batch's own ([`Workers`], made on first use, living as long
+//! as the batch) take the environments one at a time from a shared queue until none is left.
+//! The workers hand a step over by spinning rather than by waking sleeping threads
+//! (`super::workers`; at about 0.18 ms per environment step, rayon's pool, whose idle threads
+//! sleep, held two threads to about 1.58x one on four environments, these to 1.75x:
+//! docs/PERFORMANCE.md). A forked child process
+//! (gymnasium's `AsyncVectorEnv`) inherits the workers' state but not their threads: the batch
+//! notices the new process id and starts new ones. Results do not depend on the thread count
+//! or on which thread took which environment: each environment is stepped by exactly one
+//! thread and environments share nothing.
 //!
 //! Autoreset (gymnasium 1.x semantics):
 //! - [`AutoReset::NextStep`]: an environment that ended on step t is reset on step t+1, which
@@ -21,6 +22,7 @@
 use super::crawl::{CrawlEnv, RewardTerms};
 use super::info::StepInfo;
 use super::options::EnvOptions;
+use super::workers::Workers;
 use crate::error::Error;
 use std::sync::Mutex;
 
@@ -67,27 +69,24 @@ pub struct CrawlBatch {
     pool: Pool,
 }
 
-/// The batch's worker threads: a rayon pool made on first use and remade in a forked child
-/// (a fork copies the pool's state but not its threads).
+/// The batch's worker threads ([`Workers`]), made on first use and remade in a forked child
+/// (a fork copies their state but not the threads).
 #[derive(Default)]
 struct Pool {
-    pool: Option<(u32, rayon::ThreadPool)>,
+    pool: Option<(u32, Workers)>,
 }
 
 impl Pool {
-    fn get(&mut self, threads: usize) -> Result<&rayon::ThreadPool, Error> {
+    fn get(&mut self, threads: usize) -> Result<&Workers, Error> {
         let pid = std::process::id();
         if self.pool.as_ref().is_some_and(|(owner, _)| *owner != pid) {
             // Its threads do not exist in this process: dropping it would wait on them.
             std::mem::forget(self.pool.take());
         }
         if self.pool.is_none() {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .thread_name(|i| format!("littledog-batch-{i}"))
-                .build()
-                .map_err(|e| Error::invalid("threads", e.to_string()))?;
-            self.pool = Some((pid, pool));
+            let workers =
+                Workers::new(threads).map_err(|e| Error::invalid("threads", e.to_string()))?;
+            self.pool = Some((pid, workers));
         }
         Ok(&self.pool.as_ref().expect("made above").1)
     }
@@ -229,44 +228,29 @@ impl CrawlBatch {
         // Environments are handed out one at a time to whichever thread is free (the calling
         // thread and the pool's), so a slow one (a reset rebuilds its rapier world) does not
         // hold up a fixed share of the rest.
-        let queue = Mutex::new(slots.into_iter());
-        let work = || -> Result<(), Error> {
-            let mut first_error = Ok(());
-            loop {
-                let next = queue.lock().expect("batch queue lock").next();
-                match next {
-                    Some(slot) => {
-                        if let Err(e) = slot.step(mode, limit) {
-                            first_error = first_error.and(Err(e));
-                        }
-                    }
-                    None => return first_error,
-                }
+        let queue = Mutex::new(slots.into_iter().enumerate());
+        // Errors by environment index, so the one returned does not depend on the threads.
+        let errors: Mutex<Vec<(usize, Error)>> = Mutex::new(Vec::new());
+        let work = || loop {
+            let next = queue.lock().expect("batch queue lock").next();
+            let Some((i, slot)) = next else {
+                return;
+            };
+            if let Err(e) = slot.step(mode, limit) {
+                errors.lock().expect("batch error lock").push((i, e));
             }
         };
         let workers = self.threads.min(n);
-        let results: Vec<Result<(), Error>> = if workers == 1 {
-            vec![work()]
+        if workers == 1 {
+            work();
         } else {
-            let theirs: Vec<Mutex<Result<(), Error>>> =
-                (1..workers).map(|_| Mutex::new(Ok(()))).collect();
-            let mut mine = Ok(());
-            self.pool.get(workers - 1)?.in_place_scope(|scope| {
-                for out in &theirs {
-                    let work = &work;
-                    scope.spawn(move |_| *out.lock().expect("batch result lock") = work());
-                }
-                mine = work();
-            });
-            std::iter::once(mine)
-                .chain(
-                    theirs
-                        .into_iter()
-                        .map(|r| r.into_inner().expect("batch result lock")),
-                )
-                .collect()
-        };
-        results.into_iter().collect::<Result<Vec<()>, Error>>()?;
+            self.pool.get(workers - 1)?.run(&work);
+        }
+        let mut errors = errors.into_inner().expect("batch error lock");
+        errors.sort_by_key(|(i, _)| *i);
+        if let Some((_, e)) = errors.into_iter().next() {
+            return Err(e);
+        }
         Ok(out)
     }
 }

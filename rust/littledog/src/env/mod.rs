@@ -11,6 +11,7 @@ pub mod options;
 pub mod perception;
 mod profile;
 pub mod randomization;
+mod workers;
 
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
 pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
