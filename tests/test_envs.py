@@ -63,6 +63,7 @@ def test_info_holds_the_documented_entries_and_agrees_with_the_observation():
             "reward_ctrl",
             "reward_tilt",
             "reward_stability",
+            "reward_slip",
         }
         assert info["com_position"].shape == (3,) and info["com_position"].dtype == np.float64
         assert info["feet"].shape == (4, 3) and info["feet"].dtype == np.float64
@@ -121,6 +122,7 @@ def test_reward_terms_add_up_exactly():
             "reward_ctrl",
             "reward_tilt",
             "reward_stability",
+            "reward_slip",
         ]
         total = 0.0
         for k in terms:
@@ -148,6 +150,32 @@ def test_forward_reward_is_the_com_velocity_capped():
         if term:
             break
     assert capped > 0
+
+
+def test_slip_cost_is_the_grounded_feet_speed():
+    """The slip term recomputed from the feet and contacts in ``info`` (an independent
+    computation): −w · Σ |Δp_xy| / Δt over the feet on the ground before and after the step;
+    it is off (exactly 0) by default and costs something on a crawl whose feet slide."""
+    w, dt = 0.3, 0.01
+    env = CrawlEnv(slip_cost_weight=w)
+    _, info = env.reset(seed=0)
+    rng = np.random.default_rng(1)
+    costs = []
+    for _ in range(200):
+        feet, contacts = info["feet"].copy(), info["contacts"].copy()
+        _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
+        on = contacts & info["contacts"]
+        speed = np.linalg.norm((info["feet"] - feet)[on, :2], axis=1).sum() / dt
+        assert info["reward_slip"] == pytest.approx(-w * speed, rel=1e-9, abs=1e-12)
+        costs.append(info["reward_slip"])
+        if term:
+            break
+    assert min(costs) < 0
+    default = CrawlEnv()
+    default.reset(seed=0)
+    for _ in range(20):
+        _, _, _, _, info = default.step(rng.uniform(-1, 1, 6))
+        assert info["reward_slip"] == 0.0
 
 
 def _assert_info_row(single: dict, vector: dict, i: int, where: str):
@@ -280,6 +308,7 @@ def test_step_before_reset_and_after_close():
         ({"physics_dt": 1e-6}, "physics_dt"),
         ({"forward_reward_weight": "big"}, "forward_reward_weight"),
         ({"forward_speed_cap": 0.0}, "forward_speed_cap"),
+        ({"slip_cost_weight": float("nan")}, "slip_cost_weight"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

@@ -18,7 +18,7 @@ use crate::convert::{real_array, to_py};
 /// body facts' ([`StepInfo::NAMES`]), which the core owns, and a step's `info` template, a dict
 /// with every one of them (values None) that each step copies.
 struct InfoKeys {
-    terms: [Py<PyString>; 5],
+    terms: [Py<PyString>; RewardTerms::NAMES.len()],
     facts: [Py<PyString>; 13],
     template: Py<PyDict>,
 }

@@ -49,32 +49,36 @@ pub struct RewardTerms {
     pub tilt: f64,
     /// Stability: w · clip(margin, ±0.05 m).
     pub stability: f64,
+    /// Foot slip: −w · Σ horizontal speed of the feet on the ground at both ends of the step.
+    pub slip: f64,
 }
 
 impl RewardTerms {
     /// Each term's `info` key, in the order of [`RewardTerms::values`].
-    pub const NAMES: [&'static str; 5] = [
+    pub const NAMES: [&'static str; 6] = [
         "reward_forward",
         "reward_survive",
         "reward_ctrl",
         "reward_tilt",
         "reward_stability",
+        "reward_slip",
     ];
 
     /// The terms in the order of [`RewardTerms::NAMES`].
-    pub fn values(&self) -> [f64; 5] {
+    pub fn values(&self) -> [f64; 6] {
         [
             self.forward,
             self.survive,
             self.ctrl,
             self.tilt,
             self.stability,
+            self.slip,
         ]
     }
 
     /// The reward: the sum of the terms, in this fixed order.
     pub fn total(&self) -> f64 {
-        self.forward + self.survive + self.ctrl + self.tilt + self.stability
+        self.forward + self.survive + self.ctrl + self.tilt + self.stability + self.slip
     }
 }
 
@@ -92,6 +96,23 @@ pub struct StepOutcome {
     pub swing_end: Option<SwingEnd>,
     /// Joints held by the limit task this step.
     pub limit_activations: usize,
+}
+
+/// What the reward compares the state after a step with.
+struct Before {
+    com_x: f64,
+    feet: [Vector3<f64>; 4],
+    contacts: [bool; 4],
+}
+
+impl Before {
+    fn of(s: &SimState) -> Before {
+        Before {
+            com_x: s.com.x,
+            feet: s.feet,
+            contacts: s.contacts,
+        }
+    }
 }
 
 /// What the action did before the physics step: how many joints the limit task held, and
@@ -401,7 +422,7 @@ impl CrawlEnv {
             *c = x.clamp(-1.0, 1.0);
         }
         let a = &clipped[..action.len()];
-        let com_x_before = self.sim.state().com.x;
+        let before = Before::of(self.sim.state());
         let dr = self.options.randomization;
         let applied = if dr.action_latency {
             // The previous step's action acts now; this one waits a step.
@@ -429,7 +450,7 @@ impl CrawlEnv {
         let terms = if diverged {
             RewardTerms::default()
         } else {
-            self.reward(a, com_x_before, terminated)
+            self.reward(a, &before, terminated)
         };
         self.steps += 1;
         self.done = terminated;
@@ -568,17 +589,22 @@ impl CrawlEnv {
     }
 
     /// The reward terms of a step that did not diverge (`last_margin` already updated).
-    fn reward(&self, a: &[f64], com_x_before: f64, terminated: bool) -> RewardTerms {
+    fn reward(&self, a: &[f64], before: &Before, terminated: bool) -> RewardTerms {
         let w = &self.options.reward;
         let s = self.sim.state();
         let dt = self.options.sim.control_dt;
+        let slip_speed: f64 = (0..4)
+            .filter(|&i| before.contacts[i] && s.contacts[i])
+            .map(|i| (s.feet[i] - before.feet[i]).xy().norm() / dt)
+            .sum();
         RewardTerms {
             forward: w.forward_reward_weight
-                * ((s.com.x - com_x_before) / dt).min(w.forward_speed_cap),
+                * ((s.com.x - before.com_x) / dt).min(w.forward_speed_cap),
             survive: if terminated { 0.0 } else { w.healthy_reward },
             ctrl: -w.ctrl_cost_weight * a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64,
             tilt: -w.tilt_cost_weight * s.tilt().powi(2),
             stability: w.stability_reward_weight * self.last_margin.clamp(-0.05, 0.05),
+            slip: -w.slip_cost_weight * slip_speed,
         }
     }
 

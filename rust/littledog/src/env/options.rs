@@ -81,6 +81,12 @@ pub struct RewardWeights {
     /// Per metre of static stability margin, clipped to ±5 cm. Default 5 (at most 0.25 per
     /// step: shifting the COM into the coming support triangle pays before it is needed).
     pub stability_reward_weight: f64,
+    /// Per m/s of horizontal foot speed, summed over the feet on the ground at both ends of
+    /// a control step (Isaac Lab's `feet_slide` term). Default 0 (off, the reward as it
+    /// was). Project choice for rough ground: the flat policy's stance feet slide about 0.4 m
+    /// each per 2.3 m of travel, harmless on flat ground, and a sliding foot catches on the
+    /// edge of a rock.
+    pub slip_cost_weight: f64,
 }
 
 impl Default for RewardWeights {
@@ -92,6 +98,7 @@ impl Default for RewardWeights {
             ctrl_cost_weight: 0.02,
             tilt_cost_weight: 2.0,
             stability_reward_weight: 5.0,
+            slip_cost_weight: 0.0,
         }
     }
 }
@@ -184,6 +191,7 @@ impl EnvOptions {
             ("ctrl_cost_weight", w.ctrl_cost_weight),
             ("tilt_cost_weight", w.tilt_cost_weight),
             ("stability_reward_weight", w.stability_reward_weight),
+            ("slip_cost_weight", w.slip_cost_weight),
             ("forward_speed_cap", w.forward_speed_cap),
         ] {
             if !x.is_finite() || x.abs() > 1e6 {
