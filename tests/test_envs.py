@@ -64,6 +64,7 @@ def test_info_holds_the_documented_entries_and_agrees_with_the_observation():
             "reward_tilt",
             "reward_stability",
             "reward_slip",
+            "reward_swing_contact",
         }
         assert info["com_position"].shape == (3,) and info["com_position"].dtype == np.float64
         assert info["feet"].shape == (4, 3) and info["feet"].dtype == np.float64
@@ -123,6 +124,7 @@ def test_reward_terms_add_up_exactly():
             "reward_tilt",
             "reward_stability",
             "reward_slip",
+            "reward_swing_contact",
         ]
         total = 0.0
         for k in terms:
@@ -176,6 +178,30 @@ def test_slip_cost_is_the_grounded_feet_speed():
     for _ in range(20):
         _, _, _, _, info = default.step(rng.uniform(-1, 1, 6))
         assert info["reward_slip"] == 0.0
+
+
+def test_swing_contact_cost_charges_a_grounded_swing_foot():
+    """−w exactly in the steps after which the gait still swings a foot that is on the
+    ground (read from ``info``), 0 otherwise; off by default."""
+    w = 0.7
+    env = CrawlEnv(swing_contact_cost_weight=w)
+    env.reset(seed=0)
+    rng = np.random.default_rng(2)
+    charged = 0
+    for _ in range(300):
+        _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
+        leg = ["FL", "FR", "HL", "HR"].index(info["swing_leg"])
+        grounded = info["swinging"] and info["contacts"][leg]
+        assert info["reward_swing_contact"] == (-w if grounded else 0.0)
+        charged += grounded
+        if term:
+            break
+    assert charged > 0
+    default = CrawlEnv()
+    default.reset(seed=0)
+    for _ in range(50):
+        _, _, _, _, info = default.step(rng.uniform(-1, 1, 6))
+        assert info["reward_swing_contact"] == 0.0
 
 
 def _assert_info_row(single: dict, vector: dict, i: int, where: str):
@@ -309,6 +335,7 @@ def test_step_before_reset_and_after_close():
         ({"forward_reward_weight": "big"}, "forward_reward_weight"),
         ({"forward_speed_cap": 0.0}, "forward_speed_cap"),
         ({"slip_cost_weight": float("nan")}, "slip_cost_weight"),
+        ({"swing_contact_cost_weight": float("inf")}, "swing_contact_cost_weight"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

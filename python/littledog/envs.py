@@ -123,10 +123,10 @@ class CrawlEnv(gym.Env):
     | 96-144 | perception: the same on x = 0, 5, …, 30 cm × y = −15, …, 15 cm ahead | m |
 
     ## Rewards
-    ``reward = forward + survive + ctrl + tilt + stability + slip``, each in ``info``
-    (``reward_forward``, ``reward_survive``, ``reward_ctrl``, ``reward_tilt``,
-    ``reward_stability``, ``reward_slip``, as Ant-v5 names its terms) and adding up to the
-    reward exactly:
+    ``reward = forward + survive + ctrl + tilt + stability + slip + swing_contact``, each in
+    ``info`` (``reward_forward``, ``reward_survive``, ``reward_ctrl``, ``reward_tilt``,
+    ``reward_stability``, ``reward_slip``, ``reward_swing_contact``, as Ant-v5 names its
+    terms) and adding up to the reward exactly:
 
     - ``forward``: ``forward_reward_weight`` × COM velocity along world +x (m/s), at most
       ``forward_speed_cap`` (a fall forward earns no more than walking at that speed);
@@ -135,14 +135,16 @@ class CrawlEnv(gym.Env):
     - ``tilt``: −``tilt_cost_weight`` × tilt² (rad², angle between body and world z);
     - ``stability``: ``stability_reward_weight`` × stability margin clipped to ±5 cm;
     - ``slip``: −``slip_cost_weight`` × the summed horizontal speed (m/s) of the feet on the
-      ground at both ends of the step (Isaac Lab's ``feet_slide``; off by default).
+      ground at both ends of the step (Isaac Lab's ``feet_slide``; off by default);
+    - ``swing_contact``: −``swing_contact_cost_weight`` in a step whose swing foot touches the
+      ground and goes on swinging (a dragged foot; off by default).
 
     ## Info
     ``step`` returns, and ``reset`` returns all but the reward terms:
 
     | Key | Type | Meaning |
     |---|---|---|
-    | ``reward_forward`` … ``reward_slip`` | float | the reward terms above |
+    | ``reward_forward`` … ``reward_swing_contact`` | float | the reward terms above |
     | ``swing_leg`` | str | ``"FL"``, ``"FR"``, ``"HL"`` or ``"HR"``: swinging or next |
     | ``swinging`` | bool | a foot is in the air (not a four-foot phase) |
     | ``phase_progress`` | float | progress of the current phase in [0, 1] |
@@ -190,6 +192,7 @@ class CrawlEnv(gym.Env):
     | ``tilt_cost_weight`` | 2.0 | per rad² of tilt |
     | ``stability_reward_weight`` | 5.0 | per m of margin |
     | ``slip_cost_weight`` | 0.0 | per m/s of foot slip on the ground |
+    | ``swing_contact_cost_weight`` | 0.0 | per step of a swing foot on the ground |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -244,8 +247,9 @@ class CrawlEnv(gym.Env):
       (off by default) were added, and the body
       height (observation 0 and the 7 cm fall rule) became the height above the local
       ground; on the flat ground (the default) the environment is unchanged, bit for bit.
-      Then a foot-slip cost (``slip_cost_weight``, 0 by default, so the reward is unchanged)
-      and its ``info["reward_slip"]``.
+      Then a foot-slip cost and a grounded-swing cost (``slip_cost_weight``,
+      ``swing_contact_cost_weight``, 0 by default, so the reward is unchanged) and their
+      ``info["reward_slip"]``, ``info["reward_swing_contact"]``.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -273,6 +277,7 @@ class CrawlEnv(gym.Env):
         tilt_cost_weight: float = _D["tilt_cost_weight"],
         stability_reward_weight: float = _D["stability_reward_weight"],
         slip_cost_weight: float = _D["slip_cost_weight"],
+        swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         render_mode: str | None = None,
         width: int = _D["width"],
         height: int = _D["height"],

@@ -218,6 +218,9 @@ impl EnvArgs {
                     "tilt_cost_weight" => o.reward.tilt_cost_weight = real(name, &v)?,
                     "stability_reward_weight" => o.reward.stability_reward_weight = real(name, &v)?,
                     "slip_cost_weight" => o.reward.slip_cost_weight = real(name, &v)?,
+                    "swing_contact_cost_weight" => {
+                        o.reward.swing_contact_cost_weight = real(name, &v)?
+                    }
                     "width" | "height" if render => {
                         let px = u32::try_from(count(name, &v)?).unwrap_or(u32::MAX);
                         if name == "width" {
@@ -297,6 +300,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("tilt_cost_weight", w.tilt_cost_weight)?;
     d.set_item("stability_reward_weight", w.stability_reward_weight)?;
     d.set_item("slip_cost_weight", w.slip_cost_weight)?;
+    d.set_item("swing_contact_cost_weight", w.swing_contact_cost_weight)?;
     d.set_item("width", r.width)?;
     d.set_item("height", r.height)?;
     Ok(d)

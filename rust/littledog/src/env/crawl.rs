@@ -51,21 +51,25 @@ pub struct RewardTerms {
     pub stability: f64,
     /// Foot slip: −w · Σ horizontal speed of the feet on the ground at both ends of the step.
     pub slip: f64,
+    /// Grounded swing: −w while the swing foot touches the ground during its swing (the
+    /// step whose touch-down ends the swing excluded).
+    pub swing_contact: f64,
 }
 
 impl RewardTerms {
     /// Each term's `info` key, in the order of [`RewardTerms::values`].
-    pub const NAMES: [&'static str; 6] = [
+    pub const NAMES: [&'static str; 7] = [
         "reward_forward",
         "reward_survive",
         "reward_ctrl",
         "reward_tilt",
         "reward_stability",
         "reward_slip",
+        "reward_swing_contact",
     ];
 
     /// The terms in the order of [`RewardTerms::NAMES`].
-    pub fn values(&self) -> [f64; 6] {
+    pub fn values(&self) -> [f64; 7] {
         [
             self.forward,
             self.survive,
@@ -73,12 +77,19 @@ impl RewardTerms {
             self.tilt,
             self.stability,
             self.slip,
+            self.swing_contact,
         ]
     }
 
     /// The reward: the sum of the terms, in this fixed order.
     pub fn total(&self) -> f64 {
-        self.forward + self.survive + self.ctrl + self.tilt + self.stability + self.slip
+        self.forward
+            + self.survive
+            + self.ctrl
+            + self.tilt
+            + self.stability
+            + self.slip
+            + self.swing_contact
     }
 }
 
@@ -605,6 +616,11 @@ impl CrawlEnv {
             tilt: -w.tilt_cost_weight * s.tilt().powi(2),
             stability: w.stability_reward_weight * self.last_margin.clamp(-0.05, 0.05),
             slip: -w.slip_cost_weight * slip_speed,
+            swing_contact: if self.gait.swinging() && s.contacts[self.gait.leg().index()] {
+                -w.swing_contact_cost_weight
+            } else {
+                0.0
+            },
         }
     }
 

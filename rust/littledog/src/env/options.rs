@@ -87,6 +87,12 @@ pub struct RewardWeights {
     /// each per 2.3 m of travel, harmless on flat ground, and a sliding foot catches on the
     /// edge of a rock.
     pub slip_cost_weight: f64,
+    /// Per control step in which the swing foot touches the ground during its swing (the
+    /// step of the touch-down that ends it excluded). Default 0 (off). Project choice for
+    /// rough ground: the flat policy keeps its swing foot on the ground in half of its swing
+    /// steps, 1 mm above it on average, leaning on it as a fourth support; a foot dragged
+    /// over rocks trips.
+    pub swing_contact_cost_weight: f64,
 }
 
 impl Default for RewardWeights {
@@ -99,6 +105,7 @@ impl Default for RewardWeights {
             tilt_cost_weight: 2.0,
             stability_reward_weight: 5.0,
             slip_cost_weight: 0.0,
+            swing_contact_cost_weight: 0.0,
         }
     }
 }
@@ -192,6 +199,7 @@ impl EnvOptions {
             ("tilt_cost_weight", w.tilt_cost_weight),
             ("stability_reward_weight", w.stability_reward_weight),
             ("slip_cost_weight", w.slip_cost_weight),
+            ("swing_contact_cost_weight", w.swing_contact_cost_weight),
             ("forward_speed_cap", w.forward_speed_cap),
         ] {
             if !x.is_finite() || x.abs() > 1e6 {
