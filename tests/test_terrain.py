@@ -239,6 +239,9 @@ def test_evaluate_reports_the_gait_on_a_board_and_draws_its_height_map(tmp_path)
     # A crawl: each foot touches down and lifts off about twice a stride, not every step.
     assert 0 < m["contact_changes_hz"] < 20
     assert m["stance_slide_per_m"] >= 0
+    # The foot's lowest point never sinks more than a few mm into the ground under it.
+    assert m["swing_clearance_p90_m"] >= m["swing_clearance_m"] > -0.005
+    assert 0 <= m["grounded_swing"] <= 1
     assert (out / "com_path.png").stat().st_size > 10_000
 
 

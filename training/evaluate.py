@@ -8,12 +8,14 @@ RUN is a ``training/train.py`` run (stable-baselines3) or a ``training/rllib_tra
 RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's environment
 for at most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls, mean
 forward speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor,
-stride frequency, mean and minimum stability margin, cost of transport (mechanical work Σ|τ·q̇|
-dt over m·g·distance), joint-limit activations, contact changes (touch-downs and lift-offs per
-foot per second) and stance slide (horizontal travel of the feet while on the ground, per foot
-per metre of body travel). Draws ``OUT/com_path.png`` (top view of the COM with the footholds,
-over the episode's height map on a terrain), ``OUT/gait.png`` (which foot is down over time) and
-``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
+stride frequency, mean and minimum stability margin, swing-foot clearance (mean and 90th
+percentile) and the fraction of swing steps whose foot is on the ground, cost of transport
+(mechanical work Σ|τ·q̇| dt over m·g·distance), joint-limit activations, contact changes
+(touch-downs and lift-offs per foot per second) and stance slide (horizontal travel of the feet
+while on the ground, per foot per metre of body travel). Draws ``OUT/com_path.png`` (top view
+of the COM with the footholds, over the episode's height map on a terrain), ``OUT/gait.png``
+(which foot is down over time) and ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the
+first episode.
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
 example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1 mass_matrix=substep`` to
@@ -72,6 +74,7 @@ def load_run(run: Path, overrides: dict | None = None):
 def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
     obs, info = env.reset(seed=seed)
     terrain = env.unwrapped.terrain_map()
+    foot_radius = littledog.Robot().foot_radius
     dt = env.unwrapped.dt
     rows, frames = [], []
     x0 = info["x_position"]
@@ -79,6 +82,9 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
     for k in range(max_steps):
         action, _ = model.predict(norm.normalize_obs(obs[None, :]), deterministic=True)
         obs, _, terminated, truncated, info = env.step(action[0])
+        if info["swinging"]:
+            x, y, z = info["feet"][LEGS.index(info["swing_leg"])]
+            info["swing_gap"] = z - foot_radius - env.unwrapped.ground_height(x, y)
         rows.append(info)
         if record and k % 4 == 0:
             frames.append(env.render())
@@ -161,6 +167,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         "joint_limit_activations": int(np.sum(limits)),
         "contact_changes_hz": float(np.mean(changes)),
         "stance_slide_per_m": float(np.median(slides)),
+        **swing_clearance(episodes),
         "per_episode": [
             {
                 "seed": ep["seed"],
@@ -191,6 +198,22 @@ def stance_slide(rows, distance: float) -> float:
     c = np.array([r["contacts"] for r in rows], dtype=bool)
     moved = np.linalg.norm(np.diff(feet, axis=0), axis=2) * (c[1:] & c[:-1])
     return float(moved.sum() / feet.shape[1] / distance)
+
+
+def swing_clearance(episodes) -> dict:
+    """How the swing foot travels, over every swing step of every episode: its mean and 90th
+    percentile height of the foot's lowest point above the ground under its centre, and the
+    fraction of swing steps in which it is on the ground (a foot dragged along, not lifted)."""
+    rows = [r for ep in episodes for r in ep["rows"] if r["swinging"]]
+    if not rows:
+        return {"swing_clearance_m": 0.0, "swing_clearance_p90_m": 0.0, "grounded_swing": 0.0}
+    gap = np.array([r["swing_gap"] for r in rows])
+    down = [r["contacts"][LEGS.index(r["swing_leg"])] for r in rows]
+    return {
+        "swing_clearance_m": float(gap.mean()),
+        "swing_clearance_p90_m": float(np.percentile(gap, 90)),
+        "grounded_swing": float(np.mean(down)),
+    }
 
 
 def plots(ep, out: Path) -> None:
