@@ -204,6 +204,27 @@ def test_swing_contact_cost_charges_a_grounded_swing_foot():
         assert info["reward_swing_contact"] == 0.0
 
 
+def test_swing_lift_off_raises_the_foot_against_the_action():
+    """With ``swing_lift_height`` the swing foot leaves the ground in the swing's first 0.1 s
+    although the action pushes it down; without it the same actions keep it on the ground."""
+
+    def height_after_lift_off(**kwargs) -> float:
+        env = CrawlEnv(**kwargs)
+        _, info = env.reset(seed=3)
+        swing_steps = 0
+        while swing_steps < 10:  # 0.1 s of the first swing
+            # COM still, swing foot forward and pushed down as far as the action allows.
+            _, _, term, _, info = env.step(np.array([0, 0, 0, 0.3, 0, -1.0]))
+            assert not term
+            swing_steps += info["swinging"]
+        leg = ["FL", "FR", "HL", "HR"].index(info["swing_leg"])
+        return info["feet"][leg][2] - littledog.Robot().foot_radius
+
+    # The servos lag their targets, so the foot reaches about half the lift-off height.
+    assert height_after_lift_off(swing_lift_height=0.04) > 0.015
+    assert height_after_lift_off() < 0.003
+
+
 def _assert_info_row(single: dict, vector: dict, i: int, where: str):
     """The single environment's info equals row i of the vector env's, key by key."""
     assert set(vector) == set(single) | {f"_{k}" for k in single}, where
@@ -336,6 +357,8 @@ def test_step_before_reset_and_after_close():
         ({"forward_speed_cap": 0.0}, "forward_speed_cap"),
         ({"slip_cost_weight": float("nan")}, "slip_cost_weight"),
         ({"swing_contact_cost_weight": float("inf")}, "swing_contact_cost_weight"),
+        ({"swing_lift_height": 0.2}, "swing_lift_height"),
+        ({"swing_lift_height": -0.01}, "swing_lift_height"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

@@ -97,7 +97,9 @@ class CrawlEnv(gym.Env):
     | 5 | swing-foot velocity up (ignored during four-foot phases) | 0.5 | m/s |
 
     The desired COM and swing-foot positions integrate these velocities and may lead the
-    measured ones by at most 2 cm.
+    measured ones by at most 2 cm. With ``swing_lift_height`` = h > 0 the swing foot's upward
+    velocity is at least h / 0.1 s for the first 0.1 s of a swing (a lift-off; the earliest
+    touch-down is at 0.1 s), whatever action 5 asks.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -193,6 +195,7 @@ class CrawlEnv(gym.Env):
     | ``stability_reward_weight`` | 5.0 | per m of margin |
     | ``slip_cost_weight`` | 0.0 | per m/s of foot slip on the ground |
     | ``swing_contact_cost_weight`` | 0.0 | per step of a swing foot on the ground |
+    | ``swing_lift_height`` | 0.0 | lift-off height in a swing's first 0.1 s (m, ≤ 0.1; 0: off) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -249,7 +252,8 @@ class CrawlEnv(gym.Env):
       ground; on the flat ground (the default) the environment is unchanged, bit for bit.
       Then a foot-slip cost and a grounded-swing cost (``slip_cost_weight``,
       ``swing_contact_cost_weight``, 0 by default, so the reward is unchanged) and their
-      ``info["reward_slip"]``, ``info["reward_swing_contact"]``.
+      ``info["reward_slip"]``, ``info["reward_swing_contact"]``, and a swing lift-off
+      (``swing_lift_height``, 0 by default: the swing as it was).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -277,6 +281,7 @@ class CrawlEnv(gym.Env):
         tilt_cost_weight: float = _D["tilt_cost_weight"],
         stability_reward_weight: float = _D["stability_reward_weight"],
         slip_cost_weight: float = _D["slip_cost_weight"],
+        swing_lift_height: float = _D["swing_lift_height"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         render_mode: str | None = None,
         width: int = _D["width"],

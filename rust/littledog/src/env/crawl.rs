@@ -570,7 +570,11 @@ impl CrawlEnv {
         let v_com = heading * scaled(&a[0..3], &sc.com_velocity);
         Self::advance(&mut self.com_target, &v_com, &s.com, dt, sc.target_lead);
         let swing = self.gait.swinging().then(|| {
-            let v = heading * scaled(&a[3..6], &sc.swing_velocity);
+            let mut v = heading * scaled(&a[3..6], &sc.swing_velocity);
+            let lift = self.options.gait.lift_speed(self.gait.elapsed());
+            if lift > 0.0 {
+                v.z = v.z.max(lift);
+            }
             let measured = s.feet[self.gait.leg().index()];
             Self::advance(&mut self.swing_target, &v, &measured, dt, sc.target_lead);
             SwingTarget {

@@ -32,6 +32,14 @@ pub struct GaitOptions {
     pub min_swing_s: f64,
     /// Swing timeout. Default 0.8 s (a real LittleDog crawl step takes 0.3–0.6 s).
     pub max_swing_s: f64,
+    /// Lift-off: for the first `min_swing_s` of a swing the swing foot rises at least at
+    /// `lift_height / min_swing_s` (the policy may lift it faster, not slower), so that it
+    /// clears the ground by `lift_height` before it may touch down; after that its vertical
+    /// velocity is the policy's alone. Default 0 (off: the swing as it was). Project choice
+    /// for rough ground (a crawl controller's lift-off phase, as LittleDog's swing
+    /// trajectories have): without it the flat policy drags its swing foot, 1 mm up on
+    /// average, and trips on rocks of 5 mm.
+    pub lift_height: f64,
 }
 
 impl Default for GaitOptions {
@@ -40,6 +48,7 @@ impl Default for GaitOptions {
             shift_s: 0.1,
             min_swing_s: 0.1,
             max_swing_s: 0.8,
+            lift_height: 0.0,
         }
     }
 }
@@ -57,7 +66,20 @@ impl GaitOptions {
                 "need 0 < min_swing_s <= max_swing_s <= 10 s",
             ));
         }
+        if !(self.lift_height.is_finite() && (0.0..=0.1).contains(&self.lift_height)) {
+            return Err(Error::invalid("gait.lift_height", "must be in [0, 0.1] m"));
+        }
         Ok(())
+    }
+
+    /// The least upward speed of the swing foot `elapsed` s into its swing, m/s: 0 once the
+    /// lift-off is over or without one.
+    pub fn lift_speed(&self, elapsed: f64) -> f64 {
+        if self.lift_height > 0.0 && elapsed < self.min_swing_s - 1e-9 {
+            self.lift_height / self.min_swing_s
+        } else {
+            0.0
+        }
     }
 }
 
@@ -136,6 +158,11 @@ impl GaitScheduler {
     /// Whether a foot is swinging.
     pub fn swinging(&self) -> bool {
         matches!(self.phase, Phase::Swing { .. })
+    }
+
+    /// Time since the current phase started, s.
+    pub fn elapsed(&self) -> f64 {
+        self.elapsed
     }
 
     /// Elapsed time over the phase's nominal length, in [0, 1].
