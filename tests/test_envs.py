@@ -225,6 +225,44 @@ def test_swing_lift_off_raises_the_foot_against_the_action():
     assert height_after_lift_off() < 0.003
 
 
+def _triangle_margin(points: np.ndarray, p: np.ndarray) -> float:
+    """Signed distance of p inside the triangle (positive inside), from its three edges."""
+    centre = points.mean(axis=0)
+    distances = []
+    for a, b in ((points[0], points[1]), (points[1], points[2]), (points[2], points[0])):
+        normal = np.array([b[1] - a[1], a[0] - b[0]]) / np.linalg.norm(b - a)
+        if normal @ (centre - a) < 0:
+            normal = -normal  # inward
+        distances.append(normal @ (p - a))
+    return min(distances)
+
+
+def test_lift_off_gate_lifts_a_foot_only_over_a_stable_triangle():
+    """With ``swing_lift_margin`` = m, every lift-off either has the COM at least m inside
+    the three feet that stay down (recomputed from ``info``) or comes after the longest wait
+    (0.1 s + 0.8 s); with a COM that shifts, some lift-offs pass the gate early."""
+    m = 0.01
+    env = CrawlEnv(swing_lift_margin=m, swing_lift_height=0.03)
+    _, info = env.reset(seed=0)
+    legs = ["FL", "FR", "HL", "HR"]
+    rng = np.random.default_rng(4)
+    shift_steps, early = 0, 0
+    for _ in range(600):
+        was_swinging = info["swinging"]
+        _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
+        if term:
+            break
+        if info["swinging"] and not was_swinging:
+            stay = [i for i in range(4) if legs[i] != info["swing_leg"]]
+            margin = _triangle_margin(info["feet"][stay, :2], info["com_position"][:2])
+            assert margin >= m - 1e-9 or shift_steps >= 89, (margin, shift_steps)
+            early += shift_steps < 89
+            shift_steps = 0
+        elif not info["swinging"]:
+            shift_steps += 1
+    assert early > 0
+
+
 def _assert_info_row(single: dict, vector: dict, i: int, where: str):
     """The single environment's info equals row i of the vector env's, key by key."""
     assert set(vector) == set(single) | {f"_{k}" for k in single}, where
@@ -359,6 +397,7 @@ def test_step_before_reset_and_after_close():
         ({"swing_contact_cost_weight": float("inf")}, "swing_contact_cost_weight"),
         ({"swing_lift_height": 0.2}, "swing_lift_height"),
         ({"swing_lift_height": -0.01}, "swing_lift_height"),
+        ({"swing_lift_margin": 0.5}, "swing_lift_margin"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

@@ -99,7 +99,10 @@ class CrawlEnv(gym.Env):
     The desired COM and swing-foot positions integrate these velocities and may lead the
     measured ones by at most 2 cm. With ``swing_lift_height`` = h > 0 the swing foot's upward
     velocity is at least h / 0.1 s for the first 0.1 s of a swing (a lift-off; the earliest
-    touch-down is at 0.1 s), whatever action 5 asks.
+    touch-down is at 0.1 s), whatever action 5 asks. With ``swing_lift_margin`` = m a four-foot
+    phase lasts until the COM's static stability margin in the coming three-foot triangle is
+    at least m (and at most 0.8 s beyond its 0.1 s), so a foot lifts only over a stable
+    support.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -196,6 +199,7 @@ class CrawlEnv(gym.Env):
     | ``slip_cost_weight`` | 0.0 | per m/s of foot slip on the ground |
     | ``swing_contact_cost_weight`` | 0.0 | per step of a swing foot on the ground |
     | ``swing_lift_height`` | 0.0 | lift-off height in a swing's first 0.1 s (m, ≤ 0.1; 0: off) |
+    | ``swing_lift_margin`` | None | COM margin (m) in the next triangle a lift-off waits for |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -252,8 +256,9 @@ class CrawlEnv(gym.Env):
       ground; on the flat ground (the default) the environment is unchanged, bit for bit.
       Then a foot-slip cost and a grounded-swing cost (``slip_cost_weight``,
       ``swing_contact_cost_weight``, 0 by default, so the reward is unchanged) and their
-      ``info["reward_slip"]``, ``info["reward_swing_contact"]``, and a swing lift-off
-      (``swing_lift_height``, 0 by default: the swing as it was).
+      ``info["reward_slip"]``, ``info["reward_swing_contact"]``, a swing lift-off
+      (``swing_lift_height``, 0 by default: the swing as it was) and a lift-off gate on the
+      stability margin (``swing_lift_margin``, off by default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -282,6 +287,7 @@ class CrawlEnv(gym.Env):
         stability_reward_weight: float = _D["stability_reward_weight"],
         slip_cost_weight: float = _D["slip_cost_weight"],
         swing_lift_height: float = _D["swing_lift_height"],
+        swing_lift_margin: float | None = _D["swing_lift_margin"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         render_mode: str | None = None,
         width: int = _D["width"],

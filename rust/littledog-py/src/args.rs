@@ -141,7 +141,7 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
-/// `lift_height` (Python's `swing_lift_height`) and the render options' `render.` prefix.
+/// `lift_height` and `lift_margin` (Python's `swing_lift_height`, `swing_lift_margin`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
         Error::Invalid { what, reason } if what == "control_dt" => to_py(Error::invalid(
@@ -150,6 +150,9 @@ fn renamed(e: Error) -> PyErr {
         )),
         Error::Invalid { what, reason } if what == "gait.lift_height" => {
             to_py(Error::invalid("swing_lift_height", reason))
+        }
+        Error::Invalid { what, reason } if what == "gait.lift_margin" => {
+            to_py(Error::invalid("swing_lift_margin", reason))
         }
         Error::Invalid { what, reason } if what.starts_with("render.") => {
             to_py(Error::invalid(&what["render.".len()..], reason))
@@ -222,6 +225,13 @@ impl EnvArgs {
                     "stability_reward_weight" => o.reward.stability_reward_weight = real(name, &v)?,
                     "slip_cost_weight" => o.reward.slip_cost_weight = real(name, &v)?,
                     "swing_lift_height" => o.gait.lift_height = real(name, &v)?,
+                    "swing_lift_margin" => {
+                        o.gait.lift_margin = if v.is_none() {
+                            None
+                        } else {
+                            Some(real(name, &v)?)
+                        }
+                    }
                     "swing_contact_cost_weight" => {
                         o.reward.swing_contact_cost_weight = real(name, &v)?
                     }
@@ -305,6 +315,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("stability_reward_weight", w.stability_reward_weight)?;
     d.set_item("slip_cost_weight", w.slip_cost_weight)?;
     d.set_item("swing_lift_height", o.gait.lift_height)?;
+    d.set_item("swing_lift_margin", o.gait.lift_margin)?;
     d.set_item("swing_contact_cost_weight", w.swing_contact_cost_weight)?;
     d.set_item("width", r.width)?;
     d.set_item("height", r.height)?;

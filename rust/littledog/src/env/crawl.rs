@@ -25,6 +25,7 @@ use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
 use crate::model::{JointVector, Model, NUM_JOINTS};
 use crate::sim::{JointCommand, PhysicsVariation, SimState, Simulation};
+use crate::stance::StanceSet;
 use crate::support::stance_margin;
 
 /// Largest speed of the body before a step counts as a numerical blow-up, m/s.
@@ -596,7 +597,11 @@ impl CrawlEnv {
     fn advance_gait(&mut self) -> Option<SwingEnd> {
         let s = self.sim.state();
         let prev_leg = self.gait.leg();
-        let swing_end = self.gait.update(self.options.sim.control_dt, s.contacts);
+        let swing_end = self
+            .gait
+            .update(self.options.sim.control_dt, s.contacts, |next| {
+                stance_margin(StanceSet::without(next), &s.feet, &s.com)
+            });
         if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {
             self.swing_target = s.feet[self.gait.leg().index()];
         }

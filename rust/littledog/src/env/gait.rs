@@ -40,6 +40,14 @@ pub struct GaitOptions {
     /// trajectories have): without it the flat policy drags its swing foot, 1 mm up on
     /// average, and trips on rocks of 5 mm.
     pub lift_height: f64,
+    /// Lift-off gate: a shift phase also waits, up to `max_swing_s` beyond `shift_s`, until
+    /// the COM is at least this far inside the coming three-foot support triangle (its
+    /// static stability margin, m), as a statically stable crawl lifts a foot only then.
+    /// Default `None` (off: a shift lasts `shift_s`). Project choice for rough ground: with
+    /// 0.1 s shifts the COM moves at most 1.5 cm before a lift-off, and the policies lifted
+    /// feet with the COM on the triangle's edge, leaning on the dragged foot on flat ground
+    /// and tipping over on rocks.
+    pub lift_margin: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -49,6 +57,7 @@ impl Default for GaitOptions {
             min_swing_s: 0.1,
             max_swing_s: 0.8,
             lift_height: 0.0,
+            lift_margin: None,
         }
     }
 }
@@ -68,6 +77,14 @@ impl GaitOptions {
         }
         if !(self.lift_height.is_finite() && (0.0..=0.1).contains(&self.lift_height)) {
             return Err(Error::invalid("gait.lift_height", "must be in [0, 0.1] m"));
+        }
+        if let Some(m) = self.lift_margin {
+            if !(m.is_finite() && (-0.1..=0.1).contains(&m)) {
+                return Err(Error::invalid(
+                    "gait.lift_margin",
+                    "must be in [-0.1, 0.1] m",
+                ));
+            }
         }
         Ok(())
     }
@@ -179,13 +196,28 @@ impl GaitScheduler {
         self.steps_taken
     }
 
-    /// Advances by `dt` given the feet's contacts after the step; returns how a swing ended,
-    /// if one did.
-    pub fn update(&mut self, dt: f64, contacts: [bool; 4]) -> Option<SwingEnd> {
+    /// Advances by `dt` given the feet's contacts after the step and, for the lift-off gate
+    /// ([`GaitOptions::lift_margin`]), the COM's margin in the support triangle without the
+    /// foot that swings next; returns how a swing ended, if one did.
+    pub fn update(
+        &mut self,
+        dt: f64,
+        contacts: [bool; 4],
+        next_margin: impl FnOnce(Leg) -> f64,
+    ) -> Option<SwingEnd> {
         self.elapsed += dt;
         match self.phase {
             Phase::Shift { next } => {
-                if self.elapsed >= self.options.shift_s - 1e-9 {
+                let shifted = self.elapsed >= self.options.shift_s - 1e-9;
+                let ready = shifted
+                    && match self.options.lift_margin {
+                        None => true,
+                        Some(m) => {
+                            self.elapsed >= self.options.shift_s + self.options.max_swing_s - 1e-9
+                                || next_margin(next) >= m
+                        }
+                    };
+                if ready {
                     self.phase = Phase::Swing { leg: next };
                     self.elapsed = 0.0;
                     self.airborne = false;
@@ -233,7 +265,7 @@ mod tests {
         let dt = 0.01;
         let mut order = Vec::new();
         for _ in 0..40 {
-            assert_eq!(g.update(dt, [true; 4]), None);
+            assert_eq!(g.update(dt, [true; 4], |_| 0.0), None);
         }
         assert_eq!(g.phase(), Phase::Swing { leg: Leg::HR });
         assert_eq!(g.stance(), StanceSet::without(Leg::HR));
@@ -242,18 +274,18 @@ mod tests {
         let mut air = [true; 4];
         air[Leg::HR.index()] = false;
         for _ in 0..20 {
-            assert_eq!(g.update(dt, air), None);
+            assert_eq!(g.update(dt, air, |_| 0.0), None);
         }
-        assert_eq!(g.update(dt, [true; 4]), Some(SwingEnd::TouchDown));
+        assert_eq!(g.update(dt, [true; 4], |_| 0.0), Some(SwingEnd::TouchDown));
         assert_eq!(g.phase(), Phase::Shift { next: Leg::FR });
         // Next swing never leaves the ground: it times out after 0.8 s.
         for _ in 0..40 {
-            g.update(dt, [true; 4]);
+            g.update(dt, [true; 4], |_| 0.0);
         }
         order.push(g.leg());
         let mut ended = None;
         for _ in 0..80 {
-            ended = ended.or(g.update(dt, [true; 4]));
+            ended = ended.or(g.update(dt, [true; 4], |_| 0.0));
         }
         assert_eq!(ended, Some(SwingEnd::Timeout));
         assert_eq!(order, vec![Leg::HR, Leg::FR]);
@@ -263,5 +295,38 @@ mod tests {
             ..Default::default()
         })
         .is_err());
+    }
+
+    #[test]
+    fn the_lift_off_gate_waits_for_the_margin_and_then_for_at_most_a_swing() {
+        let options = GaitOptions {
+            lift_margin: Some(0.02),
+            ..GaitOptions::default()
+        };
+        let dt = 0.01;
+        // Steps until the first foot lifts, with the margin the closure reports.
+        let lift_after = |margin: f64| {
+            let mut g = GaitScheduler::new(options).unwrap();
+            let mut asked = Vec::new();
+            let mut k = 0;
+            while !g.swinging() {
+                g.update(dt, [true; 4], |leg| {
+                    asked.push(leg);
+                    margin
+                });
+                k += 1;
+            }
+            assert!(asked.iter().all(|&l| l == Leg::HR));
+            k
+        };
+        assert_eq!(lift_after(0.03), 10); // shift_s
+        assert_eq!(lift_after(0.01), 90); // shift_s + max_swing_s
+        for bad in [f64::NAN, 0.2] {
+            let o = GaitOptions {
+                lift_margin: Some(bad),
+                ..GaitOptions::default()
+            };
+            assert!(GaitScheduler::new(o).is_err());
+        }
     }
 }
