@@ -6,12 +6,18 @@ worker (1 CPU, custom resource ``sim_node``), with ports of their own so that no
 with another Ray on the machine. At the end each ``ray start`` is sent SIGTERM, which stops the
 processes it started, and its process group must then be empty: nothing of the cluster is left
 running, and no other Ray instance on the machine is touched (no ``ray stop``).
+
+The cluster uses Ray's token authentication with a token of its own (``RAY_AUTH_MODE=token``,
+``RAY_AUTH_TOKEN``, set in this process's environment for the session, so that its nodes and
+every driver started from here share it): Ray 2.61 refuses to start a node without a token
+where token authentication is on, as it was on this machine's network on 2026-12-15.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import secrets
 import shutil
 import signal
 import socket
@@ -79,6 +85,9 @@ def _group_alive(pgid: int) -> bool:
 @pytest.fixture(scope="session")
 def ray_cluster():
     """{"address", "head_pid", "worker_pid", "logs"} of a running two-node cluster."""
+    saved = {k: os.environ.get(k) for k in ("RAY_AUTH_MODE", "RAY_AUTH_TOKEN")}
+    os.environ["RAY_AUTH_MODE"] = "token"
+    os.environ["RAY_AUTH_TOKEN"] = secrets.token_hex(32)
     temp = Path(tempfile.mkdtemp(prefix="ray-ld-", dir="/tmp"))  # short: Ray's socket paths
     port = _free_port()
     address = f"127.0.0.1:{port}"
@@ -128,5 +137,10 @@ def ray_cluster():
         for pgid in left:
             os.killpg(pgid, signal.SIGKILL)
         shutil.rmtree(temp, ignore_errors=True)
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
         assert not errors, errors
         assert not left, f"processes of the cluster outlived it (process groups {left})"
