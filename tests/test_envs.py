@@ -173,11 +173,6 @@ def test_slip_cost_is_the_grounded_feet_speed():
         if term:
             break
     assert min(costs) < 0
-    default = CrawlEnv()
-    default.reset(seed=0)
-    for _ in range(20):
-        _, _, _, _, info = default.step(rng.uniform(-1, 1, 6))
-        assert info["reward_slip"] == 0.0
 
 
 def test_swing_contact_cost_charges_a_grounded_swing_foot():
@@ -197,11 +192,19 @@ def test_swing_contact_cost_charges_a_grounded_swing_foot():
         if term:
             break
     assert charged > 0
-    default = CrawlEnv()
-    default.reset(seed=0)
-    for _ in range(50):
-        _, _, _, _, info = default.step(rng.uniform(-1, 1, 6))
-        assert info["reward_swing_contact"] == 0.0
+
+
+def test_the_rough_ground_costs_are_off_by_default():
+    """Without their weights the slip and grounded-swing terms are exactly 0, also in the
+    steps where a foot slides or a swing foot is on the ground."""
+    env = CrawlEnv()
+    env.reset(seed=0)
+    rng = np.random.default_rng(2)
+    for _ in range(100):
+        _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
+        assert info["reward_slip"] == 0.0 and info["reward_swing_contact"] == 0.0
+        if term:
+            break
 
 
 def test_swing_lift_off_raises_the_foot_against_the_action():

@@ -23,7 +23,7 @@ use super::profile::{Phase, Stopwatch};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
-use crate::model::{JointVector, Model, NUM_JOINTS};
+use crate::model::{JointVector, Model, NUM_JOINTS, NUM_LEGS};
 use crate::sim::{JointCommand, PhysicsVariation, SimState, Simulation};
 use crate::stance::StanceSet;
 use crate::support::stance_margin;
@@ -113,8 +113,8 @@ pub struct StepOutcome {
 /// What the reward compares the state after a step with.
 struct Before {
     com_x: f64,
-    feet: [Vector3<f64>; 4],
-    contacts: [bool; 4],
+    feet: [Vector3<f64>; NUM_LEGS],
+    contacts: [bool; NUM_LEGS],
 }
 
 impl Before {
@@ -613,7 +613,7 @@ impl CrawlEnv {
         let w = &self.options.reward;
         let s = self.sim.state();
         let dt = self.options.sim.control_dt;
-        let slip_speed: f64 = (0..4)
+        let slip_speed: f64 = (0..NUM_LEGS)
             .filter(|&i| before.contacts[i] && s.contacts[i])
             .map(|i| (s.feet[i] - before.feet[i]).xy().norm() / dt)
             .sum();
