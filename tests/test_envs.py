@@ -266,6 +266,33 @@ def test_lift_off_gate_lifts_a_foot_only_over_a_stable_triangle():
     assert early > 0
 
 
+def test_com_guard_keeps_the_com_inside_the_support_polygon():
+    """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
+    sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
+    margin it never sees) leave the COM inside the four feet (the margin stays positive; the
+    servos let it overshoot the 3 cm by up to 2 cm) and the robot standing; without the
+    guard each of them takes the COM out of the polygon, and two of them topple the robot."""
+    pushes = [[0.6, 0, 0, 0, 0, 0], [-1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0, 0], [0.5, 0.5, 0, 0, 0, 0]]
+
+    def least_margin(action, **kwargs):
+        env = CrawlEnv(swing_lift_margin=0.1, **kwargs)
+        env.reset(seed=0)
+        margins, fell = [], False
+        for _ in range(85):
+            _, _, fell, _, info = env.step(np.array(action, dtype=float))
+            assert not info["swinging"]
+            margins.append(info["stability_margin"])
+            if fell:
+                break
+        return min(margins), fell
+
+    guarded = [least_margin(a, com_guard_margin=0.03) for a in pushes]
+    free = [least_margin(a) for a in pushes]
+    assert all(m > 0.005 and not fell for m, fell in guarded), guarded
+    assert all(m < 0 for m, _ in free), free
+    assert sum(fell for _, fell in free) >= 2, free
+
+
 def _assert_info_row(single: dict, vector: dict, i: int, where: str):
     """The single environment's info equals row i of the vector env's, key by key."""
     assert set(vector) == set(single) | {f"_{k}" for k in single}, where
@@ -401,6 +428,8 @@ def test_step_before_reset_and_after_close():
         ({"swing_lift_height": 0.2}, "swing_lift_height"),
         ({"swing_lift_height": -0.01}, "swing_lift_height"),
         ({"swing_lift_margin": 0.5}, "swing_lift_margin"),
+        ({"com_guard_margin": -0.01}, "com_guard_margin"),
+        ({"com_guard_margin": 0.5}, "com_guard_margin"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

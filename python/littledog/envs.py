@@ -102,7 +102,11 @@ class CrawlEnv(gym.Env):
     touch-down is at 0.1 s), whatever action 5 asks. With ``swing_lift_margin`` = m a four-foot
     phase lasts until the COM's static stability margin in the coming three-foot triangle is
     at least m (and at most 0.8 s beyond its 0.1 s), so a foot lifts only over a stable
-    support.
+    support. With ``com_guard_margin`` = m, the part of the COM command (actions 0–1) that
+    would take the COM target nearer than m to an edge of the support polygon (the four feet,
+    or the three stance feet during a swing) is removed, and a target nearer than m is sent
+    back in at the shortfall over 0.2 s (at most 10 cm/s): the paper's proposed stability
+    potential with a flat region.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -200,6 +204,7 @@ class CrawlEnv(gym.Env):
     | ``swing_contact_cost_weight`` | 0.0 | per step of a swing foot on the ground |
     | ``swing_lift_height`` | 0.0 | lift-off height in a swing's first 0.1 s (m, ≤ 0.1; 0: off) |
     | ``swing_lift_margin`` | None | COM margin (m) in the next triangle a lift-off waits for |
+    | ``com_guard_margin`` | None | COM margin (m) in the support polygon the COM command keeps |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -258,7 +263,8 @@ class CrawlEnv(gym.Env):
       ``swing_contact_cost_weight``, 0 by default, so the reward is unchanged) and their
       ``info["reward_slip"]``, ``info["reward_swing_contact"]``, a swing lift-off
       (``swing_lift_height``, 0 by default: the swing as it was) and a lift-off gate on the
-      stability margin (``swing_lift_margin``, off by default).
+      stability margin (``swing_lift_margin``, off by default); then a COM guard
+      (``com_guard_margin``, off by default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -288,6 +294,7 @@ class CrawlEnv(gym.Env):
         slip_cost_weight: float = _D["slip_cost_weight"],
         swing_lift_height: float = _D["swing_lift_height"],
         swing_lift_margin: float | None = _D["swing_lift_margin"],
+        com_guard_margin: float | None = _D["com_guard_margin"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         render_mode: str | None = None,
         width: int = _D["width"],

@@ -141,7 +141,8 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
-/// `lift_height` and `lift_margin` (Python's `swing_lift_height`, `swing_lift_margin`) and the render options' `render.` prefix.
+/// `lift_height`, `lift_margin` and `com_margin` (Python's `swing_lift_height`,
+/// `swing_lift_margin`, `com_guard_margin`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
         Error::Invalid { what, reason } if what == "control_dt" => to_py(Error::invalid(
@@ -153,6 +154,9 @@ fn renamed(e: Error) -> PyErr {
         }
         Error::Invalid { what, reason } if what == "gait.lift_margin" => {
             to_py(Error::invalid("swing_lift_margin", reason))
+        }
+        Error::Invalid { what, reason } if what == "gait.com_margin" => {
+            to_py(Error::invalid("com_guard_margin", reason))
         }
         Error::Invalid { what, reason } if what.starts_with("render.") => {
             to_py(Error::invalid(&what["render.".len()..], reason))
@@ -227,6 +231,13 @@ impl EnvArgs {
                     "swing_lift_height" => o.gait.lift_height = real(name, &v)?,
                     "swing_lift_margin" => {
                         o.gait.lift_margin = if v.is_none() {
+                            None
+                        } else {
+                            Some(real(name, &v)?)
+                        }
+                    }
+                    "com_guard_margin" => {
+                        o.gait.com_margin = if v.is_none() {
                             None
                         } else {
                             Some(real(name, &v)?)
@@ -316,6 +327,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("slip_cost_weight", w.slip_cost_weight)?;
     d.set_item("swing_lift_height", o.gait.lift_height)?;
     d.set_item("swing_lift_margin", o.gait.lift_margin)?;
+    d.set_item("com_guard_margin", o.gait.com_margin)?;
     d.set_item("swing_contact_cost_weight", w.swing_contact_cost_weight)?;
     d.set_item("width", r.width)?;
     d.set_item("height", r.height)?;

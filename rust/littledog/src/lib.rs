@@ -13,6 +13,7 @@
 
 pub mod cases;
 pub mod com;
+pub mod com_guard;
 pub mod controller;
 pub mod env;
 pub mod error;

@@ -8,19 +8,25 @@ use crate::model::NUM_LEGS;
 use crate::stance::StanceSet;
 
 /// Static stability margin of `com` over the feet of `stance` (their ground projections), m:
-/// [`stability_margin`] of the COM's projection and the stance feet's [`convex_hull`].
+/// [`stability_margin`] of the COM's projection and [`stance_hull`].
 pub fn stance_margin(
     stance: StanceSet,
     feet: &[Vector3<f64>; NUM_LEGS],
     com: &Vector3<f64>,
 ) -> f64 {
+    stability_margin(&stance_hull(stance, feet), &com.xy())
+}
+
+/// The support polygon of the feet of `stance`: the [`convex_hull`] of their ground
+/// projections.
+pub fn stance_hull(stance: StanceSet, feet: &[Vector3<f64>; NUM_LEGS]) -> Vec<Vector2<f64>> {
     let mut pts = [Vector2::zeros(); NUM_LEGS];
     let mut n = 0;
     for leg in stance.legs() {
         pts[n] = feet[leg.index()].xy();
         n += 1;
     }
-    stability_margin(&convex_hull(&pts[..n]), &com.xy())
+    convex_hull(&pts[..n])
 }
 
 /// Convex hull of ground points, counter-clockwise, without collinear points.

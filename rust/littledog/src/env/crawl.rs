@@ -21,12 +21,13 @@ use super::options::{ActionMode, EnvOptions};
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
+use crate::com_guard::{clamp_point, guard_velocity};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
 use crate::model::{JointVector, Model, NUM_JOINTS, NUM_LEGS};
 use crate::sim::{JointCommand, PhysicsVariation, SimState, Simulation};
 use crate::stance::StanceSet;
-use crate::support::stance_margin;
+use crate::support::{stance_hull, stance_margin};
 
 /// Largest speed of the body before a step counts as a numerical blow-up, m/s.
 const DIVERGENCE_SPEED: f64 = 50.0;
@@ -568,8 +569,26 @@ impl CrawlEnv {
         let heading = self.heading();
         let s = self.sim.state();
         let scaled = |v: &[f64], k: &[f64; 3]| Vector3::new(v[0] * k[0], v[1] * k[1], v[2] * k[2]);
-        let v_com = heading * scaled(&a[0..3], &sc.com_velocity);
+        let mut v_com = heading * scaled(&a[0..3], &sc.com_velocity);
+        // The COM guard (module doc of `com_guard`): the velocity damped on the measured COM,
+        // and the target, which `advance` keeps within the lead of a COM that ran ahead,
+        // kept in the flat region.
+        let guard = self
+            .options
+            .gait
+            .com_margin
+            .map(|m| (m, stance_hull(self.gait.stance(), &s.feet)));
+        if let Some((m, hull)) = &guard {
+            let g = guard_velocity(hull, &s.com.xy(), &v_com.xy(), *m);
+            v_com.x = g.x;
+            v_com.y = g.y;
+        }
         Self::advance(&mut self.com_target, &v_com, &s.com, dt, sc.target_lead);
+        if let Some((m, hull)) = &guard {
+            let t = clamp_point(hull, &self.com_target.xy(), *m);
+            self.com_target.x = t.x;
+            self.com_target.y = t.y;
+        }
         let swing = self.gait.swinging().then(|| {
             let mut v = heading * scaled(&a[3..6], &sc.swing_velocity);
             let lift = self.options.gait.lift_speed(self.gait.elapsed());

@@ -48,6 +48,14 @@ pub struct GaitOptions {
     /// feet with the COM on the triangle's edge, leaning on the dragged foot on flat ground
     /// and tipping over on rocks.
     pub lift_margin: Option<f64>,
+    /// COM guard ([`crate::com_guard`]): the COM command may not take the COM target nearer
+    /// than this to the edges of the support polygon (the four feet in a shift, the three
+    /// stance feet in a swing), m, and a target nearer is sent back in. Default `None` (off:
+    /// the COM command as the policy gives it). Project choice for rough ground, after the
+    /// paper's proposed stability potential with a flat region: the policies let the COM
+    /// drift out of the triangle during swings, or past the front feet while a lift-off
+    /// waited, and tipped over the polygon's edge.
+    pub com_margin: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -58,6 +66,7 @@ impl Default for GaitOptions {
             max_swing_s: 0.8,
             lift_height: 0.0,
             lift_margin: None,
+            com_margin: None,
         }
     }
 }
@@ -84,6 +93,11 @@ impl GaitOptions {
                     "gait.lift_margin",
                     "must be in [-0.1, 0.1] m",
                 ));
+            }
+        }
+        if let Some(m) = self.com_margin {
+            if !(m.is_finite() && (0.0..=0.1).contains(&m)) {
+                return Err(Error::invalid("gait.com_margin", "must be in [0, 0.1] m"));
             }
         }
         Ok(())
@@ -324,6 +338,13 @@ mod tests {
         for bad in [f64::NAN, 0.2] {
             let o = GaitOptions {
                 lift_margin: Some(bad),
+                ..GaitOptions::default()
+            };
+            assert!(GaitScheduler::new(o).is_err());
+        }
+        for bad in [f64::NAN, -0.01, 0.2] {
+            let o = GaitOptions {
+                com_margin: Some(bad),
                 ..GaitOptions::default()
             };
             assert!(GaitScheduler::new(o).is_err());
