@@ -65,6 +65,7 @@ def test_info_holds_the_documented_entries_and_agrees_with_the_observation():
             "reward_stability",
             "reward_slip",
             "reward_swing_contact",
+            "reward_action_rate",
         }
         assert info["com_position"].shape == (3,) and info["com_position"].dtype == np.float64
         assert info["feet"].shape == (4, 3) and info["feet"].dtype == np.float64
@@ -125,6 +126,7 @@ def test_reward_terms_add_up_exactly():
             "reward_stability",
             "reward_slip",
             "reward_swing_contact",
+            "reward_action_rate",
         ]
         total = 0.0
         for k in terms:
@@ -203,8 +205,29 @@ def test_the_rough_ground_costs_are_off_by_default():
     for _ in range(100):
         _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
         assert info["reward_slip"] == 0.0 and info["reward_swing_contact"] == 0.0
+        assert info["reward_action_rate"] == 0.0
         if term:
             break
+
+
+def test_action_rate_cost_charges_the_change_of_the_clipped_action():
+    """−w × the mean squared change of the clipped action from the step before (zero before
+    the first step), recomputed from the actions given; a reset starts from zero again."""
+    w = 0.4
+    env = CrawlEnv(action_rate_cost_weight=w)
+    rng = np.random.default_rng(5)
+    for episode in range(2):
+        env.reset(seed=episode)
+        previous = np.zeros(6)
+        for _ in range(30):
+            action = rng.uniform(-1.5, 1.5, 6)  # some entries beyond the box, clipped
+            _, _, term, _, info = env.step(action)
+            clipped = np.clip(action, -1, 1)
+            want = -w * np.mean((clipped - previous) ** 2)
+            assert info["reward_action_rate"] == pytest.approx(want, rel=1e-12, abs=1e-15)
+            previous = clipped
+            if term:
+                break
 
 
 def test_swing_lift_off_raises_the_foot_against_the_action():
@@ -425,6 +448,7 @@ def test_step_before_reset_and_after_close():
         ({"forward_speed_cap": 0.0}, "forward_speed_cap"),
         ({"slip_cost_weight": float("nan")}, "slip_cost_weight"),
         ({"swing_contact_cost_weight": float("inf")}, "swing_contact_cost_weight"),
+        ({"action_rate_cost_weight": float("nan")}, "action_rate_cost_weight"),
         ({"swing_lift_height": 0.2}, "swing_lift_height"),
         ({"swing_lift_height": -0.01}, "swing_lift_height"),
         ({"swing_lift_margin": 0.5}, "swing_lift_margin"),

@@ -132,10 +132,10 @@ class CrawlEnv(gym.Env):
     | 96-144 | perception: the same on x = 0, 5, …, 30 cm × y = −15, …, 15 cm ahead | m |
 
     ## Rewards
-    ``reward = forward + survive + ctrl + tilt + stability + slip + swing_contact``, each in
-    ``info`` (``reward_forward``, ``reward_survive``, ``reward_ctrl``, ``reward_tilt``,
-    ``reward_stability``, ``reward_slip``, ``reward_swing_contact``, as Ant-v5 names its
-    terms) and adding up to the reward exactly:
+    ``reward = forward + survive + ctrl + tilt + stability + slip + swing_contact +
+    action_rate``, each in ``info`` (``reward_forward``, ``reward_survive``, ``reward_ctrl``,
+    ``reward_tilt``, ``reward_stability``, ``reward_slip``, ``reward_swing_contact``,
+    ``reward_action_rate``, as Ant-v5 names its terms) and adding up to the reward exactly:
 
     - ``forward``: ``forward_reward_weight`` × COM velocity along world +x (m/s), at most
       ``forward_speed_cap`` (a fall forward earns no more than walking at that speed);
@@ -146,14 +146,17 @@ class CrawlEnv(gym.Env):
     - ``slip``: −``slip_cost_weight`` × the summed horizontal speed (m/s) of the feet on the
       ground at both ends of the step (Isaac Lab's ``feet_slide``; off by default);
     - ``swing_contact``: −``swing_contact_cost_weight`` in a step whose swing foot touches the
-      ground and goes on swinging (a dragged foot; off by default).
+      ground and goes on swinging (a dragged foot; off by default);
+    - ``action_rate``: −``action_rate_cost_weight`` × mean squared change of the (clipped)
+      action from the step before, zero before an episode's first (legged_gym's
+      ``action_rate``; off by default).
 
     ## Info
     ``step`` returns, and ``reset`` returns all but the reward terms:
 
     | Key | Type | Meaning |
     |---|---|---|
-    | ``reward_forward`` … ``reward_swing_contact`` | float | the reward terms above |
+    | ``reward_forward`` … ``reward_action_rate`` | float | the reward terms above |
     | ``swing_leg`` | str | ``"FL"``, ``"FR"``, ``"HL"`` or ``"HR"``: swinging or next |
     | ``swinging`` | bool | a foot is in the air (not a four-foot phase) |
     | ``phase_progress`` | float | progress of the current phase in [0, 1] |
@@ -202,6 +205,7 @@ class CrawlEnv(gym.Env):
     | ``stability_reward_weight`` | 5.0 | per m of margin |
     | ``slip_cost_weight`` | 0.0 | per m/s of foot slip on the ground |
     | ``swing_contact_cost_weight`` | 0.0 | per step of a swing foot on the ground |
+    | ``action_rate_cost_weight`` | 0.0 | per mean squared change of the action from the last step |
     | ``swing_lift_height`` | 0.0 | lift-off height in a swing's first 0.1 s (m, ≤ 0.1; 0: off) |
     | ``swing_lift_margin`` | None | COM margin (m) in the next triangle a lift-off waits for |
     | ``com_guard_margin`` | None | COM margin (m) in the support polygon the COM command keeps |
@@ -296,6 +300,7 @@ class CrawlEnv(gym.Env):
         swing_lift_margin: float | None = _D["swing_lift_margin"],
         com_guard_margin: float | None = _D["com_guard_margin"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
+        action_rate_cost_weight: float = _D["action_rate_cost_weight"],
         render_mode: str | None = None,
         width: int = _D["width"],
         height: int = _D["height"],

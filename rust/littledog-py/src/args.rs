@@ -246,6 +246,7 @@ impl EnvArgs {
                     "swing_contact_cost_weight" => {
                         o.reward.swing_contact_cost_weight = real(name, &v)?
                     }
+                    "action_rate_cost_weight" => o.reward.action_rate_cost_weight = real(name, &v)?,
                     "width" | "height" if render => {
                         let px = u32::try_from(count(name, &v)?).unwrap_or(u32::MAX);
                         if name == "width" {
@@ -329,6 +330,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_lift_margin", o.gait.lift_margin)?;
     d.set_item("com_guard_margin", o.gait.com_margin)?;
     d.set_item("swing_contact_cost_weight", w.swing_contact_cost_weight)?;
+    d.set_item("action_rate_cost_weight", w.action_rate_cost_weight)?;
     d.set_item("width", r.width)?;
     d.set_item("height", r.height)?;
     Ok(d)

@@ -56,11 +56,13 @@ pub struct RewardTerms {
     /// Grounded swing: −w while the swing foot touches the ground during its swing (the
     /// step whose touch-down ends the swing excluded).
     pub swing_contact: f64,
+    /// Action rate: −w · mean((a − a_previous)²).
+    pub action_rate: f64,
 }
 
 impl RewardTerms {
     /// Each term's `info` key, in the order of [`RewardTerms::values`].
-    pub const NAMES: [&'static str; 7] = [
+    pub const NAMES: [&'static str; 8] = [
         "reward_forward",
         "reward_survive",
         "reward_ctrl",
@@ -68,10 +70,11 @@ impl RewardTerms {
         "reward_stability",
         "reward_slip",
         "reward_swing_contact",
+        "reward_action_rate",
     ];
 
     /// The terms in the order of [`RewardTerms::NAMES`].
-    pub fn values(&self) -> [f64; 7] {
+    pub fn values(&self) -> [f64; 8] {
         [
             self.forward,
             self.survive,
@@ -80,6 +83,7 @@ impl RewardTerms {
             self.stability,
             self.slip,
             self.swing_contact,
+            self.action_rate,
         ]
     }
 
@@ -92,6 +96,7 @@ impl RewardTerms {
             + self.stability
             + self.slip
             + self.swing_contact
+            + self.action_rate
     }
 }
 
@@ -648,6 +653,24 @@ impl CrawlEnv {
                 -w.swing_contact_cost_weight
             } else {
                 0.0
+            },
+            action_rate: if w.action_rate_cost_weight == 0.0 {
+                0.0
+            } else {
+                // The previous step's action, clipped as this one was (zero before the first).
+                let n = a.len();
+                let previous = self
+                    .history
+                    .len()
+                    .checked_sub(n)
+                    .map(|k| &self.history[k..]);
+                let rate: f64 = (0..n)
+                    .map(|i| {
+                        let p = previous.map_or(0.0, |p| p[i].clamp(-1.0, 1.0));
+                        (a[i] - p).powi(2)
+                    })
+                    .sum();
+                -w.action_rate_cost_weight * rate / n as f64
             },
         }
     }

@@ -93,6 +93,12 @@ pub struct RewardWeights {
     /// steps, 1 mm above it on average, leaning on it as a fourth support; a foot dragged
     /// over rocks trips.
     pub swing_contact_cost_weight: f64,
+    /// Per mean squared change of the action from the step before (legged_gym's
+    /// `action_rate`; the step before an episode's first is taken as zero). Default 0 (off).
+    /// Project choice for rough ground: the policies' COM commands jump by a third to three
+    /// quarters of their range from one step to the next (mean |Δa| 0.37–0.77), shaking the
+    /// body on its soft servos until a stance foot unloads.
+    pub action_rate_cost_weight: f64,
 }
 
 impl Default for RewardWeights {
@@ -106,6 +112,7 @@ impl Default for RewardWeights {
             stability_reward_weight: 5.0,
             slip_cost_weight: 0.0,
             swing_contact_cost_weight: 0.0,
+            action_rate_cost_weight: 0.0,
         }
     }
 }
@@ -200,6 +207,7 @@ impl EnvOptions {
             ("stability_reward_weight", w.stability_reward_weight),
             ("slip_cost_weight", w.slip_cost_weight),
             ("swing_contact_cost_weight", w.swing_contact_cost_weight),
+            ("action_rate_cost_weight", w.action_rate_cost_weight),
             ("forward_speed_cap", w.forward_speed_cap),
         ] {
             if !x.is_finite() || x.abs() > 1e6 {
