@@ -71,6 +71,17 @@ def test_evaluate_reports_metrics_plots_and_gif(runs, tmp_path):
         assert (out / name).stat().st_size > 1000, name
 
 
+def test_action_change_is_the_mean_absolute_step_of_the_action():
+    """0 for a constant command, 2 for one jumping between the box's ends every step, and a
+    hand-computed value in between."""
+    const = [{"action": np.full(6, 0.3)} for _ in range(5)]
+    assert evaluate.action_change(const) == 0.0
+    jumping = [{"action": np.full(6, (-1.0) ** k)} for k in range(5)]
+    assert evaluate.action_change(jumping) == 2.0
+    ramp = [{"action": np.array([0.0, 0.5])}, {"action": np.array([0.25, 0.0])}]
+    assert evaluate.action_change(ramp) == 0.375
+
+
 def test_same_seed_same_run(runs, tmp_path):
     _, a, b = runs
     outs = []

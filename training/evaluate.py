@@ -11,8 +11,9 @@ forward speed (cm/s and body lengths per second; body length 0.30 m), distance, 
 stride frequency, mean and minimum stability margin, swing-foot clearance (mean and 90th
 percentile) and the fraction of swing steps whose foot is on the ground, cost of transport
 (mechanical work Σ|τ·q̇| dt over m·g·distance), joint-limit activations, contact changes
-(touch-downs and lift-offs per foot per second) and stance slide (horizontal travel of the feet
-while on the ground, per foot per metre of body travel). Draws ``OUT/com_path.png`` (top view
+(touch-downs and lift-offs per foot per second), stance slide (horizontal travel of the feet
+while on the ground, per foot per metre of body travel) and the mean change of the action
+from one step to the next. Draws ``OUT/com_path.png`` (top view
 of the COM with the footholds, over the episode's height map on a terrain), ``OUT/gait.png``
 (which foot is down over time) and ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the
 first episode.
@@ -82,6 +83,7 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
     for k in range(max_steps):
         action, _ = model.predict(norm.normalize_obs(obs[None, :]), deterministic=True)
         obs, _, terminated, truncated, info = env.step(action[0])
+        info["action"] = np.clip(action[0], -1.0, 1.0)
         if info["swinging"]:
             x, y, z = info["feet"][LEGS.index(info["swing_leg"])]
             info["swing_gap"] = z - foot_radius - env.unwrapped.ground_height(x, y)
@@ -131,7 +133,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         [],
         [],
     )
-    changes, slides = [], []
+    changes, slides, jumps = [], [], []
     falls = 0
     for ep in episodes:
         rows, dt = ep["rows"], ep["dt"]
@@ -152,6 +154,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         limits.append(sum(r["limit_activations"] for r in rows if "limit_activations" in r))
         changes.append(contact_changes_hz(rows, dt))
         slides.append(stance_slide(rows, distance))
+        jumps.append(action_change(rows))
     speed = float(np.mean(speeds))
     return {
         "episodes": len(episodes),
@@ -167,6 +170,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         "joint_limit_activations": int(np.sum(limits)),
         "contact_changes_hz": float(np.mean(changes)),
         "stance_slide_per_m": float(np.median(slides)),
+        "mean_action_change": float(np.mean(jumps)),
         **swing_clearance(episodes),
         "per_episode": [
             {
@@ -187,6 +191,15 @@ def contact_changes_hz(rows, dt: float) -> float:
         return 0.0
     c = np.array([r["contacts"] for r in rows], dtype=int)
     return float(np.abs(np.diff(c, axis=0)).sum() / c.shape[1] / (len(rows) * dt))
+
+
+def action_change(rows) -> float:
+    """Mean absolute change of the (clipped) action from one step to the next, over every
+    entry: 0 for a constant command, up to 2 for one that jumps between the box's ends."""
+    if len(rows) < 2:
+        return 0.0
+    a = np.array([r["action"] for r in rows])
+    return float(np.abs(np.diff(a, axis=0)).mean())
 
 
 def stance_slide(rows, distance: float) -> float:

@@ -95,9 +95,10 @@ pub struct RewardWeights {
     pub swing_contact_cost_weight: f64,
     /// Per mean squared change of the action from the step before (legged_gym's
     /// `action_rate`; the step before an episode's first is taken as zero). Default 0 (off).
-    /// Project choice for rough ground: the policies' COM commands jump by a third to three
-    /// quarters of their range from one step to the next (mean |Δa| 0.37–0.77), shaking the
-    /// body on its soft servos until a stance foot unloads.
+    /// Project choice for rough ground: the policies' actions jump by a sixth to a quarter of
+    /// their range (±1) from one step to the next (`training/evaluate.py`'s
+    /// `mean_action_change`: 0.49 for the flat policy, 0.33 for the rough-ground one), shaking
+    /// the body on its soft servos until a stance foot unloads.
     pub action_rate_cost_weight: f64,
 }
 
