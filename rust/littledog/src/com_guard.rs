@@ -1,12 +1,14 @@
 //! The COM guard: a static-stability potential with a flat region, as the paper's closing
 //! section proposes ("a static stability potential which has a flat region over a portion of
 //! the support polygon … while the COM is in the flat region, the [x, y] coordinates of the
-//! COM would essentially not be commanded"). Inside the polygon shrunk by a margin the COM
-//! velocity command passes unchanged; at the flat region's edge the part of it that would take
-//! the COM out is removed, and a COM already beyond that edge is sent back in.
+//! COM would essentially not be commanded"). The flat region is the support polygon shrunk by
+//! a margin. Far from its edge the COM velocity command passes unchanged; towards an edge it
+//! is damped so that the COM comes to rest on the flat region's edge (a velocity damper), and
+//! a COM already beyond it is sent back in.
 //!
-//! The environment applies it to the COM target over the stance feet's support polygon
-//! (`com_guard_margin` in Python, [`crate::env::GaitOptions::com_margin`]): on rough ground
+//! The environment applies it to the COM command over the stance feet's support polygon
+//! (`com_guard_margin` in Python, [`crate::env::GaitOptions::com_margin`]): the velocity,
+//! damped on the measured COM, and the COM target, kept in the flat region. On rough ground
 //! the policies let the COM drift out of the support triangle during a swing, or past the
 //! front feet while a lift-off waited, tipped over the polygon's edge, and fell
 //! (docs/DESIGN.md §4).
