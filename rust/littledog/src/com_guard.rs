@@ -40,46 +40,40 @@ pub fn guard_velocity(
     v: &Vector2<f64>,
     margin: f64,
 ) -> Vector2<f64> {
-    let n = hull.len();
-    if n < 3 {
-        return *v;
-    }
-    let mut out = *v;
-    // Sequential projection onto the edges' half-planes of velocities; near a vertex two of
-    // them bind, and a few sweeps settle both.
-    for _ in 0..4 {
-        let mut changed = false;
-        for (inward, distance) in (0..n).filter_map(|i| edge(hull, i, p)) {
-            let least = ((margin - distance) / GUARD_TIME_S).min(MAX_RESTORE_SPEED);
-            let along = inward.dot(&out);
-            if along < least - 1e-12 {
-                out += inward * (least - along);
-                changed = true;
-            }
-        }
-        if !changed {
-            break;
-        }
-    }
-    out
+    half_planes(hull, *v, |i, out| {
+        let (inward, distance) = edge(hull, i, p)?;
+        let least = ((margin - distance) / GUARD_TIME_S).min(MAX_RESTORE_SPEED);
+        let along = inward.dot(out);
+        (along < least - 1e-12).then(|| inward * (least - along))
+    })
 }
 
 /// `p` moved into the flat region of `hull` (the polygon shrunk by `margin`), by projection
 /// onto the shrunk edges' half-planes in turn; unchanged where it is inside already, or where
 /// the hull has fewer than three points.
 pub fn clamp_point(hull: &[Vector2<f64>], p: &Vector2<f64>, margin: f64) -> Vector2<f64> {
+    half_planes(hull, *p, |i, out| {
+        let (inward, distance) = edge(hull, i, out)?;
+        (distance < margin - 1e-12).then(|| inward * (margin - distance))
+    })
+}
+
+/// Sequential projection of `x` onto one half-plane per edge of `hull`: `correction(i, x)` is
+/// what edge `i` adds to `x` to satisfy it (`None` when it is satisfied). Near a vertex two
+/// of them bind, and a few sweeps settle both. A hull of fewer than three points leaves `x`.
+fn half_planes(
+    hull: &[Vector2<f64>],
+    mut x: Vector2<f64>,
+    correction: impl Fn(usize, &Vector2<f64>) -> Option<Vector2<f64>>,
+) -> Vector2<f64> {
     if hull.len() < 3 {
-        return *p;
+        return x;
     }
-    let mut out = *p;
     for _ in 0..4 {
         let mut changed = false;
         for i in 0..hull.len() {
-            let Some((inward, distance)) = edge(hull, i, &out) else {
-                continue;
-            };
-            if distance < margin - 1e-12 {
-                out += inward * (margin - distance);
+            if let Some(dx) = correction(i, &x) {
+                x += dx;
                 changed = true;
             }
         }
@@ -87,7 +81,7 @@ pub fn clamp_point(hull: &[Vector2<f64>], p: &Vector2<f64>, margin: f64) -> Vect
             break;
         }
     }
-    out
+    x
 }
 
 /// Edge `i`'s inward unit normal (from `hull[i]` to the next vertex) and `p`'s signed distance
