@@ -82,6 +82,51 @@ def test_action_change_is_the_mean_absolute_step_of_the_action():
     assert evaluate.action_change(ramp) == 0.375
 
 
+def test_touchdown_slide_is_the_foot_travel_after_it_lands():
+    """A foot that lands and then slides 3 cm, and one that stays put: median 1.5 cm, and
+    the 90th percentile near the larger; a touch-down too close to the end is not counted."""
+
+    def episode(slide: float) -> dict:
+        rows = []
+        for k in range(30):
+            feet = np.zeros((4, 3))
+            feet[1, 0] = 0.0 if k <= 5 else slide  # FR lands at step 5, then slides
+            rows.append({"swinging": k < 5, "swing_leg": "FR", "feet": feet})
+        return {"rows": rows, "dt": 0.01}
+
+    m = evaluate.touchdown_slide([episode(0.03), episode(0.0)])
+    assert m["touchdown_slide_m"] == pytest.approx(0.015)
+    assert 0.015 < m["touchdown_slide_p90_m"] <= 0.03
+    late = episode(0.03)
+    late["rows"] = late["rows"][:20]  # fewer than 0.2 s after the touch-down
+    assert evaluate.touchdown_slide([late]) == {
+        "touchdown_slide_m": 0.0,
+        "touchdown_slide_p90_m": 0.0,
+    }
+
+
+def test_trace_follows_an_episode_to_its_fall():
+    """The flat policy on rocks of 4.3 cm falls (as the README's table says): the trace ends
+    with that fall, its steps 10 ms apart. On flat ground it walks the whole 20 s, and every
+    foot the trace reports down has its lowest point within a few millimetres of the ground:
+    a height the environment does not use to decide contact."""
+    import episode_trace  # training/episode_trace.py
+
+    policy = Path(__file__).resolve().parents[1] / "policies" / "crawl-hybrid"
+    rows, fell = episode_trace.trace(policy, 1000, {"terrain": "rough", "terrain_difficulty": 0.4})
+    assert fell and len(rows) < 2000
+    assert np.allclose(np.diff([r["t"] for r in rows]), 0.01)
+    rows, fell = episode_trace.trace(policy, 0, {})
+    assert not fell and len(rows) == 2000
+    gaps = [
+        r[f"{leg}_gap_cm"]
+        for r in rows
+        for leg, down in zip(["FL", "FR", "HL", "HR"], r["contacts"], strict=True)
+        if down == "1"
+    ]
+    assert -0.5 < min(gaps) and max(gaps) < 0.5
+
+
 def test_same_seed_same_run(runs, tmp_path):
     _, a, b = runs
     outs = []

@@ -12,8 +12,9 @@ stride frequency, mean and minimum stability margin, swing-foot clearance (mean 
 percentile) and the fraction of swing steps whose foot is on the ground, cost of transport
 (mechanical work Σ|τ·q̇| dt over m·g·distance), joint-limit activations, contact changes
 (touch-downs and lift-offs per foot per second), stance slide (horizontal travel of the feet
-while on the ground, per foot per metre of body travel) and the mean change of the action
-from one step to the next. Draws ``OUT/com_path.png`` (top view
+while on the ground, per foot per metre of body travel), the touch-down slide (how far a foot
+slides in the 0.2 s after it lands, median and 90th percentile) and the mean change of the
+action from one step to the next. Draws ``OUT/com_path.png`` (top view
 of the COM with the footholds, over the episode's height map on a terrain), ``OUT/gait.png``
 (which foot is down over time) and ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the
 first episode.
@@ -172,6 +173,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         "stance_slide_per_m": float(np.median(slides)),
         "mean_action_change": float(np.mean(jumps)),
         **swing_clearance(episodes),
+        **touchdown_slide(episodes),
         "per_episode": [
             {
                 "seed": ep["seed"],
@@ -226,6 +228,31 @@ def swing_clearance(episodes) -> dict:
         "swing_clearance_m": float(gap.mean()),
         "swing_clearance_p90_m": float(np.percentile(gap, 90)),
         "grounded_swing": float(np.mean(down)),
+    }
+
+
+#: How long after a touch-down the foot's slide is measured, s: one four-foot phase and the
+#: start of the next swing, while the foot that landed is a stance foot.
+TOUCHDOWN_WINDOW_S = 0.2
+
+
+def touchdown_slide(episodes) -> dict:
+    """How far a foot slides horizontally in the :data:`TOUCHDOWN_WINDOW_S` after the
+    touch-down that ended its swing (median and 90th percentile over every touch-down followed
+    by that long an episode): 0 for a foot that stays where it lands."""
+    slides = []
+    for ep in episodes:
+        rows, window = ep["rows"], int(round(TOUCHDOWN_WINDOW_S / ep["dt"]))
+        for k in range(1, len(rows) - window):
+            if rows[k - 1]["swinging"] and not rows[k]["swinging"]:
+                i = LEGS.index(rows[k - 1]["swing_leg"])
+                moved = rows[k + window]["feet"][i][:2] - rows[k]["feet"][i][:2]
+                slides.append(float(np.linalg.norm(moved)))
+    if not slides:
+        return {"touchdown_slide_m": 0.0, "touchdown_slide_p90_m": 0.0}
+    return {
+        "touchdown_slide_m": float(np.median(slides)),
+        "touchdown_slide_p90_m": float(np.percentile(slides, 90)),
     }
 
 

@@ -1,0 +1,116 @@
+"""Trace one episode of a training run step by step: what the gait, the feet and the body did
+before it ended (the last seconds before a fall, say).
+
+Usage::
+
+    python training/episode_trace.py RUN --seed 1005 --env-kwarg terrain_difficulty=0.1 --last 1.0
+
+RUN is what ``training/evaluate.py`` takes (a ``train.py`` run or a committed policy). Plays the
+episode of ``--seed`` with deterministic actions, as ``evaluate.py`` does, and prints a table of
+its last ``--last`` seconds, every ``--every`` steps: time; the gait's leg (``*`` while it
+swings); which feet are down (FL FR HL HR); the stability margin over the stance feet (m,
+negative outside the support polygon); the body height above the local ground (m); roll and
+pitch (degrees); each foot's height above the ground under it (cm, the foot's lowest point);
+and the joints the limit task held. ``--csv FILE`` writes every step of the episode instead.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+
+import evaluate
+import gymnasium as gym
+import numpy as np
+import torch
+import train
+
+import littledog
+
+COLUMNS = ["t", "leg", "swinging", "contacts", "margin_m", "height_m", "roll_deg", "pitch_deg"]
+
+
+def roll_pitch(q) -> tuple[float, float]:
+    """Roll and pitch (degrees) of the quaternion (w, x, y, z)."""
+    w, x, y, z = (float(v) for v in q)
+    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
+    return float(np.degrees(roll)), float(np.degrees(pitch))
+
+
+def trace(run: Path, seed: int, overrides: dict) -> tuple[list[dict], bool]:
+    """Every step of the episode of ``seed``: the table's entries, and whether it fell."""
+    torch.set_num_threads(1)
+    config, model, norm = evaluate.load_run(run, overrides)
+    env = gym.make(config["env_id"], **config["env_kwargs"])
+    radius = littledog.Robot().foot_radius
+    obs, info = env.reset(seed=seed)
+    rows, fell = [], False
+    for _ in range(env.spec.max_episode_steps or 2000):
+        action, _ = model.predict(norm.normalize_obs(obs[None, :]), deterministic=True)
+        obs, _, terminated, truncated, info = env.step(action[0])
+        roll, pitch = roll_pitch(obs[1:5])
+        gaps = [100 * (z - radius - env.unwrapped.ground_height(x, y)) for x, y, z in info["feet"]]
+        rows.append(
+            {
+                "t": info["time"],
+                "leg": info["swing_leg"],
+                "swinging": bool(info["swinging"]),
+                "contacts": "".join("1" if c else "0" for c in info["contacts"]),
+                "margin_m": info["stability_margin"],
+                "height_m": float(obs[0]),
+                "roll_deg": roll,
+                "pitch_deg": pitch,
+                **{f"{leg}_gap_cm": g for leg, g in zip(evaluate.LEGS, gaps, strict=True)},
+                "limited": info["limit_activations"],
+            }
+        )
+        if terminated or truncated:
+            fell = bool(terminated)
+            break
+    return rows, fell
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("run", type=Path)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--last", type=float, default=1.0, help="seconds before the end shown")
+    p.add_argument("--every", type=int, default=3, help="show every N-th step")
+    p.add_argument("--csv", type=Path, default=None, help="write every step here instead")
+    p.add_argument(
+        "--env-kwarg",
+        action="append",
+        type=train.key_value,
+        default=[],
+        metavar="KEY=VALUE",
+        help="override an environment argument of the run (as evaluate.py)",
+    )
+    args = p.parse_args(argv)
+    overrides = dict(args.env_kwarg)
+    rows, fell = trace(args.run, args.seed, overrides)
+    if args.csv:
+        with args.csv.open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+            w.writerows(rows)
+        print(f"wrote {len(rows)} steps to {args.csv}")
+        return 0
+    end = rows[-1]["t"]
+    print(f"seed {args.seed}: {'fell' if fell else 'did not fall'} at {end:.2f} s")
+    print("    t  leg  feet  margin  height  roll pitch   FL    FR    HL    HR  limited")
+    for r in rows[:: args.every]:
+        if r["t"] < end - args.last:
+            continue
+        gaps = " ".join(f"{r[f'{leg}_gap_cm']:5.1f}" for leg in evaluate.LEGS)
+        print(
+            f"{r['t']:5.2f}  {r['leg']}{'*' if r['swinging'] else ' '} {r['contacts']} "
+            f"{r['margin_m']:+.3f}  {r['height_m']:.3f} {r['roll_deg']:5.0f} {r['pitch_deg']:5.0f}"
+            f" {gaps}  {r['limited']}"
+        )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
