@@ -31,8 +31,11 @@ import pytest
 
 RAY = str(Path(sys.executable).with_name("ray"))
 #: How long a node may take to join, and a `ray start` to stop after SIGTERM, s.
-START_TIMEOUT_S = 90
+START_TIMEOUT_S = 180
 STOP_TIMEOUT_S = 60
+#: How long one driver may take to connect and list the nodes before it counts as "not up
+#: yet", s.
+PROBE_TIMEOUT_S = 30
 
 
 def _free_port() -> int:
@@ -53,12 +56,21 @@ def _start(args: list[str], log: Path) -> subprocess.Popen:
 
 
 def _nodes(address: str) -> list[dict]:
-    """The cluster's live nodes, asked of a fresh driver process (this one stays out of Ray)."""
+    """The cluster's live nodes, asked of a fresh driver process (this one stays out of Ray);
+    none while the head cannot be reached yet. A driver started while the head was still
+    coming up has hung in ``ray.init`` for a whole minute (a CI run on this machine): after
+    :data:`PROBE_TIMEOUT_S` that counts as not up yet, and the caller asks again until its own
+    deadline."""
     code = (
         f"import json, ray; ray.init(address={address!r}, log_to_driver=False); "
         "print(json.dumps([n for n in ray.nodes() if n['Alive']], default=str))"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    try:
+        out = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, timeout=PROBE_TIMEOUT_S
+        )
+    except subprocess.TimeoutExpired:
+        return []
     return json.loads(out.stdout.strip().splitlines()[-1]) if out.returncode == 0 else []
 
 
