@@ -84,14 +84,16 @@ def test_action_change_is_the_mean_absolute_step_of_the_action():
 
 def test_touchdown_slide_is_the_foot_travel_after_it_lands():
     """A foot that lands and then slides 3 cm, and one that stays put: median 1.5 cm, and
-    the 90th percentile near the larger; a touch-down too close to the end is not counted."""
+    the 90th percentile near the larger; a touch-down too close to the end is not counted,
+    nor a swing that ends with the foot in the air."""
 
-    def episode(slide: float) -> dict:
+    def episode(slide: float, down: bool = True) -> dict:
         rows = []
         for k in range(30):
             feet = np.zeros((4, 3))
             feet[1, 0] = 0.0 if k <= 5 else slide  # FR lands at step 5, then slides
-            rows.append({"swinging": k < 5, "swing_leg": "FR", "feet": feet})
+            contacts = np.array([True, k >= 5 and down, True, True])
+            rows.append({"swinging": k < 5, "swing_leg": "FR", "feet": feet, "contacts": contacts})
         return {"rows": rows, "dt": 0.01}
 
     m = evaluate.touchdown_slide([episode(0.03), episode(0.0)])
@@ -99,10 +101,9 @@ def test_touchdown_slide_is_the_foot_travel_after_it_lands():
     assert 0.015 < m["touchdown_slide_p90_m"] <= 0.03
     late = episode(0.03)
     late["rows"] = late["rows"][:20]  # fewer than 0.2 s after the touch-down
-    assert evaluate.touchdown_slide([late]) == {
-        "touchdown_slide_m": 0.0,
-        "touchdown_slide_p90_m": 0.0,
-    }
+    none = {"touchdown_slide_m": 0.0, "touchdown_slide_p90_m": 0.0}
+    assert evaluate.touchdown_slide([late]) == none
+    assert evaluate.touchdown_slide([episode(0.03, down=False)]) == none
 
 
 def test_trace_follows_an_episode_to_its_fall():

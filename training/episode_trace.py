@@ -26,10 +26,6 @@ import numpy as np
 import torch
 import train
 
-import littledog
-
-COLUMNS = ["t", "leg", "swinging", "contacts", "margin_m", "height_m", "roll_deg", "pitch_deg"]
-
 
 def roll_pitch(q) -> tuple[float, float]:
     """Roll and pitch (degrees) of the quaternion (w, x, y, z)."""
@@ -40,18 +36,17 @@ def roll_pitch(q) -> tuple[float, float]:
 
 
 def trace(run: Path, seed: int, overrides: dict) -> tuple[list[dict], bool]:
-    """Every step of the episode of ``seed``: the table's entries, and whether it fell."""
+    """Every step of the episode of ``seed`` (``evaluate.run_episode``'s): the table's
+    entries, and whether it fell."""
     torch.set_num_threads(1)
     config, model, norm = evaluate.load_run(run, overrides)
     env = gym.make(config["env_id"], **config["env_kwargs"])
-    radius = littledog.Robot().foot_radius
-    obs, info = env.reset(seed=seed)
-    rows, fell = [], False
-    for _ in range(env.spec.max_episode_steps or 2000):
-        action, _ = model.predict(norm.normalize_obs(obs[None, :]), deterministic=True)
-        obs, _, terminated, truncated, info = env.step(action[0])
-        roll, pitch = roll_pitch(obs[1:5])
-        gaps = [100 * (z - radius - env.unwrapped.ground_height(x, y)) for x, y, z in info["feet"]]
+    ep = evaluate.run_episode(
+        env, model, norm, seed, record=False, max_steps=env.spec.max_episode_steps or 2000
+    )
+    rows = []
+    for info in ep["rows"]:
+        roll, pitch = roll_pitch(info["orientation"])
         rows.append(
             {
                 "t": info["time"],
@@ -59,17 +54,17 @@ def trace(run: Path, seed: int, overrides: dict) -> tuple[list[dict], bool]:
                 "swinging": bool(info["swinging"]),
                 "contacts": "".join("1" if c else "0" for c in info["contacts"]),
                 "margin_m": info["stability_margin"],
-                "height_m": float(obs[0]),
+                "height_m": info["body_height"],
                 "roll_deg": roll,
                 "pitch_deg": pitch,
-                **{f"{leg}_gap_cm": g for leg, g in zip(evaluate.LEGS, gaps, strict=True)},
+                **{
+                    f"{leg}_gap_cm": 100 * g
+                    for leg, g in zip(evaluate.LEGS, info["foot_gaps"], strict=True)
+                },
                 "limited": info["limit_activations"],
             }
         )
-        if terminated or truncated:
-            fell = bool(terminated)
-            break
-    return rows, fell
+    return rows, ep["fell"]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -74,6 +74,10 @@ def load_run(run: Path, overrides: dict | None = None):
 
 
 def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
+    """One deterministic episode: its steps' ``info`` with, added, the clipped ``action``, the
+    observed ``body_height`` and ``orientation`` (w, x, y, z), each foot's ``foot_gaps`` (its
+    lowest point above the ground under its centre, m) and, in a swing, the swing foot's
+    ``swing_gap``."""
     obs, info = env.reset(seed=seed)
     terrain = env.unwrapped.terrain_map()
     foot_radius = littledog.Robot().foot_radius
@@ -85,9 +89,13 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
         action, _ = model.predict(norm.normalize_obs(obs[None, :]), deterministic=True)
         obs, _, terminated, truncated, info = env.step(action[0])
         info["action"] = np.clip(action[0], -1.0, 1.0)
+        info["body_height"] = float(obs[0])
+        info["orientation"] = obs[1:5].astype(np.float64)
+        info["foot_gaps"] = np.array(
+            [z - foot_radius - env.unwrapped.ground_height(x, y) for x, y, z in info["feet"]]
+        )
         if info["swinging"]:
-            x, y, z = info["feet"][LEGS.index(info["swing_leg"])]
-            info["swing_gap"] = z - foot_radius - env.unwrapped.ground_height(x, y)
+            info["swing_gap"] = info["foot_gaps"][LEGS.index(info["swing_leg"])]
         rows.append(info)
         if record and k % 4 == 0:
             frames.append(env.render())
@@ -239,13 +247,16 @@ TOUCHDOWN_WINDOW_S = 0.2
 def touchdown_slide(episodes) -> dict:
     """How far a foot slides horizontally in the :data:`TOUCHDOWN_WINDOW_S` after the
     touch-down that ended its swing (median and 90th percentile over every touch-down followed
-    by that long an episode): 0 for a foot that stays where it lands."""
+    by that long an episode; a swing that timed out with the foot in the air is not one): 0
+    for a foot that stays where it lands."""
     slides = []
     for ep in episodes:
         rows, window = ep["rows"], int(round(TOUCHDOWN_WINDOW_S / ep["dt"]))
         for k in range(1, len(rows) - window):
             if rows[k - 1]["swinging"] and not rows[k]["swinging"]:
                 i = LEGS.index(rows[k - 1]["swing_leg"])
+                if not rows[k]["contacts"][i]:
+                    continue
                 moved = rows[k + window]["feet"][i][:2] - rows[k]["feet"][i][:2]
                 slides.append(float(np.linalg.norm(moved)))
     if not slides:

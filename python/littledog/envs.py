@@ -102,10 +102,11 @@ class CrawlEnv(gym.Env):
     touch-down is at 0.1 s), whatever action 5 asks. With ``swing_lift_margin`` = m a four-foot
     phase lasts until the COM's static stability margin in the coming three-foot triangle is
     at least m (and at most 0.8 s beyond its 0.1 s), so a foot lifts only over a stable
-    support. With ``com_guard_margin`` = m, the part of the COM command (actions 0–1) that
-    would take the COM target nearer than m to an edge of the support polygon (the four feet,
-    or the three stance feet during a swing) is removed, and a target nearer than m is sent
-    back in at the shortfall over 0.2 s (at most 10 cm/s): the paper's proposed stability
+    support. With ``com_guard_margin`` = m, the COM command (actions 0–1) may bring the COM no
+    nearer than m to an edge of the support polygon (the four feet, or the three stance feet
+    during a swing): its speed towards each edge is at most the COM's distance from that
+    limit over 0.2 s, a COM beyond it is sent back in at the shortfall over 0.2 s (at most
+    10 cm/s), and the COM target is kept inside it. This is the paper's proposed stability
     potential with a flat region.
 
     ## Observation Space

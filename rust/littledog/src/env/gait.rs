@@ -48,9 +48,10 @@ pub struct GaitOptions {
     /// feet with the COM on the triangle's edge, leaning on the dragged foot on flat ground
     /// and tipping over on rocks.
     pub lift_margin: Option<f64>,
-    /// COM guard ([`crate::com_guard`]): the COM command may not take the COM target nearer
-    /// than this to the edges of the support polygon (the four feet in a shift, the three
-    /// stance feet in a swing), m, and a target nearer is sent back in. Default `None` (off:
+    /// COM guard ([`crate::com_guard`]): the COM command may bring the COM no nearer than
+    /// this to the edges of the support polygon (the four feet in a shift, the three stance
+    /// feet in a swing), m: its velocity is damped before that limit, a COM beyond it is sent
+    /// back in, and the COM target is kept inside it. Default `None` (off:
     /// the COM command as the policy gives it). Project choice for rough ground, after the
     /// paper's proposed stability potential with a flat region: the policies let the COM
     /// drift out of the triangle during swings, or past the front feet while a lift-off
