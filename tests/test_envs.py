@@ -89,6 +89,37 @@ def test_info_holds_the_documented_entries_and_agrees_with_the_observation():
     assert history[0]["live"]["feet"] is not history[1]["live"]["feet"]
 
 
+def test_fall_cause_names_the_criterion_the_state_fails():
+    """``info["fall_cause"]`` is "" on every step that goes on (whose observed tilt and height
+    must then pass), and on the step that ends an episode the first criterion the state fails
+    in the documented order: "contact" (the body or a knee on the ground, which the
+    observation does not show), else the tilt (from the observed quaternion) above 0.7 rad,
+    else the body (observation 0) below 7 cm. Full-speed COM pushes topple the robot."""
+    causes = []
+    for seed, push in enumerate([[1, 1, 0], [-1, -1, -1], [1, -1, 1], [0, 1, -1]]):
+        env = CrawlEnv()
+        obs, info = env.reset(seed=seed)
+        assert info["fall_cause"] == ""
+        for _ in range(600):
+            obs, _, term, _, info = env.step(np.array(push + [0, 0, 0], dtype=float))
+            w, x, y, z = obs[1:5].astype(np.float64)
+            tilt = np.arccos(np.clip(1 - 2 * (x * x + y * y), -1, 1))
+            low = obs[0] < 0.07
+            if not term:
+                assert info["fall_cause"] == "" and tilt <= 0.7 + 1e-6 and not low
+                continue
+            cause = info["fall_cause"]
+            if cause == "tilt":
+                assert tilt > 0.7 - 1e-6
+            elif cause == "height":
+                assert low and tilt <= 0.7 + 1e-6
+            else:
+                assert cause == "contact", cause
+            causes.append(cause)
+            break
+    assert len(causes) >= 3, causes
+
+
 @pytest.mark.parametrize("env_id", IDS)
 def test_same_seed_same_actions_same_run(env_id):
     a, b = gym.make(env_id), gym.make(env_id)
@@ -249,6 +280,60 @@ def test_swing_lift_off_raises_the_foot_against_the_action():
     # The servos lag their targets, so the foot reaches about half the lift-off height.
     assert height_after_lift_off(swing_lift_height=0.04) > 0.015
     assert height_after_lift_off() < 0.003
+
+
+def test_touch_down_search_lowers_a_hovering_swing_foot_onto_the_ground():
+    """A policy that shifts the COM into the coming triangle, lifts the swing foot and then
+    leaves it where it is: without ``swing_touchdown_speed`` its swing ends at the 0.8 s
+    timeout with the foot still about 3 cm up (its height from ``info["feet"]`` over the
+    flat ground z = 0); with a search at 0.2 m/s the swing goes on past 0.8 s and ends within
+    the search's 0.4 s with the foot on the ground, having come down from its highest point
+    at about the search speed."""
+    radius = littledog.Robot().foot_radius
+
+    def first_swing(**kwargs):
+        env = CrawlEnv(swing_lift_height=0.04, swing_lift_margin=0.02, **kwargs)
+        _, info = env.reset(seed=3)
+        while not info["swinging"]:
+            # COM forward and left, away from HR, the first swing foot.
+            _, _, term, _, info = env.step(np.array([0.4, 0.6, 0, 0, 0, 0]))
+        leg = ["FL", "FR", "HL", "HR"].index(info["swing_leg"])
+        heights = []
+        while info["swinging"]:
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            heights.append(info["feet"][leg][2] - radius)
+        return len(heights) * env.unwrapped.dt, np.array(heights)
+
+    t_off, h_off = first_swing()
+    assert t_off == pytest.approx(0.8)
+    assert h_off[-1] > 0.02
+    t_on, h_on = first_swing(swing_touchdown_speed=0.2)
+    assert 0.8 < t_on <= 0.8 + 0.4 + 1e-9
+    assert h_on[-1] < 0.003
+    # Until the timeout the two swings are the same; in the search the foot comes down.
+    np.testing.assert_array_equal(h_on[:80], h_off)
+    top = 80 + int(np.argmax(h_on[80:]))
+    speed = (h_on[top] - h_on[-1]) / ((len(h_on) - 1 - top) * 0.01)
+    assert 0.1 < speed < 0.3, speed
+
+
+def test_com_velocity_scale_sets_the_com_speed_of_a_full_action():
+    """A full sideways COM action moves the COM at about the scale given (measured from
+    ``info["com_position"]`` over a four-foot phase held by the lift-off gate)."""
+
+    def lateral_speed(**kwargs):
+        env = CrawlEnv(swing_lift_margin=0.1, **kwargs)
+        _, info = env.reset(seed=0)
+        y0 = info["com_position"][1]
+        for _ in range(20):
+            _, _, term, _, info = env.step(np.array([0, 1.0, 0, 0, 0, 0]))
+            assert not term and not info["swinging"]
+        return (info["com_position"][1] - y0) / (20 * env.unwrapped.dt)
+
+    slow, fast = lateral_speed(), lateral_speed(com_velocity_scale=(0.15, 0.2, 0.05))
+    assert slow == pytest.approx(0.10, rel=0.3)
+    assert fast == pytest.approx(0.20, rel=0.3)
 
 
 def _triangle_margin(points: np.ndarray, p: np.ndarray) -> float:
@@ -454,6 +539,12 @@ def test_step_before_reset_and_after_close():
         ({"swing_lift_margin": 0.5}, "swing_lift_margin"),
         ({"com_guard_margin": -0.01}, "com_guard_margin"),
         ({"com_guard_margin": 0.5}, "com_guard_margin"),
+        ({"swing_touchdown_speed": -0.1}, "swing_touchdown_speed"),
+        ({"swing_touchdown_speed": float("nan")}, "swing_touchdown_speed"),
+        ({"com_velocity_scale": (0.1, 0.1)}, "com_velocity_scale"),
+        ({"com_velocity_scale": (0.1, -0.1, 0.0)}, "com_velocity_scale"),
+        ({"com_velocity_scale": (0.1, float("inf"), 0.0)}, "com_velocity_scale"),
+        ({"com_velocity_scale": 0.1}, "com_velocity_scale"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

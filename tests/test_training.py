@@ -116,6 +116,8 @@ def test_trace_follows_an_episode_to_its_fall():
     policy = Path(__file__).resolve().parents[1] / "policies" / "crawl-hybrid"
     rows, fell = episode_trace.trace(policy, 1000, {"terrain": "rough", "terrain_difficulty": 0.4})
     assert fell and len(rows) < 2000
+    assert rows[-1]["fall_cause"] in ("contact", "tilt", "height")
+    assert all(r["fall_cause"] == "" for r in rows[:-1])
     assert np.allclose(np.diff([r["t"] for r in rows]), 0.01)
     rows, fell = episode_trace.trace(policy, 0, {})
     assert not fell and len(rows) == 2000

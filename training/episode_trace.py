@@ -62,6 +62,7 @@ def trace(run: Path, seed: int, overrides: dict) -> tuple[list[dict], bool]:
                     for leg, g in zip(evaluate.LEGS, info["foot_gaps"], strict=True)
                 },
                 "limited": info["limit_activations"],
+                "fall_cause": info["fall_cause"],
             }
         )
     return rows, ep["fell"]
@@ -93,7 +94,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"wrote {len(rows)} steps to {args.csv}")
         return 0
     end = rows[-1]["t"]
-    print(f"seed {args.seed}: {'fell' if fell else 'did not fall'} at {end:.2f} s")
+    how = f"fell ({rows[-1]['fall_cause']})" if fell else "did not fall"
+    print(f"seed {args.seed}: {how} at {end:.2f} s")
     print("    t  leg  feet  margin  height  roll pitch   FL    FR    HL    HR  limited")
     for r in rows[:: args.every]:
         if r["t"] < end - args.last:

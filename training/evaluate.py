@@ -6,7 +6,8 @@ Usage::
 
 RUN is a ``training/train.py`` run (stable-baselines3) or a ``training/rllib_train.py`` run (Ray
 RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's environment
-for at most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls, mean
+for at most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls (and
+how many of each ``info["fall_cause"]``), mean
 forward speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor,
 stride frequency, mean and minimum stability margin, swing-foot clearance (mean and 90th
 percentile) and the fraction of swing steps whose foot is on the ground, cost of transport
@@ -32,6 +33,7 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
+from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -168,6 +170,9 @@ def metrics(episodes, mass_kg: float) -> dict:
     return {
         "episodes": len(episodes),
         "falls": falls,
+        "fall_causes": dict(
+            sorted(Counter(ep["rows"][-1]["fall_cause"] for ep in episodes if ep["fell"]).items())
+        ),
         "mean_forward_speed_cm_s": 100 * speed,
         "mean_forward_speed_body_lengths_s": speed / BODY_LENGTH_M,
         "mean_distance_m": float(np.mean(distances)),
@@ -186,6 +191,7 @@ def metrics(episodes, mass_kg: float) -> dict:
             {
                 "seed": ep["seed"],
                 "fell": ep["fell"],
+                "fall_cause": ep["rows"][-1]["fall_cause"] if ep["fell"] else "",
                 "seconds": len(ep["rows"]) * ep["dt"],
                 "forward_speed_cm_s": 100 * v,
             }

@@ -96,6 +96,8 @@ class CrawlEnv(gym.Env):
     | 4 | swing-foot velocity left (ignored during four-foot phases) | 0.3 | m/s |
     | 5 | swing-foot velocity up (ignored during four-foot phases) | 0.5 | m/s |
 
+    ``com_velocity_scale`` sets the scales of actions 0–2 (the defaults above).
+
     The desired COM and swing-foot positions integrate these velocities and may lead the
     measured ones by at most 2 cm. With ``swing_lift_height`` = h > 0 the swing foot's upward
     velocity is at least h / 0.1 s for the first 0.1 s of a swing (a lift-off; the earliest
@@ -107,7 +109,10 @@ class CrawlEnv(gym.Env):
     during a swing): its speed towards each edge is at most the COM's distance from that
     limit over 0.2 s, a COM beyond it is sent back in at the shortfall over 0.2 s (at most
     10 cm/s), and the COM target is kept inside it. This is the paper's proposed stability
-    potential with a flat region.
+    potential with a flat region. With ``swing_touchdown_speed`` = v > 0, a swing whose foot
+    is still in the air at its 0.8 s timeout goes on for up to 0.4 s more, the foot lowered
+    straight down at v whatever actions 3–5 ask, until it touches the ground (a touch-down
+    search).
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -171,6 +176,7 @@ class CrawlEnv(gym.Env):
     | ``feet`` | ndarray (4, 3) float64 | foot positions, world frame, m |
     | ``limit_activations`` | int | joints whose position-limit task was active this step |
     | ``diverged`` | bool | the simulation blew up (the episode ends) |
+    | ``fall_cause`` | str | why the episode ended (Episode End), else ``""`` |
 
     ## Starting State
     The home standing pose plus uniform noise of ±``reset_noise_scale`` rad on every joint,
@@ -180,8 +186,10 @@ class CrawlEnv(gym.Env):
     ## Episode End
     Terminates when the robot falls (tilt above 40°, body below 7 cm above the local ground,
     or the body or a knee touching the ground) or the simulation diverges
-    (``info["diverged"]``). Truncates after ``max_episode_steps`` = 2000 steps (20 s at
-    100 Hz) when made with ``gymnasium.make``.
+    (``info["diverged"]``); ``info["fall_cause"]`` says which: ``"contact"`` (the body or a
+    knee touched the ground), ``"tilt"``, ``"height"``, ``"ik"`` (the IK could not be
+    solved) or ``"diverged"``. Truncates after
+    ``max_episode_steps`` = 2000 steps (20 s at 100 Hz) when made with ``gymnasium.make``.
 
     ## Arguments
     | Argument | Default | Meaning |
@@ -210,6 +218,8 @@ class CrawlEnv(gym.Env):
     | ``swing_lift_height`` | 0.0 | lift-off height in a swing's first 0.1 s (m, ≤ 0.1; 0: off) |
     | ``swing_lift_margin`` | None | COM margin (m) in the next triangle a lift-off waits for |
     | ``com_guard_margin`` | None | COM margin (m) in the support polygon the COM command keeps |
+    | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
+    | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -269,7 +279,9 @@ class CrawlEnv(gym.Env):
       ``info["reward_slip"]``, ``info["reward_swing_contact"]``, a swing lift-off
       (``swing_lift_height``, 0 by default: the swing as it was) and a lift-off gate on the
       stability margin (``swing_lift_margin``, off by default); then a COM guard
-      (``com_guard_margin``, off by default).
+      (``com_guard_margin``, off by default); then a touch-down search
+      (``swing_touchdown_speed``, off by default), the COM action's scale as an argument
+      (``com_velocity_scale``, the same default) and ``info["fall_cause"]``.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -300,6 +312,8 @@ class CrawlEnv(gym.Env):
         swing_lift_height: float = _D["swing_lift_height"],
         swing_lift_margin: float | None = _D["swing_lift_margin"],
         com_guard_margin: float | None = _D["com_guard_margin"],
+        com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
+        swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         action_rate_cost_weight: float = _D["action_rate_cost_weight"],
         render_mode: str | None = None,
@@ -542,7 +556,7 @@ class CrawlVectorEnv(VectorEnv):
         every = np.ones(self.num_envs, dtype=bool)
         for key in keys:
             value = out[key]
-            infos[key] = np.asarray(value) if key == "swing_leg" else value
+            infos[key] = np.asarray(value) if key in ("swing_leg", "fall_cause") else value
             infos[f"_{key}"] = every.copy()
         return infos
 

@@ -48,6 +48,21 @@ fn flag(name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
         .map_err(|_| invalid(name, format!("must be a bool, got {v}")))
 }
 
+/// Three real numbers (a list, tuple or array of them).
+fn triple(name: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+    let items: Vec<Bound<'_, PyAny>> = v
+        .try_iter()
+        .and_then(|it| it.collect())
+        .map_err(|_| invalid(name, format!("must be three real numbers, got {v}")))?;
+    match items.as_slice() {
+        [a, b, c] => Ok([real(name, a)?, real(name, b)?, real(name, c)?]),
+        _ => Err(invalid(
+            name,
+            format!("must be three real numbers, got {v}"),
+        )),
+    }
+}
+
 /// A (lo, hi) pair of real numbers, or None.
 fn range(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Option<(f64, f64)>> {
     if v.is_none() {
@@ -141,8 +156,9 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
-/// `lift_height`, `lift_margin` and `com_margin` (Python's `swing_lift_height`,
-/// `swing_lift_margin`, `com_guard_margin`) and the render options' `render.` prefix.
+/// `lift_height`, `lift_margin`, `com_margin` and `touchdown_speed` (Python's
+/// `swing_lift_height`, `swing_lift_margin`, `com_guard_margin`, `swing_touchdown_speed`), the
+/// COM's action scale `scale.com_velocity` (`com_velocity_scale`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
         Error::Invalid { what, reason } if what == "control_dt" => to_py(Error::invalid(
@@ -157,6 +173,12 @@ fn renamed(e: Error) -> PyErr {
         }
         Error::Invalid { what, reason } if what == "gait.com_margin" => {
             to_py(Error::invalid("com_guard_margin", reason))
+        }
+        Error::Invalid { what, reason } if what == "scale.com_velocity" => {
+            to_py(Error::invalid("com_velocity_scale", reason))
+        }
+        Error::Invalid { what, reason } if what == "gait.touchdown_speed" => {
+            to_py(Error::invalid("swing_touchdown_speed", reason))
         }
         Error::Invalid { what, reason } if what.starts_with("render.") => {
             to_py(Error::invalid(&what["render.".len()..], reason))
@@ -243,6 +265,8 @@ impl EnvArgs {
                             Some(real(name, &v)?)
                         }
                     }
+                    "com_velocity_scale" => o.scale.com_velocity = triple(name, &v)?,
+                    "swing_touchdown_speed" => o.gait.touchdown_speed = real(name, &v)?,
                     "swing_contact_cost_weight" => {
                         o.reward.swing_contact_cost_weight = real(name, &v)?
                     }
@@ -329,6 +353,11 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_lift_height", o.gait.lift_height)?;
     d.set_item("swing_lift_margin", o.gait.lift_margin)?;
     d.set_item("com_guard_margin", o.gait.com_margin)?;
+    d.set_item(
+        "com_velocity_scale",
+        pyo3::types::PyTuple::new(py, o.scale.com_velocity)?,
+    )?;
+    d.set_item("swing_touchdown_speed", o.gait.touchdown_speed)?;
     d.set_item("swing_contact_cost_weight", w.swing_contact_cost_weight)?;
     d.set_item("action_rate_cost_weight", w.action_rate_cost_weight)?;
     d.set_item("width", r.width)?;

@@ -2,6 +2,7 @@
 //! for the Python wrappers in `littledog.envs` and `littledog.sb3`. Conversions and errors only;
 //! batched steps release the GIL.
 
+use littledog::cases::FallCause;
 use littledog::env::{AutoReset, CrawlBatch, CrawlEnv, RewardTerms, StepInfo};
 use littledog::model::Leg;
 use littledog::render::{RenderOptions, Renderer};
@@ -19,7 +20,7 @@ use crate::convert::{real_array, to_py};
 /// with every one of them (values None) that each step copies.
 struct InfoKeys {
     terms: [Py<PyString>; RewardTerms::NAMES.len()],
-    facts: [Py<PyString>; 13],
+    facts: [Py<PyString>; StepInfo::NAMES.len()],
     template: Py<PyDict>,
 }
 
@@ -320,7 +321,7 @@ impl PyCrawlEnv {
     fn fill_info(&self, d: &Bound<'_, PyDict>, arrays: InfoArrays<'_>) -> PyResult<()> {
         let py = d.py();
         let i = self.inner.info();
-        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged] =
+        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause] =
             &info_keys(py).facts;
         d.set_item(swing_leg, leg_name(py, i.swing_leg))?;
         d.set_item(swinging, i.swinging)?;
@@ -332,6 +333,7 @@ impl PyCrawlEnv {
         d.set_item(power, i.mechanical_power)?;
         d.set_item(limits, i.limit_activations)?;
         d.set_item(diverged, i.diverged)?;
+        d.set_item(fall_cause, fall_name(i.fall_cause))?;
         // SAFETY: the arrays were created by `InfoArrays::new`, are contiguous, and nothing
         // else refers to them yet.
         unsafe {
@@ -504,12 +506,12 @@ impl PyCrawlBatch {
 }
 
 /// The gait and body facts of every environment into `d`, one array (or list, for
-/// `swing_leg`) per [`StepInfo::NAMES`] key.
+/// `swing_leg` and `fall_cause`) per [`StepInfo::NAMES`] key.
 fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
     let py = d.py();
     let n = infos.len();
     let reals = |f: fn(&StepInfo) -> f64| PyArray1::from_vec(py, infos.iter().map(f).collect());
-    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged] =
+    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause] =
         StepInfo::NAMES;
     let legs: Vec<&str> = infos.iter().map(|i| i.swing_leg.name()).collect();
     d.set_item(swing_leg, legs)?;
@@ -538,5 +540,12 @@ fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
     d.set_item(limits, PyArray1::from_vec(py, l))?;
     let dv: Vec<bool> = infos.iter().map(|i| i.diverged).collect();
     d.set_item(diverged, flags(py, &dv))?;
+    let causes: Vec<&str> = infos.iter().map(|i| fall_name(i.fall_cause)).collect();
+    d.set_item(fall_cause, causes)?;
     Ok(())
+}
+
+/// `info["fall_cause"]`: the cause's name, or "" while the episode goes on.
+fn fall_name(cause: Option<FallCause>) -> &'static str {
+    cause.map_or("", FallCause::name)
 }

@@ -13,4 +13,4 @@ pub mod trajectory;
 
 pub use conditions::Conditions;
 pub use plan::{Case, CaseParameters};
-pub use run::{replay_case, run_case, FallCriteria, Metrics, RunOptions, RunResult};
+pub use run::{replay_case, run_case, FallCause, FallCriteria, Metrics, RunOptions, RunResult};

@@ -44,12 +44,52 @@ impl Default for FallCriteria {
     }
 }
 
+/// Why an episode (or a case run) ended in a fall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FallCause {
+    /// The body box or a knee touched the ground.
+    Contact,
+    /// The body tilted beyond [`FallCriteria::max_tilt`].
+    Tilt,
+    /// The body sank below [`FallCriteria::min_height`] above the local ground.
+    Height,
+    /// The inverse kinematics could not be solved (a degenerate stance, singular Jacobians).
+    Ik,
+    /// The simulation blew up (non-finite or absurd values).
+    Diverged,
+}
+
+impl FallCause {
+    /// Public name (the Python `info["fall_cause"]`).
+    pub fn name(self) -> &'static str {
+        match self {
+            FallCause::Contact => "contact",
+            FallCause::Tilt => "tilt",
+            FallCause::Height => "height",
+            FallCause::Ik => "ik",
+            FallCause::Diverged => "diverged",
+        }
+    }
+}
+
 impl FallCriteria {
     /// Whether `state` is a fall: too tilted, too low, or a non-foot part touching the ground.
     pub fn fell(&self, state: &SimState) -> bool {
-        state.non_foot_contact
-            || state.tilt() > self.max_tilt
-            || state.body_height() < self.min_height
+        self.cause(state).is_some()
+    }
+
+    /// Which of the criteria `state` fails, if any; a contact first, then the tilt, then the
+    /// height (a toppling body usually fails all three, in that order).
+    pub fn cause(&self, state: &SimState) -> Option<FallCause> {
+        if state.non_foot_contact {
+            Some(FallCause::Contact)
+        } else if state.tilt() > self.max_tilt {
+            Some(FallCause::Tilt)
+        } else if state.body_height() < self.min_height {
+            Some(FallCause::Height)
+        } else {
+            None
+        }
     }
 }
 
@@ -352,5 +392,58 @@ fn measure(plan: &Plan, series: &[Record], settled: &SimState, fall_time: f64, d
         limit_activations: window.iter().map(|r| r.limited).sum(),
         speed_limited_steps: window.iter().filter(|r| r.speed_limited).count(),
         measured_s: window.len() as f64 * dt,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_fall_names_the_first_criterion_the_state_fails() {
+        let f = FallCriteria::default();
+        let standing = SimState {
+            base_position: Vector3::new(0.0, 0.0, 0.14),
+            ..SimState::default()
+        };
+        assert_eq!(f.cause(&standing), None);
+        // 0.8 rad of roll (beyond 0.7), 5 cm up (below 7 cm), a knee down: each alone, then
+        // together, where the contact comes first and the tilt before the height.
+        let tilted = SimState {
+            base_orientation: UnitQuaternion::from_euler_angles(0.8, 0.0, 0.0),
+            ..standing.clone()
+        };
+        let low = SimState {
+            base_position: Vector3::new(0.0, 0.0, 0.05),
+            ..standing.clone()
+        };
+        let touching = SimState {
+            non_foot_contact: true,
+            ..standing.clone()
+        };
+        assert_eq!(f.cause(&tilted), Some(FallCause::Tilt));
+        assert_eq!(f.cause(&low), Some(FallCause::Height));
+        assert_eq!(f.cause(&touching), Some(FallCause::Contact));
+        let all = SimState {
+            non_foot_contact: true,
+            ..SimState {
+                base_position: low.base_position,
+                ..tilted.clone()
+            }
+        };
+        assert_eq!(f.cause(&all), Some(FallCause::Contact));
+        let tilted_and_low = SimState {
+            base_position: low.base_position,
+            ..tilted
+        };
+        assert_eq!(f.cause(&tilted_and_low), Some(FallCause::Tilt));
+        // The height is above the local ground: 5 cm above a 9 cm rock is 14 cm up in the world.
+        let on_a_rock = SimState {
+            base_position: Vector3::new(0.0, 0.0, 0.14),
+            ground_height: 0.09,
+            ..SimState::default()
+        };
+        assert_eq!(f.cause(&on_a_rock), Some(FallCause::Height));
+        assert!(f.fell(&on_a_rock) && !f.fell(&standing));
     }
 }

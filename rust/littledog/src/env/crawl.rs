@@ -21,6 +21,7 @@ use super::options::{ActionMode, EnvOptions};
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
+use crate::cases::FallCause;
 use crate::com_guard::{clamp_point, guard_velocity};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
@@ -110,6 +111,8 @@ pub struct StepOutcome {
     /// The simulation or the IK blew up (non-finite or absurd values, or an IK step that could
     /// not be solved); implies `terminated`.
     pub diverged: bool,
+    /// Why the episode ended, when it did (`terminated`).
+    pub fall: Option<FallCause>,
     /// A swing ended this step, and how.
     pub swing_end: Option<SwingEnd>,
     /// Joints held by the limit task this step.
@@ -315,6 +318,7 @@ impl CrawlEnv {
             feet: s.feet,
             limit_activations: last.map_or(0, |o| o.limit_activations),
             diverged: last.is_some_and(|o| o.diverged),
+            fall_cause: last.and_then(|o| o.fall),
         }
     }
 
@@ -461,9 +465,16 @@ impl CrawlEnv {
         let after = self.sim.state();
         // A blow-up: non-finite or absurd state, or IK that could not be solved (degenerate
         // stance or singular Jacobians).
-        let diverged = after.diverged || !state_is_sane(after) || actuation.ik_failed;
-        let fell = self.options.fall.fell(after) || actuation.ik_failed;
-        let terminated = fell || diverged;
+        let blew_up = after.diverged || !state_is_sane(after);
+        let diverged = blew_up || actuation.ik_failed;
+        let fall = if blew_up {
+            Some(FallCause::Diverged)
+        } else if actuation.ik_failed {
+            Some(FallCause::Ik)
+        } else {
+            self.options.fall.cause(after)
+        };
+        let terminated = fall.is_some();
         self.last_margin = if diverged { 0.0 } else { self.margin() };
         let terms = if diverged {
             RewardTerms::default()
@@ -477,6 +488,7 @@ impl CrawlEnv {
             terms,
             terminated,
             diverged,
+            fall,
             swing_end,
             limit_activations: actuation.limit_activations,
         };
@@ -599,6 +611,10 @@ impl CrawlEnv {
             let lift = self.options.gait.lift_speed(self.gait.elapsed());
             if lift > 0.0 {
                 v.z = v.z.max(lift);
+            }
+            if let Some(down) = self.gait.search_speed() {
+                // The touch-down search (`GaitOptions::touchdown_speed`): straight down.
+                v = Vector3::new(0.0, 0.0, -down);
             }
             let measured = s.feet[self.gait.leg().index()];
             Self::advance(&mut self.swing_target, &v, &measured, dt, sc.target_lead);

@@ -7,7 +7,9 @@
 //! - **Shift** (four feet down): lasts `shift_s`; then the next foot lifts.
 //! - **Swing** (three feet down): ends at touch-down — the swing foot touches the ground after
 //!   having left it and after at least `min_swing_s` — or at the timeout `max_swing_s`,
-//!   whichever comes first; then the next shift starts.
+//!   whichever comes first; then the next shift starts. With a touch-down search
+//!   ([`GaitOptions::touchdown_speed`]) a swing whose foot is still in the air at the timeout
+//!   goes on for up to [`TOUCHDOWN_SEARCH_S`], the foot lowered straight down, until it lands.
 //!
 //! The progress of a phase is its elapsed time over its nominal length (`shift_s`, or
 //! `max_swing_s` for a swing), in [0, 1].
@@ -18,6 +20,12 @@ use crate::stance::StanceSet;
 
 /// The crawl order (lateral sequence).
 pub const CRAWL_ORDER: [Leg; 4] = [Leg::HR, Leg::FR, Leg::HL, Leg::FL];
+
+/// Longest touch-down search after a swing's timeout, s ([`GaitOptions::touchdown_speed`]).
+/// Project choice: at the 0.2 m/s the rough-ground policies use, 8 cm of descent, more than
+/// the foot's lift-off height, so that a foot that found no ground by then is over none it
+/// can reach.
+pub const TOUCHDOWN_SEARCH_S: f64 = 0.4;
 
 /// Phase durations, s.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,6 +65,15 @@ pub struct GaitOptions {
     /// drift out of the triangle during swings, or past the front feet while a lift-off
     /// waited, and tipped over the polygon's edge.
     pub com_margin: Option<f64>,
+    /// Touch-down search: a swing whose foot is still in the air at `max_swing_s` goes on for
+    /// up to [`TOUCHDOWN_SEARCH_S`], its foot lowered straight down at this speed (m/s, the
+    /// policy's swing action ignored), until it touches the ground; then the next shift
+    /// starts, as at any touch-down. Default 0 (off: the swing ends at the timeout wherever
+    /// the foot is). Project choice for rough ground, as a crawl controller's foot-placement
+    /// phase lowers the foot until it feels the ground: the policies' swings over rocks timed
+    /// out with the foot 2–4 cm up, the IK then held it there as a stance foot, and the next
+    /// lift-off left the body on two feet.
+    pub touchdown_speed: f64,
 }
 
 impl Default for GaitOptions {
@@ -68,6 +85,7 @@ impl Default for GaitOptions {
             lift_height: 0.0,
             lift_margin: None,
             com_margin: None,
+            touchdown_speed: 0.0,
         }
     }
 }
@@ -100,6 +118,12 @@ impl GaitOptions {
             if !(m.is_finite() && (0.0..=0.1).contains(&m)) {
                 return Err(Error::invalid("gait.com_margin", "must be in [0, 0.1] m"));
             }
+        }
+        if !(self.touchdown_speed.is_finite() && (0.0..=1.0).contains(&self.touchdown_speed)) {
+            return Err(Error::invalid(
+                "gait.touchdown_speed",
+                "must be in [0, 1] m/s",
+            ));
         }
         Ok(())
     }
@@ -192,6 +216,15 @@ impl GaitScheduler {
         matches!(self.phase, Phase::Swing { .. })
     }
 
+    /// The swing foot's downward speed while a touch-down search lowers it
+    /// ([`GaitOptions::touchdown_speed`]), m/s; `None` outside a search.
+    pub fn search_speed(&self) -> Option<f64> {
+        (self.swinging()
+            && self.options.touchdown_speed > 0.0
+            && self.elapsed >= self.options.max_swing_s - 1e-9)
+            .then_some(self.options.touchdown_speed)
+    }
+
     /// Time since the current phase started, s.
     pub fn elapsed(&self) -> f64 {
         self.elapsed
@@ -244,10 +277,16 @@ impl GaitScheduler {
                 if !down {
                     self.airborne = true;
                 }
+                // A search goes on past the timeout while the foot is in the air.
+                let limit = if self.options.touchdown_speed > 0.0 && !down {
+                    self.options.max_swing_s + TOUCHDOWN_SEARCH_S
+                } else {
+                    self.options.max_swing_s
+                };
                 let end =
                     if self.airborne && down && self.elapsed >= self.options.min_swing_s - 1e-9 {
                         Some(SwingEnd::TouchDown)
-                    } else if self.elapsed >= self.options.max_swing_s - 1e-9 {
+                    } else if self.elapsed >= limit - 1e-9 {
                         Some(SwingEnd::Timeout)
                     } else {
                         None
@@ -346,6 +385,55 @@ mod tests {
         for bad in [f64::NAN, -0.01, 0.2] {
             let o = GaitOptions {
                 com_margin: Some(bad),
+                ..GaitOptions::default()
+            };
+            assert!(GaitScheduler::new(o).is_err());
+        }
+    }
+
+    #[test]
+    fn a_touch_down_search_lowers_a_foot_in_the_air_past_the_timeout_until_it_lands() {
+        let dt = 0.01;
+        let mut air = [true; 4];
+        air[Leg::HR.index()] = false;
+        // Steps from lift-off to the swing's end with the foot in the air for `up` steps and
+        // down after them, and whether a search was under way at each step.
+        let swing = |speed: f64, up: usize| {
+            let mut g = GaitScheduler::new(GaitOptions {
+                touchdown_speed: speed,
+                ..GaitOptions::default()
+            })
+            .unwrap();
+            while !g.swinging() {
+                g.update(dt, [true; 4], |_| 0.0);
+            }
+            let (mut k, mut searching) = (0, Vec::new());
+            loop {
+                searching.push(g.search_speed());
+                let contacts = if k < up { air } else { [true; 4] };
+                k += 1;
+                if let Some(end) = g.update(dt, contacts, |_| 0.0) {
+                    return (k, end, searching);
+                }
+            }
+        };
+        // Off: the swing ends at the 0.8 s timeout with the foot in the air.
+        let (k, end, searching) = swing(0.0, 1000);
+        assert_eq!((k, end), (80, SwingEnd::Timeout));
+        assert!(searching.iter().all(Option::is_none));
+        // On: it goes on past 0.8 s and ends when the foot lands, at 1.0 s ...
+        let (k, end, searching) = swing(0.2, 100);
+        assert_eq!((k, end), (101, SwingEnd::TouchDown));
+        assert!(searching[..80].iter().all(Option::is_none));
+        assert!(searching[80..].iter().all(|s| *s == Some(0.2)));
+        // ... or at the search's end, 0.4 s later, if it never does.
+        let (k, end, _) = swing(0.2, 1000);
+        assert_eq!((k, end), (120, SwingEnd::Timeout));
+        // A foot that lands before the timeout ends its swing as without a search.
+        assert_eq!(swing(0.2, 30).0, swing(0.0, 30).0);
+        for bad in [f64::NAN, -0.1, 2.0] {
+            let o = GaitOptions {
+                touchdown_speed: bad,
                 ..GaitOptions::default()
             };
             assert!(GaitScheduler::new(o).is_err());

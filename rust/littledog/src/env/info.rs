@@ -4,6 +4,7 @@
 
 use nalgebra::Vector3;
 
+use crate::cases::FallCause;
 use crate::model::{Leg, NUM_LEGS};
 
 /// Gait and body facts of an environment's current state.
@@ -33,6 +34,8 @@ pub struct StepInfo {
     pub limit_activations: usize,
     /// The last step blew up (false after a reset).
     pub diverged: bool,
+    /// Why the last step ended the episode (`None` while it goes on, and after a reset).
+    pub fall_cause: Option<FallCause>,
 }
 
 impl Default for StepInfo {
@@ -50,6 +53,7 @@ impl Default for StepInfo {
             feet: [Vector3::zeros(); NUM_LEGS],
             limit_activations: 0,
             diverged: false,
+            fall_cause: None,
         }
     }
 }
@@ -57,7 +61,7 @@ impl Default for StepInfo {
 impl StepInfo {
     /// The keys of the Python `info` dict these fields fill (`com_position`'s x is also given
     /// as `x_position`, as Gymnasium's MuJoCo environments do).
-    pub const NAMES: [&'static str; 13] = [
+    pub const NAMES: [&'static str; 14] = [
         "swing_leg",
         "swinging",
         "phase_progress",
@@ -71,5 +75,6 @@ impl StepInfo {
         "feet",
         "limit_activations",
         "diverged",
+        "fall_cause",
     ];
 }
