@@ -360,6 +360,14 @@ def test_the_terrain_curriculum_moves_levels_by_the_episodes_outcome(tmp_path):
     assert (tmp_path / "curriculum.csv").read_text().count("\n") == 2
     with pytest.raises(ValueError):
         curriculum.parse("0.5:0.1:0.2")
+    # With promote_x, walking past it without a fall moves up too; a fall past it does not.
+    walker = curriculum.TerrainCurriculum(tmp_path, 0.2, 0.1, 0.3, resume=False, promote_x=0.9)
+    walker.init_callback(model(FakeVenv()))
+    walker._on_training_start()
+    fell_late = {"x_position": 1.2, "TimeLimit.truncated": False}
+    walker.locals = {"dones": [True, True, True], "infos": [slow, fell_late, fell_early]}
+    walker._on_step()
+    assert np.allclose(walker.levels, [0.3, 0.2, 0.1])
 
 
 def test_sb3_env_method_sets_each_environments_difficulty():

@@ -1,6 +1,9 @@
 """A terrain curriculum (legged_gym's terrain levels): each training environment has its own
 difficulty; an environment whose episode crosses the board moves up a level, one that falls
-before the board's middle moves down, and the others stay.
+before the board's middle moves down, and the others stay. With ``promote_x``
+(``train.py --curriculum-promote-x X``) an episode that ends without a fall past X also moves
+up, as legged_gym promotes on the distance walked: a slow, statically stable crawl that never
+crosses the 1.2 m board in 20 s (7.5 cm/s) otherwise stays on the flat board for good.
 
 ``train.py --terrain-curriculum START:STEP:MAX`` adds :class:`TerrainCurriculum`. The level
 changes from the environment's next episode on (the vector env resets an ended environment in
@@ -36,8 +39,19 @@ def parse(text: str) -> tuple[float, float, float]:
 
 
 class TerrainCurriculum(BaseCallback):
-    def __init__(self, run: Path, start: float, step: float, top: float, resume: bool):
+    def __init__(
+        self,
+        run: Path,
+        start: float,
+        step: float,
+        top: float,
+        resume: bool,
+        promote_x: float | None = None,
+    ):
         super().__init__(verbose=0)
+        if promote_x is not None and not 0 < promote_x <= BOARD_END_X:
+            raise ValueError(f"promote_x must be in (0, {BOARD_END_X}] m, got {promote_x}")
+        self.promote_x = promote_x
         self.path, self.log = run / "curriculum.json", run / "curriculum.csv"
         self.start, self.step, self.top = start, step, top
         self.levels: np.ndarray | None = None
@@ -64,7 +78,8 @@ class TerrainCurriculum(BaseCallback):
             x = float(info["x_position"])
             fell = not info.get("TimeLimit.truncated", False)
             level = self.levels[i]
-            if x >= BOARD_END_X:
+            walked = self.promote_x is not None and not fell and x >= self.promote_x
+            if x >= BOARD_END_X or walked:
                 level = min(self.top, level + self.step)
             elif fell and x < BOARD_MIDDLE_X:
                 level = max(0.0, level - self.step)

@@ -111,6 +111,7 @@ def train(args: argparse.Namespace) -> Path:
         "init_from": str(args.init_from) if args.init_from else None,
         "log_std": args.log_std,
         "terrain_curriculum": list(args.terrain_curriculum) if args.terrain_curriculum else None,
+        "curriculum_promote_x": args.curriculum_promote_x,
         "command": " ".join([Path(sys.executable).name, *sys.argv]),
     }
     if resume is None:
@@ -213,7 +214,12 @@ def train(args: argparse.Namespace) -> Path:
         )
     if args.terrain_curriculum:
         callbacks.append(
-            curriculum.TerrainCurriculum(run, *args.terrain_curriculum, resume=resume is not None)
+            curriculum.TerrainCurriculum(
+                run,
+                *args.terrain_curriculum,
+                resume=resume is not None,
+                promote_x=args.curriculum_promote_x,
+            )
         )
     callbacks.append(WallClock(run / "wall_s.txt", carry_over=resume is not None))
     done = model.num_timesteps if resume else 0
@@ -364,6 +370,14 @@ def parser() -> argparse.ArgumentParser:
         metavar="START:STEP:MAX",
         help="a terrain curriculum (curriculum.py): each environment starts at difficulty START "
         "and moves up or down by STEP, at most MAX",
+    )
+    p.add_argument(
+        "--curriculum-promote-x",
+        type=float,
+        default=None,
+        metavar="X",
+        help="with --terrain-curriculum, an episode that ends without a fall with the COM past "
+        "x = X m also moves up (default: only crossing the board's end, x = 1.5 m, does)",
     )
     p.add_argument(
         "--speed-eval-freq",
