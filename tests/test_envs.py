@@ -374,6 +374,44 @@ def test_lift_off_gate_lifts_a_foot_only_over_a_stable_triangle():
     assert early > 0
 
 
+def test_lift_off_gate_without_a_wait_limit_lifts_only_over_three_grounded_feet():
+    """With ``swing_lift_wait=None`` every lift-off has the COM at least m inside the three
+    feet that stay down (recomputed from ``info``) and those three feet on the ground, however
+    long the wait; a COM left where it stands never lifts a foot. With
+    ``com_guard_next_triangle`` the guard itself brings the COM into the coming triangle, and
+    with ``swing_touchdown_speed`` a foot of that triangle the sway lifted is put back down,
+    so the same zero actions step through two crawl cycles in 6 s, every lift-off passing
+    the gate."""
+    m = 0.01
+    legs = ["FL", "FR", "HL", "HR"]
+
+    def lift_offs(actions, **kwargs):
+        env = CrawlEnv(swing_lift_margin=m, swing_lift_wait=None, swing_lift_height=0.03, **kwargs)
+        _, info = env.reset(seed=0)
+        found = []
+        for a in actions:
+            was_swinging = info["swinging"]
+            _, _, term, _, info = env.step(a)
+            if term:
+                break
+            if info["swinging"] and not was_swinging:
+                stay = [i for i in range(4) if legs[i] != info["swing_leg"]]
+                margin = _triangle_margin(info["feet"][stay, :2], info["com_position"][:2])
+                found.append((margin, bool(info["contacts"][stay].all())))
+        return found
+
+    rng = np.random.default_rng(4)
+    random = lift_offs(rng.uniform(-1, 1, (600, 6)))
+    assert random and all(mg >= m - 1e-9 and down for mg, down in random), random
+    assert lift_offs(np.zeros((200, 6))) == []
+    guard = {"com_guard_margin": m, "com_guard_next_triangle": True}
+    guided = lift_offs(np.zeros((600, 6)), swing_touchdown_speed=0.2, **guard)
+    assert len(guided) >= 8 and all(mg >= m - 1e-9 and down for mg, down in guided), guided
+    # Without the touch-down speed, a foot the sway lifted is not put back down, and the
+    # gate waits for it for good after the first swing.
+    assert len(lift_offs(np.zeros((600, 6)), **guard)) == 1
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -539,6 +577,9 @@ def test_step_before_reset_and_after_close():
         ({"swing_lift_margin": 0.5}, "swing_lift_margin"),
         ({"com_guard_margin": -0.01}, "com_guard_margin"),
         ({"com_guard_margin": 0.5}, "com_guard_margin"),
+        ({"swing_lift_wait": -1.0}, "swing_lift_wait"),
+        ({"swing_lift_wait": float("inf")}, "swing_lift_wait"),
+        ({"com_guard_next_triangle": 1}, "com_guard_next_triangle"),
         ({"swing_touchdown_speed": -0.1}, "swing_touchdown_speed"),
         ({"swing_touchdown_speed": float("nan")}, "swing_touchdown_speed"),
         ({"com_velocity_scale": (0.1, 0.1)}, "com_velocity_scale"),

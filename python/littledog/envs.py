@@ -103,13 +103,18 @@ class CrawlEnv(gym.Env):
     velocity is at least h / 0.1 s for the first 0.1 s of a swing (a lift-off; the earliest
     touch-down is at 0.1 s), whatever action 5 asks. With ``swing_lift_margin`` = m a four-foot
     phase lasts until the COM's static stability margin in the coming three-foot triangle is
-    at least m (and at most 0.8 s beyond its 0.1 s), so a foot lifts only over a stable
-    support. With ``com_guard_margin`` = m, the COM command (actions 0–1) may bring the COM no
-    nearer than m to an edge of the support polygon (the four feet, or the three stance feet
-    during a swing): its speed towards each edge is at most the COM's distance from that
+    at least m (and at most ``swing_lift_wait`` = 0.8 s beyond its 0.1 s), so a foot lifts
+    only over a stable support; with ``swing_lift_wait=None`` it waits without limit, and also
+    for the coming triangle's three feet to be on the ground, meanwhile putting one that is
+    off it back down, straight down at ``swing_touchdown_speed`` (if that is set). With
+    ``com_guard_margin`` = m, the COM command (actions 0–1) may bring the COM no nearer than
+    m to an edge of the support polygon (the four feet, or the three stance feet during a
+    swing): its speed towards each edge is at most the COM's distance from that
     limit over 0.2 s, a COM beyond it is sent back in at the shortfall over 0.2 s (at most
     10 cm/s), and the COM target is kept inside it. This is the paper's proposed stability
-    potential with a flat region. With ``swing_touchdown_speed`` = v > 0, a swing whose foot
+    potential with a flat region. With ``com_guard_next_triangle=True`` the guarded polygon
+    in a four-foot phase is the coming triangle instead, so the guard brings the COM into it
+    before the lift-off. With ``swing_touchdown_speed`` = v > 0, a swing whose foot
     is still in the air at its 0.8 s timeout goes on for up to 0.4 s more, the foot lowered
     straight down at v whatever actions 3–5 ask, until it touches the ground (a touch-down
     search).
@@ -217,7 +222,9 @@ class CrawlEnv(gym.Env):
     | ``action_rate_cost_weight`` | 0.0 | per mean squared change of the action from the last step |
     | ``swing_lift_height`` | 0.0 | lift-off height in a swing's first 0.1 s (m, ≤ 0.1; 0: off) |
     | ``swing_lift_margin`` | None | COM margin (m) in the next triangle a lift-off waits for |
+    | ``swing_lift_wait`` | 0.8 | longest wait of the lift-off gate (s; None: no limit) |
     | ``com_guard_margin`` | None | COM margin (m) in the support polygon the COM command keeps |
+    | ``com_guard_next_triangle`` | False | in four-foot phases guard the coming triangle |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
@@ -281,7 +288,9 @@ class CrawlEnv(gym.Env):
       stability margin (``swing_lift_margin``, off by default); then a COM guard
       (``com_guard_margin``, off by default); then a touch-down search
       (``swing_touchdown_speed``, off by default), the COM action's scale as an argument
-      (``com_velocity_scale``, the same default) and ``info["fall_cause"]``.
+      (``com_velocity_scale``, the same default) and ``info["fall_cause"]``; then a lift-off
+      gate without a time limit (``swing_lift_wait=None``; 0.8 s by default, as before) and a
+      guard of the coming triangle (``com_guard_next_triangle``, off by default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -311,7 +320,9 @@ class CrawlEnv(gym.Env):
         slip_cost_weight: float = _D["slip_cost_weight"],
         swing_lift_height: float = _D["swing_lift_height"],
         swing_lift_margin: float | None = _D["swing_lift_margin"],
+        swing_lift_wait: float | None = _D["swing_lift_wait"],
         com_guard_margin: float | None = _D["com_guard_margin"],
+        com_guard_next_triangle: bool = _D["com_guard_next_triangle"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],

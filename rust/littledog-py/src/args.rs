@@ -156,8 +156,9 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
-/// `lift_height`, `lift_margin`, `com_margin` and `touchdown_speed` (Python's
-/// `swing_lift_height`, `swing_lift_margin`, `com_guard_margin`, `swing_touchdown_speed`), the
+/// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin` and `touchdown_speed` (Python's
+/// `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`, `com_guard_margin`,
+/// `swing_touchdown_speed`), the
 /// COM's action scale `scale.com_velocity` (`com_velocity_scale`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
@@ -170,6 +171,9 @@ fn renamed(e: Error) -> PyErr {
         }
         Error::Invalid { what, reason } if what == "gait.lift_margin" => {
             to_py(Error::invalid("swing_lift_margin", reason))
+        }
+        Error::Invalid { what, reason } if what == "gait.lift_wait_s" => {
+            to_py(Error::invalid("swing_lift_wait", reason))
         }
         Error::Invalid { what, reason } if what == "gait.com_margin" => {
             to_py(Error::invalid("com_guard_margin", reason))
@@ -258,6 +262,14 @@ impl EnvArgs {
                             Some(real(name, &v)?)
                         }
                     }
+                    "swing_lift_wait" => {
+                        o.gait.lift_wait_s = if v.is_none() {
+                            None
+                        } else {
+                            Some(real(name, &v)?)
+                        }
+                    }
+                    "com_guard_next_triangle" => o.gait.com_guard_next = flag(name, &v)?,
                     "com_guard_margin" => {
                         o.gait.com_margin = if v.is_none() {
                             None
@@ -352,7 +364,9 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("slip_cost_weight", w.slip_cost_weight)?;
     d.set_item("swing_lift_height", o.gait.lift_height)?;
     d.set_item("swing_lift_margin", o.gait.lift_margin)?;
+    d.set_item("swing_lift_wait", o.gait.lift_wait_s)?;
     d.set_item("com_guard_margin", o.gait.com_margin)?;
+    d.set_item("com_guard_next_triangle", o.gait.com_guard_next)?;
     d.set_item(
         "com_velocity_scale",
         pyo3::types::PyTuple::new(py, o.scale.com_velocity)?,

@@ -587,14 +587,23 @@ impl CrawlEnv {
         let s = self.sim.state();
         let scaled = |v: &[f64], k: &[f64; 3]| Vector3::new(v[0] * k[0], v[1] * k[1], v[2] * k[2]);
         let mut v_com = heading * scaled(&a[0..3], &sc.com_velocity);
-        // The COM guard (module doc of `com_guard`): the velocity damped on the measured COM,
-        // and the target, which `advance` keeps within the lead of a COM that ran ahead,
+        // A foot put back down while the lift-off gate waits (`GaitScheduler::placing`): the
+        // controller's swing foot over the other three, straight down.
+        let placing = self.gait.placing(s.contacts);
+        // The COM guard (module doc of `com_guard`) over the support polygon, or in a shift
+        // over the coming triangle (`GaitOptions::com_guard_next`): the velocity damped on the
+        // measured COM, and the target, which `advance` keeps within the lead of a COM that ran ahead,
         // kept in the flat region.
-        let guard = self
-            .options
-            .gait
-            .com_margin
-            .map(|m| (m, stance_hull(self.gait.stance(), &s.feet)));
+        let guard = self.options.gait.com_margin.map(|m| {
+            let guarded = match placing {
+                Some((foot, _)) => StanceSet::without(foot),
+                None if self.options.gait.com_guard_next && !self.gait.swinging() => {
+                    StanceSet::without(self.gait.leg())
+                }
+                None => self.gait.stance(),
+            };
+            (m, stance_hull(guarded, &s.feet))
+        });
         if let Some((m, hull)) = &guard {
             let g = guard_velocity(hull, &s.com.xy(), &v_com.xy(), *m);
             v_com.x = g.x;
@@ -623,6 +632,19 @@ impl CrawlEnv {
                 velocity: v,
             }
         });
+        if let Some((foot, down)) = placing {
+            let v = Vector3::new(0.0, 0.0, -down);
+            return TaskCommand {
+                stance: StanceSet::without(foot),
+                com_position: self.com_target,
+                com_velocity: v_com,
+                swing: Some(SwingTarget {
+                    position: s.feet[foot.index()] + v * dt,
+                    velocity: v,
+                }),
+                body_yaw: self.yaw0,
+            };
+        }
         TaskCommand {
             stance: self.gait.stance(),
             com_position: self.com_target,

@@ -56,6 +56,14 @@ pub struct GaitOptions {
     /// feet with the COM on the triangle's edge, leaning on the dragged foot on flat ground
     /// and tipping over on rocks.
     pub lift_margin: Option<f64>,
+    /// The longest the lift-off gate waits beyond `shift_s`, s; then the foot lifts wherever
+    /// the COM is. `None`: no limit, and the gate also waits for the coming triangle's three
+    /// feet to be on the ground, so that every lift-off leaves the COM at least `lift_margin`
+    /// inside three feet that bear weight (a statically stable crawl; a policy that does not
+    /// move its COM then stands still). Default `Some(0.8)` (= the default `max_swing_s`).
+    /// Project choice: a static crawl trained with the 0.8 s limit fell on the flat board
+    /// when the gate gave up with the COM 1.3 cm outside the coming triangle.
+    pub lift_wait_s: Option<f64>,
     /// COM guard ([`crate::com_guard`]): the COM command may bring the COM no nearer than
     /// this to the edges of the support polygon (the four feet in a shift, the three stance
     /// feet in a swing), m: its velocity is damped before that limit, a COM beyond it is sent
@@ -65,6 +73,13 @@ pub struct GaitOptions {
     /// drift out of the triangle during swings, or past the front feet while a lift-off
     /// waited, and tipped over the polygon's edge.
     pub com_margin: Option<f64>,
+    /// With the COM guard, in four-foot phases guard the coming three-foot triangle (the feet
+    /// that stay down when the next foot lifts) instead of the four feet: the guard then
+    /// moves the COM into that triangle before the lift-off, as a static crawl's COM plan
+    /// does, and the policy's COM command acts within it. Default false. Project choice, for
+    /// the same static crawl: with the four-foot polygon guarded, the policy left the COM
+    /// outside the coming triangle while the gate waited.
+    pub com_guard_next: bool,
     /// Touch-down search: a swing whose foot is still in the air at `max_swing_s` goes on for
     /// up to [`TOUCHDOWN_SEARCH_S`], its foot lowered straight down at this speed (m/s, the
     /// policy's swing action ignored), until it touches the ground; then the next shift
@@ -84,7 +99,9 @@ impl Default for GaitOptions {
             max_swing_s: 0.8,
             lift_height: 0.0,
             lift_margin: None,
+            lift_wait_s: Some(0.8),
             com_margin: None,
+            com_guard_next: false,
             touchdown_speed: 0.0,
         }
     }
@@ -111,6 +128,14 @@ impl GaitOptions {
                 return Err(Error::invalid(
                     "gait.lift_margin",
                     "must be in [-0.1, 0.1] m",
+                ));
+            }
+        }
+        if let Some(w) = self.lift_wait_s {
+            if !(w.is_finite() && (0.0..=10.0).contains(&w)) {
+                return Err(Error::invalid(
+                    "gait.lift_wait_s",
+                    "must be in [0, 10] s or None",
                 ));
             }
         }
@@ -211,6 +236,25 @@ impl GaitScheduler {
         }
     }
 
+    /// A foot to put back down during a four-foot phase, with its downward speed, m/s: with
+    /// the lift-off gate waiting without a limit ([`GaitOptions::lift_wait_s`] `None`) and a
+    /// touch-down search speed, the first foot of the coming triangle (in FL, FR, HL, HR
+    /// order) that is off the ground. The whole-body IK holds a stance foot where it is, so a
+    /// foot the body's sway lifted would otherwise stay up, and the gate would wait for good.
+    pub fn placing(&self, contacts: [bool; 4]) -> Option<(Leg, f64)> {
+        let Phase::Shift { next } = self.phase else {
+            return None;
+        };
+        let strict = self.options.lift_margin.is_some() && self.options.lift_wait_s.is_none();
+        if !strict || self.options.touchdown_speed <= 0.0 {
+            return None;
+        }
+        Leg::ALL
+            .into_iter()
+            .find(|&l| l != next && !contacts[l.index()])
+            .map(|l| (l, self.options.touchdown_speed))
+    }
+
     /// Whether a foot is swinging.
     pub fn swinging(&self) -> bool {
         matches!(self.phase, Phase::Swing { .. })
@@ -245,7 +289,7 @@ impl GaitScheduler {
     }
 
     /// Advances by `dt` given the feet's contacts after the step and, for the lift-off gate
-    /// ([`GaitOptions::lift_margin`]), the COM's margin in the support triangle without the
+    /// ([`GaitOptions::lift_margin`], [`GaitOptions::lift_wait_s`]), the COM's margin in the support triangle without the
     /// foot that swings next; returns how a swing ended, if one did.
     pub fn update(
         &mut self,
@@ -260,10 +304,16 @@ impl GaitScheduler {
                 let ready = shifted
                     && match self.options.lift_margin {
                         None => true,
-                        Some(m) => {
-                            self.elapsed >= self.options.shift_s + self.options.max_swing_s - 1e-9
-                                || next_margin(next) >= m
-                        }
+                        Some(m) => match self.options.lift_wait_s {
+                            Some(wait) => {
+                                self.elapsed >= self.options.shift_s + wait - 1e-9
+                                    || next_margin(next) >= m
+                            }
+                            None => {
+                                next_margin(next) >= m
+                                    && Leg::ALL.iter().all(|&l| l == next || contacts[l.index()])
+                            }
+                        },
                     };
                 if ready {
                     self.phase = Phase::Swing { leg: next };
@@ -374,7 +424,57 @@ mod tests {
             k
         };
         assert_eq!(lift_after(0.03), 10); // shift_s
-        assert_eq!(lift_after(0.01), 90); // shift_s + max_swing_s
+        assert_eq!(lift_after(0.01), 90); // shift_s + the 0.8 s wait
+                                          // Without a wait limit: never with too small a margin, nor with a foot of the coming
+                                          // triangle off the ground; at once when both are right.
+        let strict = GaitOptions {
+            lift_wait_s: None,
+            ..options
+        };
+        let mut g = GaitScheduler::new(strict).unwrap();
+        for _ in 0..1000 {
+            g.update(dt, [true; 4], |_| 0.01);
+        }
+        let mut fl_up = [true; 4];
+        fl_up[Leg::FL.index()] = false;
+        for _ in 0..1000 {
+            g.update(dt, fl_up, |_| 0.05);
+        }
+        assert!(!g.swinging());
+        g.update(dt, [true; 4], |_| 0.05);
+        assert_eq!(g.phase(), Phase::Swing { leg: Leg::HR });
+        // Meanwhile a foot of the coming triangle off the ground is put back down, given a
+        // touch-down speed; the foot that lifts next, and a gate with a limit, put none down.
+        let placing = |options: GaitOptions, contacts: [bool; 4]| {
+            GaitScheduler::new(options).unwrap().placing(contacts)
+        };
+        let searching = GaitOptions {
+            touchdown_speed: 0.2,
+            ..strict
+        };
+        let mut hr_up = [true; 4];
+        hr_up[Leg::HR.index()] = false;
+        assert_eq!(placing(searching, fl_up), Some((Leg::FL, 0.2)));
+        assert_eq!(placing(searching, hr_up), None);
+        assert_eq!(placing(searching, [true; 4]), None);
+        assert_eq!(placing(strict, fl_up), None);
+        assert_eq!(
+            placing(
+                GaitOptions {
+                    touchdown_speed: 0.2,
+                    ..options
+                },
+                fl_up
+            ),
+            None
+        );
+        for bad in [Some(f64::NAN), Some(-1.0), Some(11.0)] {
+            let o = GaitOptions {
+                lift_wait_s: bad,
+                ..options
+            };
+            assert!(GaitScheduler::new(o).is_err());
+        }
         for bad in [f64::NAN, 0.2] {
             let o = GaitOptions {
                 lift_margin: Some(bad),
