@@ -592,8 +592,8 @@ impl CrawlEnv {
         let placing = self.gait.placing(s.contacts);
         // The COM guard (module doc of `com_guard`) over the support polygon, or in a shift
         // over the coming triangle (`GaitOptions::com_guard_next`): the velocity damped on the
-        // measured COM, and the target, which `advance` keeps within the lead of a COM that ran ahead,
-        // kept in the flat region.
+        // measured COM, and the target, which `advance` keeps within the lead of a COM that
+        // ran ahead, kept in the flat region.
         let guard = self.options.gait.com_margin.map(|m| {
             let guarded = match placing {
                 Some((foot, _)) => StanceSet::without(foot),
