@@ -158,8 +158,8 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
 /// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin` and `touchdown_speed` (Python's
 /// `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`, `com_guard_margin`,
-/// `swing_touchdown_speed`), the
-/// COM's action scale `scale.com_velocity` (`com_velocity_scale`) and the render options' `render.` prefix.
+/// `swing_touchdown_speed`), the COM's action scale `scale.com_velocity`
+/// (`com_velocity_scale`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
         Error::Invalid { what, reason } if what == "control_dt" => to_py(Error::invalid(

@@ -289,8 +289,9 @@ impl GaitScheduler {
     }
 
     /// Advances by `dt` given the feet's contacts after the step and, for the lift-off gate
-    /// ([`GaitOptions::lift_margin`], [`GaitOptions::lift_wait_s`]), the COM's margin in the support triangle without the
-    /// foot that swings next; returns how a swing ended, if one did.
+    /// ([`GaitOptions::lift_margin`], [`GaitOptions::lift_wait_s`]), the COM's margin in the
+    /// support triangle without the foot that swings next; returns how a swing ended, if one
+    /// did.
     pub fn update(
         &mut self,
         dt: f64,
@@ -425,8 +426,9 @@ mod tests {
         };
         assert_eq!(lift_after(0.03), 10); // shift_s
         assert_eq!(lift_after(0.01), 90); // shift_s + the 0.8 s wait
-                                          // Without a wait limit: never with too small a margin, nor with a foot of the coming
-                                          // triangle off the ground; at once when both are right.
+
+        // Without a wait limit: never with too small a margin, nor with a foot of the coming
+        // triangle off the ground; at once when both are right.
         let strict = GaitOptions {
             lift_wait_s: None,
             ..options
