@@ -33,6 +33,15 @@ fn real(name: &str, v: &Bound<'_, PyAny>) -> PyResult<f64> {
     x.ok_or_else(|| invalid(name, format!("must be a real number, got {v}")))
 }
 
+/// A real number, or None.
+fn optional_real(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Option<f64>> {
+    if v.is_none() {
+        Ok(None)
+    } else {
+        real(name, v).map(Some)
+    }
+}
+
 /// A non-negative int (numpy ints included; not a bool).
 fn count(name: &str, v: &Bound<'_, PyAny>) -> PyResult<u64> {
     if v.is_instance_of::<PyBool>() || !v.hasattr("__index__")? {
@@ -255,28 +264,10 @@ impl EnvArgs {
                     "stability_reward_weight" => o.reward.stability_reward_weight = real(name, &v)?,
                     "slip_cost_weight" => o.reward.slip_cost_weight = real(name, &v)?,
                     "swing_lift_height" => o.gait.lift_height = real(name, &v)?,
-                    "swing_lift_margin" => {
-                        o.gait.lift_margin = if v.is_none() {
-                            None
-                        } else {
-                            Some(real(name, &v)?)
-                        }
-                    }
-                    "swing_lift_wait" => {
-                        o.gait.lift_wait_s = if v.is_none() {
-                            None
-                        } else {
-                            Some(real(name, &v)?)
-                        }
-                    }
+                    "swing_lift_margin" => o.gait.lift_margin = optional_real(name, &v)?,
+                    "swing_lift_wait" => o.gait.lift_wait_s = optional_real(name, &v)?,
                     "com_guard_next_triangle" => o.gait.com_guard_next = flag(name, &v)?,
-                    "com_guard_margin" => {
-                        o.gait.com_margin = if v.is_none() {
-                            None
-                        } else {
-                            Some(real(name, &v)?)
-                        }
-                    }
+                    "com_guard_margin" => o.gait.com_margin = optional_real(name, &v)?,
                     "com_velocity_scale" => o.scale.com_velocity = triple(name, &v)?,
                     "swing_touchdown_speed" => o.gait.touchdown_speed = real(name, &v)?,
                     "swing_contact_cost_weight" => {
