@@ -191,7 +191,7 @@ def metrics(episodes, mass_kg: float) -> dict:
             {
                 "seed": ep["seed"],
                 "fell": ep["fell"],
-                "fall_cause": ep["rows"][-1]["fall_cause"] if ep["fell"] else "",
+                "fall_cause": ep["rows"][-1]["fall_cause"],
                 "seconds": len(ep["rows"]) * ep["dt"],
                 "forward_speed_cm_s": 100 * v,
             }

@@ -57,19 +57,21 @@ fn flag(name: &str, v: &Bound<'_, PyAny>) -> PyResult<bool> {
         .map_err(|_| invalid(name, format!("must be a bool, got {v}")))
 }
 
-/// Three real numbers (a list, tuple or array of them).
-fn triple(name: &str, v: &Bound<'_, PyAny>) -> PyResult<[f64; 3]> {
+/// `N` real numbers (a list, tuple or array of them); `what` names the shape in the error.
+fn reals<const N: usize>(name: &str, v: &Bound<'_, PyAny>, what: &str) -> PyResult<[f64; N]> {
+    let wrong = || invalid(name, format!("must be {what}, got {v}"));
     let items: Vec<Bound<'_, PyAny>> = v
         .try_iter()
         .and_then(|it| it.collect())
-        .map_err(|_| invalid(name, format!("must be three real numbers, got {v}")))?;
-    match items.as_slice() {
-        [a, b, c] => Ok([real(name, a)?, real(name, b)?, real(name, c)?]),
-        _ => Err(invalid(
-            name,
-            format!("must be three real numbers, got {v}"),
-        )),
+        .map_err(|_| wrong())?;
+    if items.len() != N {
+        return Err(wrong());
     }
+    let mut out = [0.0; N];
+    for (o, x) in out.iter_mut().zip(&items) {
+        *o = real(name, x)?;
+    }
+    Ok(out)
 }
 
 /// A (lo, hi) pair of real numbers, or None.
@@ -77,17 +79,8 @@ fn range(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Option<(f64, f64)>> {
     if v.is_none() {
         return Ok(None);
     }
-    let pair: Vec<Bound<'_, PyAny>> = v
-        .try_iter()
-        .and_then(|it| it.collect())
-        .map_err(|_| invalid(name, format!("must be a (lo, hi) pair or None, got {v}")))?;
-    match pair.as_slice() {
-        [lo, hi] => Ok(Some((real(name, lo)?, real(name, hi)?))),
-        _ => Err(invalid(
-            name,
-            format!("must be a (lo, hi) pair or None, got {v}"),
-        )),
-    }
+    let [lo, hi] = reals::<2>(name, v, "a (lo, hi) pair or None")?;
+    Ok(Some((lo, hi)))
 }
 
 /// `domain_randomization`: False (none), True (the full set) or a dict of the full set's
@@ -268,7 +261,9 @@ impl EnvArgs {
                     "swing_lift_wait" => o.gait.lift_wait_s = optional_real(name, &v)?,
                     "com_guard_next_triangle" => o.gait.com_guard_next = flag(name, &v)?,
                     "com_guard_margin" => o.gait.com_margin = optional_real(name, &v)?,
-                    "com_velocity_scale" => o.scale.com_velocity = triple(name, &v)?,
+                    "com_velocity_scale" => {
+                        o.scale.com_velocity = reals(name, &v, "three real numbers")?
+                    }
                     "swing_touchdown_speed" => o.gait.touchdown_speed = real(name, &v)?,
                     "swing_contact_cost_weight" => {
                         o.reward.swing_contact_cost_weight = real(name, &v)?

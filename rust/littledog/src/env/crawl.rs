@@ -632,21 +632,20 @@ impl CrawlEnv {
                 velocity: v,
             }
         });
-        if let Some((foot, down)) = placing {
-            let v = Vector3::new(0.0, 0.0, -down);
-            return TaskCommand {
-                stance: StanceSet::without(foot),
-                com_position: self.com_target,
-                com_velocity: v_com,
-                swing: Some(SwingTarget {
+        // A foot being put back down takes the swing task's place.
+        let (stance, swing) = match placing {
+            Some((foot, down)) => {
+                let v = Vector3::new(0.0, 0.0, -down);
+                let target = SwingTarget {
                     position: s.feet[foot.index()] + v * dt,
                     velocity: v,
-                }),
-                body_yaw: self.yaw0,
-            };
-        }
+                };
+                (StanceSet::without(foot), Some(target))
+            }
+            None => (self.gait.stance(), swing),
+        };
         TaskCommand {
-            stance: self.gait.stance(),
+            stance,
             com_position: self.com_target,
             com_velocity: v_com,
             swing,

@@ -164,6 +164,14 @@ impl GaitOptions {
     }
 }
 
+/// The first foot (FL, FR, HL, HR order) of the triangle left when `next` lifts that is off
+/// the ground.
+fn lifted_in_coming_triangle(next: Leg, contacts: [bool; 4]) -> Option<Leg> {
+    Leg::ALL
+        .into_iter()
+        .find(|&l| l != next && !contacts[l.index()])
+}
+
 /// The current phase.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {
@@ -249,10 +257,7 @@ impl GaitScheduler {
         if !strict || self.options.touchdown_speed <= 0.0 {
             return None;
         }
-        Leg::ALL
-            .into_iter()
-            .find(|&l| l != next && !contacts[l.index()])
-            .map(|l| (l, self.options.touchdown_speed))
+        lifted_in_coming_triangle(next, contacts).map(|l| (l, self.options.touchdown_speed))
     }
 
     /// Whether a foot is swinging.
@@ -312,7 +317,7 @@ impl GaitScheduler {
                             }
                             None => {
                                 next_margin(next) >= m
-                                    && Leg::ALL.iter().all(|&l| l == next || contacts[l.index()])
+                                    && lifted_in_coming_triangle(next, contacts).is_none()
                             }
                         },
                     };
