@@ -412,6 +412,105 @@ def test_lift_off_gate_without_a_wait_limit_lifts_only_over_three_grounded_feet(
     assert len(lift_offs(np.zeros((600, 6)), **guard)) == 1
 
 
+def test_capture_point_gate_lifts_a_foot_only_with_the_extrapolated_com_inside():
+    """With ``capture_point=True`` and the strict gate (a guard at m/2 bringing the COM into
+    the coming triangle), every lift-off has the extrapolated
+    COM, ξ = COM + v·√(h/g) (v: the COM's change over the last step from ``info``, h: its
+    height over the flat ground), at least m inside the three feet that stay down; the same
+    random actions without it lift feet with ξ nearer than m to the triangle's edge (while
+    the COM itself passes the gate)."""
+    m, legs, g = 0.01, ["FL", "FR", "HL", "HR"], 9.81
+
+    def xcom_margins(**kwargs):
+        env = CrawlEnv(
+            swing_lift_margin=m,
+            swing_lift_wait=None,
+            swing_lift_height=0.03,
+            swing_touchdown_speed=0.2,
+            com_guard_margin=m / 2,
+            com_guard_next_triangle=True,
+            **kwargs,
+        )
+        _, info = env.reset(seed=0)
+        dt = env.unwrapped.dt
+        rng = np.random.default_rng(7)
+        found = []
+        for _ in range(1500):
+            was_swinging, com0 = info["swinging"], np.array(info["com_position"])
+            _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
+            if term:
+                break
+            if info["swinging"] and not was_swinging:
+                com = np.array(info["com_position"])
+                xi = com[:2] + (com[:2] - com0[:2]) / dt * np.sqrt(com[2] / g)
+                stay = [i for i in range(4) if legs[i] != info["swing_leg"]]
+                found.append(_triangle_margin(info["feet"][stay, :2], xi))
+        return found
+
+    with_cp, without = xcom_margins(capture_point=True), xcom_margins()
+    assert len(with_cp) >= 3 and min(with_cp) >= m - 1e-9, with_cp
+    assert without and min(without) < m - 1e-3, without
+
+
+#: A statically stable crawl's gait options: the robot stands on three feet while a test
+#: moves its swing foot.
+_STATIC_CRAWL = {
+    "swing_lift_margin": 0.02,
+    "swing_lift_wait": None,
+    "com_guard_margin": 0.02,
+    "com_guard_next_triangle": True,
+    "swing_touchdown_speed": 0.2,
+}
+
+
+def _reach_offsets(swing_actions, **kwargs):
+    """The first swing's swing-foot offsets from its nominal foothold (the home pose's foot
+    less the home pose's COM, from ``littledog.Robot``), heading frame, m, step by step: zero
+    actions until the gate lifts the first foot, then ``swing_actions`` one per step."""
+    robot = littledog.Robot()
+    home = robot.home_pose()
+    nominal = robot.foot_positions(home)[:, :2] - robot.com(home)[:2]
+    env = CrawlEnv(swing_lift_height=0.03, **_STATIC_CRAWL, **kwargs)
+    obs, info = env.reset(seed=0)
+    legs, out, first, k = ["FL", "FR", "HL", "HR"], [], None, 0
+    while k < len(swing_actions):
+        obs, _, term, _, info = env.step(swing_actions[k] if first else np.zeros(6))
+        assert not term and env.unwrapped.dt * len(out) < 5.0
+        if info["swinging"]:
+            first, k = first or info["swing_leg"], k + 1
+            if info["swing_leg"] != first:
+                break
+            i = legs.index(first)
+            w, x, y, z = obs[1:5]
+            yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+            c, s_ = np.cos(yaw), np.sin(yaw)
+            d = info["feet"][i][:2] - info["com_position"][:2]
+            out.append(np.array([c * d[0] + s_ * d[1], -s_ * d[0] + c * d[1]]) - nominal[i])
+        elif first:
+            break
+    return np.array(out)
+
+
+def test_swing_reach_keeps_the_swing_foot_in_its_box():
+    """With ``swing_reach=(0.04, 0.02)``, a first swing (HR, the COM guarded 2 cm inside the
+    other three feet) pushed at full speed forward and outward for 0.35 s, then back and
+    inward, keeps its foot within the box about its nominal foothold (within 5 mm of the
+    servos' lag) and reaches the box's front and back; without the box the same actions take
+    the foot 2 cm beyond its front and 1 cm beyond its side."""
+    reach = (0.04, 0.02)
+    out_fwd = np.tile([0, 0, 0, 1.0, -1.0, 0], (35, 1))  # HR: outward is -y
+    back_in = np.tile([0, 0, 0, -1.0, 1.0, 0], (35, 1))
+    actions = np.concatenate([out_fwd, back_in])
+    boxed = _reach_offsets(actions, swing_reach=reach)
+    free = _reach_offsets(actions)
+    assert len(boxed) > 50 and len(free) > 50
+    limit = np.array(reach) + 0.005
+    assert (np.abs(boxed) <= limit).all(), np.abs(boxed).max(axis=0)
+    assert boxed[:, 0].max() > reach[0] - 0.005 and boxed[:, 0].min() < -reach[0] + 0.01
+    assert np.abs(free).max(axis=0)[0] > reach[0] + 0.02, np.abs(free).max(axis=0)
+    assert np.abs(free).max(axis=0)[1] > reach[1] + 0.01, np.abs(free).max(axis=0)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -580,6 +679,12 @@ def test_step_before_reset_and_after_close():
         ({"swing_lift_wait": -1.0}, "swing_lift_wait"),
         ({"swing_lift_wait": float("inf")}, "swing_lift_wait"),
         ({"com_guard_next_triangle": 1}, "com_guard_next_triangle"),
+        ({"capture_point": 1}, "capture_point"),
+        ({"swing_reach": (0.05,)}, "swing_reach"),
+        ({"swing_reach": (0.05, float("nan"))}, "swing_reach"),
+        ({"swing_reach": (-0.01, 0.03)}, "swing_reach"),
+        ({"swing_reach": (0.05, 0.3)}, "swing_reach"),
+        ({"swing_reach": "far"}, "swing_reach"),
         ({"swing_touchdown_speed": -0.1}, "swing_touchdown_speed"),
         ({"swing_touchdown_speed": float("nan")}, "swing_touchdown_speed"),
         ({"com_velocity_scale": (0.1, 0.1)}, "com_velocity_scale"),

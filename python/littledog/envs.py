@@ -117,7 +117,13 @@ class CrawlEnv(gym.Env):
     before the lift-off. With ``swing_touchdown_speed`` = v > 0, a swing whose foot
     is still in the air at its 0.8 s timeout goes on for up to 0.4 s more, the foot lowered
     straight down at v whatever actions 3–5 ask, until it touches the ground (a touch-down
-    search).
+    search). With ``capture_point=True`` the lift-off gate and the COM guard measure their
+    margins on the extrapolated COM (Hof's XCoM: the COM plus its velocity over the last
+    control step times √(h/g), h its height above the local ground) instead of the COM, so
+    that a COM moving towards an edge counts as nearer to it. With ``swing_reach`` = (f, s)
+    the swing foot's target stays within ±f forward and ±s sideways of the leg's nominal
+    foothold (the home pose's foot relative to its COM, turned by the body's yaw, following
+    the COM), and actions 3–4 cannot carry it further out.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -225,6 +231,8 @@ class CrawlEnv(gym.Env):
     | ``swing_lift_wait`` | 0.8 | longest wait of the lift-off gate (s; None: no limit) |
     | ``com_guard_margin`` | None | COM margin (m) in the support polygon the COM command keeps |
     | ``com_guard_next_triangle`` | False | in four-foot phases guard the coming triangle |
+    | ``capture_point`` | False | the gate and the guard measure the extrapolated COM |
+    | ``swing_reach`` | None | (forward, sideways) half-sizes (m) of the swing foot's box |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
@@ -290,7 +298,9 @@ class CrawlEnv(gym.Env):
       (``swing_touchdown_speed``, off by default), the COM action's scale as an argument
       (``com_velocity_scale``, the same default) and ``info["fall_cause"]``; then a lift-off
       gate without a time limit (``swing_lift_wait=None``; 0.8 s by default, as before) and a
-      guard of the coming triangle (``com_guard_next_triangle``, off by default).
+      guard of the coming triangle (``com_guard_next_triangle``, off by default); then margins
+      on the extrapolated COM (``capture_point``, off by default) and the swing foot's reach
+      box (``swing_reach``, off by default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -323,6 +333,8 @@ class CrawlEnv(gym.Env):
         swing_lift_wait: float | None = _D["swing_lift_wait"],
         com_guard_margin: float | None = _D["com_guard_margin"],
         com_guard_next_triangle: bool = _D["com_guard_next_triangle"],
+        capture_point: bool = _D["capture_point"],
+        swing_reach: tuple[float, float] | None = _D["swing_reach"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],

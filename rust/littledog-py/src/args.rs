@@ -160,7 +160,7 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
 /// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin` and `touchdown_speed` (Python's
 /// `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`, `com_guard_margin`,
-/// `swing_touchdown_speed`), the COM's action scale `scale.com_velocity`
+/// `swing_touchdown_speed`), the gait's `swing_reach` (Python's too), the COM's action scale `scale.com_velocity`
 /// (`com_velocity_scale`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
@@ -182,6 +182,9 @@ fn renamed(e: Error) -> PyErr {
         }
         Error::Invalid { what, reason } if what == "scale.com_velocity" => {
             to_py(Error::invalid("com_velocity_scale", reason))
+        }
+        Error::Invalid { what, reason } if what == "gait.swing_reach" => {
+            to_py(Error::invalid("swing_reach", reason))
         }
         Error::Invalid { what, reason } if what == "gait.touchdown_speed" => {
             to_py(Error::invalid("swing_touchdown_speed", reason))
@@ -260,6 +263,14 @@ impl EnvArgs {
                     "swing_lift_margin" => o.gait.lift_margin = optional_real(name, &v)?,
                     "swing_lift_wait" => o.gait.lift_wait_s = optional_real(name, &v)?,
                     "com_guard_next_triangle" => o.gait.com_guard_next = flag(name, &v)?,
+                    "capture_point" => o.gait.capture_point = flag(name, &v)?,
+                    "swing_reach" => {
+                        o.gait.swing_reach = if v.is_none() {
+                            None
+                        } else {
+                            Some(reals(name, &v, "a (forward, sideways) pair or None")?)
+                        }
+                    }
                     "com_guard_margin" => o.gait.com_margin = optional_real(name, &v)?,
                     "com_velocity_scale" => {
                         o.scale.com_velocity = reals(name, &v, "three real numbers")?
@@ -353,6 +364,14 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_lift_wait", o.gait.lift_wait_s)?;
     d.set_item("com_guard_margin", o.gait.com_margin)?;
     d.set_item("com_guard_next_triangle", o.gait.com_guard_next)?;
+    d.set_item("capture_point", o.gait.capture_point)?;
+    d.set_item(
+        "swing_reach",
+        o.gait
+            .swing_reach
+            .map(|r| pyo3::types::PyTuple::new(py, r))
+            .transpose()?,
+    )?;
     d.set_item(
         "com_velocity_scale",
         pyo3::types::PyTuple::new(py, o.scale.com_velocity)?,

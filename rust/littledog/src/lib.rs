@@ -11,6 +11,7 @@
 //! leg-major FL, FR, HL, HR, each (hip_roll, hip_pitch, knee), index `3 * leg + joint`;
 //! quaternions (w, x, y, z) at every boundary that takes them as numbers.
 
+pub mod capture_point;
 pub mod cases;
 pub mod com;
 pub mod com_guard;

@@ -9,10 +9,11 @@
 //! velocity are built the same way from a[3..6], during four-foot phases that part of the action
 //! is ignored. The controller turns the command into q̇, integrated into the servo targets.
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{UnitQuaternion, Vector2, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use super::foothold::{clamp_to_reach, nominal_footholds};
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
 use super::observation::{write_observation, OBS_BOUND};
@@ -21,6 +22,7 @@ use super::options::{ActionMode, EnvOptions};
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
+use crate::capture_point::extrapolated_com;
 use crate::cases::FallCause;
 use crate::com_guard::{clamp_point, guard_velocity};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
@@ -121,7 +123,7 @@ pub struct StepOutcome {
 
 /// What the reward compares the state after a step with.
 struct Before {
-    com_x: f64,
+    com: Vector3<f64>,
     feet: [Vector3<f64>; NUM_LEGS],
     contacts: [bool; NUM_LEGS],
 }
@@ -129,7 +131,7 @@ struct Before {
 impl Before {
     fn of(s: &SimState) -> Before {
         Before {
-            com_x: s.com.x,
+            com: s.com,
             feet: s.feet,
             contacts: s.contacts,
         }
@@ -159,6 +161,12 @@ pub struct CrawlEnv {
     steps: u64,
     done: bool,
     last_margin: f64,
+    /// The COM's velocity over the last control step, m/s (zero after reset): what
+    /// [`super::GaitOptions::capture_point`]'s extrapolated COM extrapolates with.
+    com_velocity: Vector3<f64>,
+    /// The home pose's footholds about its COM ([`super::foothold::nominal_footholds`]),
+    /// the centres of the swing reach boxes.
+    nominal_footholds: [Vector2<f64>; NUM_LEGS],
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
     /// The terrain difficulty this episode's board was made with.
@@ -190,6 +198,7 @@ impl CrawlEnv {
             ActionMode::Task(kind) => Some(kind.build(&model, options.controller)?),
             ActionMode::Joint => None,
         };
+        let footholds = nominal_footholds(&model);
         let mut env = CrawlEnv {
             gait: GaitScheduler::new(options.gait)?,
             options,
@@ -204,6 +213,8 @@ impl CrawlEnv {
             steps: 0,
             done: true,
             last_margin: 0.0,
+            com_velocity: Vector3::zeros(),
+            nominal_footholds: footholds,
             last_outcome: None,
             episode_seed: 0,
             episode_difficulty: options.terrain.difficulty,
@@ -376,6 +387,7 @@ impl CrawlEnv {
         self.steps = 0;
         self.done = false;
         self.last_margin = self.margin();
+        self.com_velocity = Vector3::zeros();
         self.last_outcome = None;
         self.draw_observation_noise();
         Ok(())
@@ -461,6 +473,7 @@ impl CrawlEnv {
         watch.begin();
         self.sim.step(&self.command)?;
         watch.end(Phase::Physics);
+        self.com_velocity = (self.sim.state().com - before.com) / self.options.sim.control_dt;
         let swing_end = self.advance_gait();
         let after = self.sim.state();
         // A blow-up: non-finite or absurd state, or IK that could not be solved (degenerate
@@ -605,7 +618,7 @@ impl CrawlEnv {
             (m, stance_hull(guarded, &s.feet))
         });
         if let Some((m, hull)) = &guard {
-            let g = guard_velocity(hull, &s.com.xy(), &v_com.xy(), *m);
+            let g = guard_velocity(hull, &self.stability_point().xy(), &v_com.xy(), *m);
             v_com.x = g.x;
             v_com.y = g.y;
         }
@@ -625,8 +638,20 @@ impl CrawlEnv {
                 // The touch-down search (`GaitOptions::touchdown_speed`): straight down.
                 v = Vector3::new(0.0, 0.0, -down);
             }
-            let measured = s.feet[self.gait.leg().index()];
+            let leg = self.gait.leg().index();
+            let measured = s.feet[leg];
             Self::advance(&mut self.swing_target, &v, &measured, dt, sc.target_lead);
+            if let Some(reach) = self.options.gait.swing_reach {
+                let nominal = &self.nominal_footholds[leg];
+                clamp_to_reach(
+                    &mut self.swing_target,
+                    &mut v,
+                    &s.com,
+                    &heading,
+                    nominal,
+                    reach,
+                );
+            }
             SwingTarget {
                 position: self.swing_target,
                 velocity: v,
@@ -653,15 +678,32 @@ impl CrawlEnv {
         }
     }
 
+    /// The point whose margin the lift-off gate and the COM guard measure: the COM, or with
+    /// [`super::GaitOptions::capture_point`] the extrapolated COM over the local ground.
+    fn stability_point(&self) -> Vector3<f64> {
+        let s = self.sim.state();
+        if self.options.gait.capture_point {
+            extrapolated_com(
+                &s.com,
+                &self.com_velocity,
+                s.ground_height,
+                self.model.gravity,
+            )
+        } else {
+            s.com
+        }
+    }
+
     /// Advances the gait scheduler on the new contacts; when a swing ends or the next one
     /// starts, anchors the swing target at that foot.
     fn advance_gait(&mut self) -> Option<SwingEnd> {
+        let point = self.stability_point();
         let s = self.sim.state();
         let prev_leg = self.gait.leg();
         let swing_end = self
             .gait
             .update(self.options.sim.control_dt, s.contacts, |next| {
-                stance_margin(StanceSet::without(next), &s.feet, &s.com)
+                stance_margin(StanceSet::without(next), &s.feet, &point)
             });
         if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {
             self.swing_target = s.feet[self.gait.leg().index()];
@@ -680,7 +722,7 @@ impl CrawlEnv {
             .sum();
         RewardTerms {
             forward: w.forward_reward_weight
-                * ((s.com.x - before.com_x) / dt).min(w.forward_speed_cap),
+                * ((s.com.x - before.com.x) / dt).min(w.forward_speed_cap),
             survive: if terminated { 0.0 } else { w.healthy_reward },
             ctrl: -w.ctrl_cost_weight * a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64,
             tilt: -w.tilt_cost_weight * s.tilt().powi(2),

@@ -89,6 +89,22 @@ pub struct GaitOptions {
     /// out with the foot 2–4 cm up, the IK then held it there as a stance foot, and the next
     /// lift-off left the body on two feet.
     pub touchdown_speed: f64,
+    /// The lift-off gate and the COM guard measure the extrapolated COM
+    /// ([`crate::capture_point`], ξ = COM + v/ω₀ with the COM's measured velocity) instead of
+    /// the COM: a COM moving towards an edge counts as that much nearer to it. Default false
+    /// (the COM itself, as before). Project choice for rough ground: the static crawl
+    /// (`policies/crawl-static-wip`) lifted feet with the COM 1.2 cm inside the coming
+    /// triangle and moving towards its edge at 15 cm/s, ξ 0.5 cm outside, and tipped over the
+    /// edge with no foot slipping.
+    pub capture_point: bool,
+    /// The swing foot's reach box ([`super::foothold`]): half-sizes (forward, sideways), m,
+    /// of a rectangle about the leg's nominal foothold (the home pose's, relative to the COM
+    /// and turned by the body's yaw) that the swing target is kept in. Default `None` (off:
+    /// the swing goes where the policy sends it). Project choice for rough ground: the
+    /// learned crawls land feet up to 12 cm ahead of and 7 cm outside their nominal
+    /// footholds, asymmetrically, and `policies/crawl-static-wip` tipped over a sliver of a
+    /// support polygon whose four feet lay nearly on one diagonal.
+    pub swing_reach: Option<[f64; 2]>,
 }
 
 impl Default for GaitOptions {
@@ -103,6 +119,8 @@ impl Default for GaitOptions {
             com_margin: None,
             com_guard_next: false,
             touchdown_speed: 0.0,
+            capture_point: false,
+            swing_reach: None,
         }
     }
 }
@@ -142,6 +160,14 @@ impl GaitOptions {
         if let Some(m) = self.com_margin {
             if !(m.is_finite() && (0.0..=0.1).contains(&m)) {
                 return Err(Error::invalid("gait.com_margin", "must be in [0, 0.1] m"));
+            }
+        }
+        if let Some(r) = self.swing_reach {
+            if !r.iter().all(|x| x.is_finite() && (0.0..=0.2).contains(x)) {
+                return Err(Error::invalid(
+                    "gait.swing_reach",
+                    "must be two lengths in [0, 0.2] m or None",
+                ));
             }
         }
         if !(self.touchdown_speed.is_finite() && (0.0..=1.0).contains(&self.touchdown_speed)) {

@@ -4,6 +4,7 @@
 
 pub mod batch;
 pub mod crawl;
+pub mod foothold;
 pub mod gait;
 pub mod info;
 pub mod observation;
