@@ -511,6 +511,37 @@ def test_swing_reach_keeps_the_swing_foot_in_its_box():
     assert np.abs(free).max(axis=0)[1] > reach[1] + 0.01, np.abs(free).max(axis=0)
 
 
+def test_swing_stride_makes_zero_actions_crawl_forward():
+    """With ``swing_stride`` = 0.08 and the static crawl's gate and guard (1 cm), zero actions crawl
+    forward without a fall (more than 10 cm in 8 s), each swing landing within 2 cm of its
+    target, the nominal foothold (from ``littledog.Robot``) 4 cm ahead of where it is about
+    the COM; without it the same zero actions step in place (under 2 cm)."""
+    robot = littledog.Robot()
+    home = robot.home_pose()
+    nominal = robot.foot_positions(home)[:, :2] - robot.com(home)[:2]
+    legs = ["FL", "FR", "HL", "HR"]
+    margins = {"swing_lift_margin": 0.01, "com_guard_margin": 0.01}
+
+    def crawl(**kwargs):
+        env = CrawlEnv(swing_lift_height=0.05, **{**_STATIC_CRAWL, **margins}, **kwargs)
+        _, info = env.reset(seed=0)
+        x0, misses = info["com_position"][0], []
+        for _ in range(800):
+            was, leg = info["swinging"], info["swing_leg"]
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            if was and not info["swinging"]:
+                i = legs.index(leg)
+                target = info["com_position"][:2] + nominal[i] + [0.04, 0.0]
+                misses.append(np.linalg.norm(info["feet"][i][:2] - target))
+        return info["com_position"][0] - x0, np.array(misses)
+
+    walked, misses = crawl(swing_stride=0.08)
+    assert walked > 0.1 and len(misses) >= 6 and misses.max() < 0.02, (walked, misses)
+    in_place, _ = crawl()
+    assert abs(in_place) < 0.02, in_place
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -685,6 +716,9 @@ def test_step_before_reset_and_after_close():
         ({"swing_reach": (-0.01, 0.03)}, "swing_reach"),
         ({"swing_reach": (0.05, 0.3)}, "swing_reach"),
         ({"swing_reach": "far"}, "swing_reach"),
+        ({"swing_stride": -0.05}, "swing_stride"),
+        ({"swing_stride": float("inf")}, "swing_stride"),
+        ({"swing_stride": 0.5}, "swing_stride"),
         ({"swing_touchdown_speed": -0.1}, "swing_touchdown_speed"),
         ({"swing_touchdown_speed": float("nan")}, "swing_touchdown_speed"),
         ({"com_velocity_scale": (0.1, 0.1)}, "com_velocity_scale"),

@@ -123,7 +123,10 @@ class CrawlEnv(gym.Env):
     that a COM moving towards an edge counts as nearer to it. With ``swing_reach`` = (f, s)
     the swing foot's target stays within ±f forward and ±s sideways of the leg's nominal
     foothold (the home pose's foot relative to its COM, turned by the body's yaw, following
-    the COM), and actions 3–4 cannot carry it further out.
+    the COM), and actions 3–4 cannot carry it further out. With ``swing_stride`` = d, actions
+    3–5 add to a reference swing: after the 0.1 s lift-off the foot heads for its nominal
+    foothold advanced by d/2 along the heading and is lowered once within 1 cm of it, so that
+    zero actions crawl forward with the static crawl's gate and guard (a residual policy).
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -233,6 +236,7 @@ class CrawlEnv(gym.Env):
     | ``com_guard_next_triangle`` | False | in four-foot phases guard the coming triangle |
     | ``capture_point`` | False | the gate and the guard measure the extrapolated COM |
     | ``swing_reach`` | None | (forward, sideways) half-sizes (m) of the swing foot's box |
+    | ``swing_stride`` | None | stride (m) of a reference swing the swing actions add to |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
@@ -300,7 +304,7 @@ class CrawlEnv(gym.Env):
       gate without a time limit (``swing_lift_wait=None``; 0.8 s by default, as before) and a
       guard of the coming triangle (``com_guard_next_triangle``, off by default); then margins
       on the extrapolated COM (``capture_point``, off by default) and the swing foot's reach
-      box (``swing_reach``, off by default).
+      box (``swing_reach``) and reference swing (``swing_stride``), both off by default.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -335,6 +339,7 @@ class CrawlEnv(gym.Env):
         com_guard_next_triangle: bool = _D["com_guard_next_triangle"],
         capture_point: bool = _D["capture_point"],
         swing_reach: tuple[float, float] | None = _D["swing_reach"],
+        swing_stride: float | None = _D["swing_stride"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],

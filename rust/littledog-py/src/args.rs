@@ -160,7 +160,7 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
 /// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin` and `touchdown_speed` (Python's
 /// `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`, `com_guard_margin`,
-/// `swing_touchdown_speed`), the gait's `swing_reach` (Python's too), the COM's action scale `scale.com_velocity`
+/// `swing_touchdown_speed`), the gait's `swing_reach` and `swing_stride` (Python's too), the COM's action scale `scale.com_velocity`
 /// (`com_velocity_scale`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
@@ -185,6 +185,9 @@ fn renamed(e: Error) -> PyErr {
         }
         Error::Invalid { what, reason } if what == "gait.swing_reach" => {
             to_py(Error::invalid("swing_reach", reason))
+        }
+        Error::Invalid { what, reason } if what == "gait.swing_stride" => {
+            to_py(Error::invalid("swing_stride", reason))
         }
         Error::Invalid { what, reason } if what == "gait.touchdown_speed" => {
             to_py(Error::invalid("swing_touchdown_speed", reason))
@@ -264,6 +267,7 @@ impl EnvArgs {
                     "swing_lift_wait" => o.gait.lift_wait_s = optional_real(name, &v)?,
                     "com_guard_next_triangle" => o.gait.com_guard_next = flag(name, &v)?,
                     "capture_point" => o.gait.capture_point = flag(name, &v)?,
+                    "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
                     "swing_reach" => {
                         o.gait.swing_reach = if v.is_none() {
                             None
@@ -365,6 +369,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("com_guard_margin", o.gait.com_margin)?;
     d.set_item("com_guard_next_triangle", o.gait.com_guard_next)?;
     d.set_item("capture_point", o.gait.capture_point)?;
+    d.set_item("swing_stride", o.gait.swing_stride)?;
     d.set_item(
         "swing_reach",
         o.gait

@@ -13,7 +13,7 @@ use nalgebra::{UnitQuaternion, Vector2, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::foothold::{clamp_to_reach, nominal_footholds};
+use super::foothold::{clamp_to_reach, nominal_footholds, reference_swing_velocity};
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
 use super::observation::{write_observation, OBS_BOUND};
@@ -630,6 +630,19 @@ impl CrawlEnv {
         }
         let swing = self.gait.swinging().then(|| {
             let mut v = heading * scaled(&a[3..6], &sc.swing_velocity);
+            let leg = self.gait.leg().index();
+            if let Some(stride) = self.options.gait.swing_stride {
+                let nominal = &self.nominal_footholds[leg];
+                let lifted = self.gait.elapsed() >= self.options.gait.min_swing_s;
+                v += reference_swing_velocity(
+                    &s.feet[leg],
+                    &s.com,
+                    &heading,
+                    nominal,
+                    stride,
+                    lifted,
+                );
+            }
             let lift = self.options.gait.lift_speed(self.gait.elapsed());
             if lift > 0.0 {
                 v.z = v.z.max(lift);
@@ -638,7 +651,6 @@ impl CrawlEnv {
                 // The touch-down search (`GaitOptions::touchdown_speed`): straight down.
                 v = Vector3::new(0.0, 0.0, -down);
             }
-            let leg = self.gait.leg().index();
             let measured = s.feet[leg];
             Self::advance(&mut self.swing_target, &v, &measured, dt, sc.target_lead);
             if let Some(reach) = self.options.gait.swing_reach {

@@ -1,5 +1,9 @@
-//! The swing foot's reach box ([`super::GaitOptions::swing_reach`]): where a swing may take
-//! its foot, a rectangle about the leg's nominal foothold that moves with the COM. The nominal
+//! The swing foot's nominal footholds and what is built on them: the reach box
+//! ([`super::GaitOptions::swing_reach`]), a rectangle about the leg's nominal foothold that
+//! moves with the COM and that a swing may not take its foot out of; and the reference swing
+//! ([`super::GaitOptions::swing_stride`]), a swing velocity that takes the foot to that
+//! foothold advanced by half a stride and then puts it down, which the policy's swing action
+//! adds to (a crawl from zero actions, as a residual policy's base). The nominal
 //! foothold is the home pose's foot relative to the home pose's COM, in the heading frame (the
 //! world turned by the body's yaw), so that a crawl whose every foot lands in its box keeps
 //! the four feet in the home pose's rectangle, give or take the box: the support triangles
@@ -48,6 +52,48 @@ pub fn clamp_to_reach(
     if v != vel {
         *velocity = heading * v;
     }
+}
+
+/// The reference swing's horizontal feedback gain, 1/s. Project choice: a 4 cm step closes
+/// in about 0.3 s (a quarter of a crawl cycle), and at the 5 cm steps of a 10 cm stride the
+/// foot moves at 0.3 m/s, well within the hip speed limit (about 1 m/s).
+pub const REFERENCE_SWING_GAIN: f64 = 6.0;
+
+/// How near (m) the reference swing brings the foot to its target before lowering it.
+pub const REFERENCE_NEAR: f64 = 0.01;
+
+/// The reference swing's descent speed once near its target, m/s: 1 cm in the 0.03 s of a
+/// touch-down's last three control steps, about LittleDog's touch-down speeds.
+pub const REFERENCE_DESCENT: f64 = 0.3;
+
+/// The reference swing's velocity for a foot at `foot` (world): zero during the lift-off
+/// (`lifted` false: the foot rises straight up first), then `REFERENCE_SWING_GAIN` times the
+/// horizontal way to the target, the nominal foothold advanced by `stride / 2` along the
+/// heading, relative to `com`, and, once within `REFERENCE_NEAR` of it,
+/// `REFERENCE_DESCENT` downwards.
+pub fn reference_swing_velocity(
+    foot: &Vector3<f64>,
+    com: &Vector3<f64>,
+    heading: &UnitQuaternion<f64>,
+    nominal: &Vector2<f64>,
+    stride: f64,
+    lifted: bool,
+) -> Vector3<f64> {
+    if !lifted {
+        return Vector3::zeros();
+    }
+    let offset = heading * Vector3::new(nominal.x + stride / 2.0, nominal.y, 0.0);
+    let way = (com + offset - foot).xy();
+    let down = if way.norm() < REFERENCE_NEAR {
+        REFERENCE_DESCENT
+    } else {
+        0.0
+    };
+    Vector3::new(
+        REFERENCE_SWING_GAIN * way.x,
+        REFERENCE_SWING_GAIN * way.y,
+        -down,
+    )
 }
 
 #[cfg(test)]
@@ -116,5 +162,23 @@ mod tests {
         let (t0, v0) = (target, v);
         clamp_to_reach(&mut target, &mut v, &com, &heading, &nominal, [0.06, 0.04]);
         assert_eq!((target, v), (t0, v0));
+    }
+
+    #[test]
+    fn the_reference_swing_heads_for_the_advanced_foothold_then_goes_down() {
+        let heading = UnitQuaternion::from_euler_angles(0.0, 0.0, std::f64::consts::FRAC_PI_2);
+        let com = Vector3::new(1.0, 1.0, 0.13);
+        let nominal = Vector2::new(0.07, -0.08);
+        // Heading +y: forward is world +y, the leg's right (-y body) is world +x. The target
+        // is com + (0.08, 0.07 + 0.05) in world (x, y).
+        let foot = Vector3::new(1.08, 1.02, 0.03);
+        let v = reference_swing_velocity(&foot, &com, &heading, &nominal, 0.1, true);
+        assert!((v.x - 0.0).abs() < 1e-9 && (v.y - 6.0 * 0.10).abs() < 1e-9 && v.z == 0.0);
+        let near = Vector3::new(1.085, 1.115, 0.03);
+        let v = reference_swing_velocity(&near, &com, &heading, &nominal, 0.1, true);
+        assert!(v.z == -REFERENCE_DESCENT, "{v}");
+        // Nothing before the lift-off.
+        let v = reference_swing_velocity(&foot, &com, &heading, &nominal, 0.1, false);
+        assert_eq!(v, Vector3::zeros());
     }
 }

@@ -105,6 +105,14 @@ pub struct GaitOptions {
     /// footholds, asymmetrically, and `policies/crawl-static-wip` tipped over a sliver of a
     /// support polygon whose four feet lay nearly on one diagonal.
     pub swing_reach: Option<[f64; 2]>,
+    /// A reference swing ([`super::foothold::reference_swing_velocity`]) that the policy's
+    /// swing action adds to: towards the leg's nominal foothold advanced by half this stride
+    /// (m) along the heading, then down, so that zero actions crawl forward (with the static
+    /// crawl's gate and guard) and a policy learns a residual. Default `None` (off: the
+    /// policy's swing velocity alone). Project choice for rough ground: the learned crawls'
+    /// footholds drift far from nominal, and from scratch a policy spends millions of steps
+    /// before it steps at all.
+    pub swing_stride: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -121,6 +129,7 @@ impl Default for GaitOptions {
             touchdown_speed: 0.0,
             capture_point: false,
             swing_reach: None,
+            swing_stride: None,
         }
     }
 }
@@ -167,6 +176,14 @@ impl GaitOptions {
                 return Err(Error::invalid(
                     "gait.swing_reach",
                     "must be two lengths in [0, 0.2] m or None",
+                ));
+            }
+        }
+        if let Some(d) = self.swing_stride {
+            if !(d.is_finite() && (0.0..=0.2).contains(&d)) {
+                return Err(Error::invalid(
+                    "gait.swing_stride",
+                    "must be in [0, 0.2] m or None",
                 ));
             }
         }
