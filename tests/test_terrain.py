@@ -250,3 +250,46 @@ def test_the_board_pictures_are_drawn(tmp_path):
 
     assert boards.main(["--out", str(tmp_path), "--difficulty", "0.3", "--seed", "4"]) == 0
     assert (tmp_path / "boards.png").stat().st_size > 50_000
+
+
+def _touchdown_spreads(seed: int, steps: int, **overrides):
+    """(fell, spreads): the zero-action reference crawl of ``docs/reference-crawl/config.yml``
+    on its board, and for each touch-down on the rocks (x > 0.3) the spread (max - min) of the
+    ground's heights over ±1.5 cm about the foot, read here from ``ground_height`` on a 2.5 mm
+    grid."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/reference-crawl/config.yml").read_text())
+    env = CrawlEnv(**{**config["env_kwargs"], **overrides})
+    _, info = env.reset(seed=seed)
+    grid = np.linspace(-0.015, 0.015, 13)
+    legs = ["FL", "FR", "HL", "HR"]
+    spreads, fell = [], False
+    for _ in range(steps):
+        was, leg = info["swinging"], info["swing_leg"]
+        _, _, fell, _, info = env.step(np.zeros(6))
+        if fell:
+            break
+        if was and not info["swinging"]:
+            x, y, _ = info["feet"][legs.index(leg)]
+            if x > 0.3:
+                z = [env.ground_height(x + a, y + b) for a in grid for b in grid]
+                spreads.append(max(z) - min(z))
+    return fell, np.array(spreads)
+
+
+def test_foothold_search_keeps_the_reference_crawl_off_the_rocks_edges():
+    """The reference crawl (zero actions) on rocks of up to 4.3 cm (difficulty 0.4), 30 s on
+    the report seeds 1000 and 1001: without ``foothold_search`` its feet land across the
+    rocks' edges (a median spread of the ground under a touch-down near 2 cm) and it falls on
+    both; with a 3 cm search the median spread is under half that and it falls on neither."""
+    with_search, without = [], []
+    for seed in (1000, 1001):
+        fell, spreads = _touchdown_spreads(seed, 3000)
+        assert not fell, seed
+        with_search += list(spreads)
+        fell, spreads = _touchdown_spreads(seed, 3000, foothold_search=None)
+        assert fell, seed
+        without += list(spreads)
+    assert len(with_search) >= 10 and len(without) >= 4, (len(with_search), len(without))
+    assert np.median(with_search) < 0.5 * np.median(without), (with_search, without)

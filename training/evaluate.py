@@ -4,10 +4,10 @@ Usage::
 
     python training/evaluate.py runs/NAME --episodes 20 --seed 0 --out out/eval
 
-RUN is a ``training/train.py`` run (stable-baselines3) or a ``training/rllib_train.py`` run (Ray
-RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's environment
-for at most 20 s each, and reports, printed and in ``OUT/metrics.json``: episodes, falls (and
-how many of each ``info["fall_cause"]``), mean
+RUN is a ``training/train.py`` run (stable-baselines3) or a ``training/rllib_train.py`` run
+(Ray RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's
+environment for at most 20 s each (``--max-seconds``), and reports, printed and in
+``OUT/metrics.json``: episodes, falls (and how many of each ``info["fall_cause"]``), mean
 forward speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor,
 stride frequency, mean and minimum stability margin, swing-foot clearance (mean and 90th
 percentile) and the fraction of swing steps whose foot is on the ground, cost of transport
@@ -15,17 +15,17 @@ percentile) and the fraction of swing steps whose foot is on the ground, cost of
 (touch-downs and lift-offs per foot per second), stance slide (horizontal travel of the feet
 while on the ground, per foot per metre of body travel), the touch-down slide (how far a foot
 slides in the 0.2 s after it lands, median and 90th percentile) and the mean change of the
-action from one step to the next. Draws ``OUT/com_path.png`` (top view
-of the COM with the footholds, over the episode's height map on a terrain), ``OUT/gait.png``
-(which foot is down over time) and ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the
-first episode.
+action from one step to the next. Draws ``OUT/com_path.png`` (top view of the COM with the
+footholds, over the episode's height map on a terrain), ``OUT/gait.png`` (which foot is down
+over time) and ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
 example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1 mass_matrix=substep`` to
 evaluate at an earlier default physics);
-the overrides are recorded in ``metrics.json``. ``--workers N`` shares the
-episodes among N processes; every episode depends only on its seed, so the figures are the
-same for any N.
+the overrides are recorded in ``metrics.json``. ``--zero-actions`` sends zero actions instead
+of the policy (RUN then needs only a ``config.yml``): it measures the environment's reference
+gait (``swing_stride``) alone. ``--workers N`` shares the episodes among N processes; every
+episode depends only on its seed, so the figures are the same for any N.
 """
 
 from __future__ import annotations
@@ -58,10 +58,31 @@ def run_config(run: Path, overrides: dict | None = None) -> dict:
     return config
 
 
-def load_run(run: Path, overrides: dict | None = None):
+class ZeroActions:
+    """A policy that always sends zero actions, and its (identity) observation normaliser:
+    ``--zero-actions`` evaluates the environment's own gait, the reference swing
+    (``swing_stride``) under the gate and guard, with no policy."""
+
+    def __init__(self, action_dim: int):
+        self.action_dim = action_dim
+
+    def predict(self, obs, deterministic: bool = True):
+        return np.zeros((len(obs), self.action_dim), np.float32), None
+
+    def normalize_obs(self, obs):
+        return obs
+
+
+def load_run(run: Path, overrides: dict | None = None, zero_actions: bool = False):
     """(config, policy, observation normaliser) of an SB3 run (``train.py``) or an RLlib run
-    (``rllib_train.py``, whose policy filters its own observations)."""
+    (``rllib_train.py``, whose policy filters its own observations); with ``zero_actions``,
+    RUN needs only its ``config.yml`` and the policy is :class:`ZeroActions`."""
     config = run_config(run, overrides)
+    if zero_actions:
+        env = gym.make(config["env_id"], **config["env_kwargs"])
+        policy = ZeroActions(env.action_space.shape[0])
+        env.close()
+        return config, policy, policy
     if config["algo"] == "rllib_ppo":
         from rllib_train import RLlibPolicy
 
@@ -118,14 +139,24 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
 
 
 def run_episodes(
-    run: Path, overrides: dict, seeds: list[int], record_first: bool, max_steps: int
+    run: Path,
+    overrides: dict,
+    seeds: list[int],
+    record_first: bool,
+    max_steps: int,
+    zero_actions: bool = False,
 ) -> list[dict]:
     """Loads the run and plays one deterministic episode per seed (in a worker process when
     ``--workers`` > 1: every episode depends only on its seed, so the split changes nothing)."""
     torch.set_num_threads(1)
-    config, model, norm = load_run(run, overrides)
+    config, model, norm = load_run(run, overrides, zero_actions)
     env = gym.make(
-        config["env_id"], render_mode="rgb_array", width=320, height=240, **config["env_kwargs"]
+        config["env_id"],
+        render_mode="rgb_array",
+        width=320,
+        height=240,
+        max_episode_steps=max_steps,
+        **config["env_kwargs"],
     )
     return [
         run_episode(env, model, norm, s, record=record_first and i == 0, max_steps=max_steps)
@@ -353,6 +384,12 @@ def main(argv: list[str] | None = None) -> int:
         metavar="KEY=VALUE",
         help="override an environment argument of the run (repeatable)",
     )
+    p.add_argument(
+        "--zero-actions",
+        action="store_true",
+        help="send zero actions instead of the run's policy (RUN needs only config.yml): the "
+        "environment's reference gait alone",
+    )
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     out = args.out or args.run / "eval-report"
@@ -365,7 +402,7 @@ def main(argv: list[str] | None = None) -> int:
     seeds = [args.seed + i for i in range(args.episodes)]
     workers = max(1, min(args.workers, len(seeds)))
     if workers == 1:
-        episodes = run_episodes(args.run, overrides, seeds, args.gif, max_steps)
+        episodes = run_episodes(args.run, overrides, seeds, args.gif, max_steps, args.zero_actions)
     else:
         chunks = [[int(x) for x in c] for c in np.array_split(seeds, workers)]
         ctx = multiprocessing.get_context("spawn")
@@ -377,6 +414,7 @@ def main(argv: list[str] | None = None) -> int:
                 chunks,
                 [args.gif] + [False] * (workers - 1),
                 [max_steps] * workers,
+                [args.zero_actions] * workers,
             )
             episodes = [ep for part in parts for ep in part]
     result = metrics(episodes, littledog.Robot().total_mass)
@@ -387,6 +425,7 @@ def main(argv: list[str] | None = None) -> int:
             "max_seconds": args.max_seconds,
             "env_kwargs": kwargs,
             "env_overrides": overrides,
+            "zero_actions": args.zero_actions,
         }
     )
     (out / "metrics.json").write_text(json.dumps(result, indent=2))

@@ -127,6 +127,10 @@ class CrawlEnv(gym.Env):
     3–5 add to a reference swing: after the 0.1 s lift-off the foot heads for its nominal
     foothold advanced by d/2 along the heading and is lowered once within 1 cm of it, so that
     zero actions crawl forward with the static crawl's gate and guard (a residual policy).
+    With ``foothold_search`` = r as well, on a terrain the reference swing reads the board: at
+    the swing's start its target moves to the nearest spot within r that is level over the
+    foot's patch (±1.5 cm, within 3 mm), and after the lift-off the foot rises until it is
+    1.5 cm above the highest ground between it and the target before it heads there.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -237,6 +241,7 @@ class CrawlEnv(gym.Env):
     | ``capture_point`` | False | the gate and the guard measure the extrapolated COM |
     | ``swing_reach`` | None | (forward, sideways) half-sizes (m) of the swing foot's box |
     | ``swing_stride`` | None | stride (m) of a reference swing the swing actions add to |
+    | ``foothold_search`` | None | radius (m) in which the reference swing seeks level ground |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
@@ -304,7 +309,9 @@ class CrawlEnv(gym.Env):
       gate without a time limit (``swing_lift_wait=None``; 0.8 s by default, as before) and a
       guard of the coming triangle (``com_guard_next_triangle``, off by default); then margins
       on the extrapolated COM (``capture_point``, off by default) and the swing foot's reach
-      box (``swing_reach``) and reference swing (``swing_stride``), both off by default.
+      box (``swing_reach``) and reference swing (``swing_stride``), both off by default; then
+      the reference swing's terrain-aware footholds and clearance (``foothold_search``, off by
+      default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -340,6 +347,7 @@ class CrawlEnv(gym.Env):
         capture_point: bool = _D["capture_point"],
         swing_reach: tuple[float, float] | None = _D["swing_reach"],
         swing_stride: float | None = _D["swing_stride"],
+        foothold_search: float | None = _D["foothold_search"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],

@@ -156,12 +156,20 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
         .map_err(|_| invalid(name, format!("must be a str, got {v}")))
 }
 
+/// The gait options whose Python name is the core's without its `gait.` prefix.
+const SAME_NAME_IN_GAIT: [&str; 3] = [
+    "gait.swing_reach",
+    "gait.swing_stride",
+    "gait.foothold_search",
+];
+
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
 /// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin` and `touchdown_speed` (Python's
 /// `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`, `com_guard_margin`,
-/// `swing_touchdown_speed`), the gait's `swing_reach` and `swing_stride` (Python's too), the COM's action scale `scale.com_velocity`
-/// (`com_velocity_scale`) and the render options' `render.` prefix.
+/// `swing_touchdown_speed`), the gait's [`SAME_NAME_IN_GAIT`] (Python's without `gait.`), the
+/// COM's action scale `scale.com_velocity` (`com_velocity_scale`) and the render options'
+/// `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
         Error::Invalid { what, reason } if what == "control_dt" => to_py(Error::invalid(
@@ -183,11 +191,8 @@ fn renamed(e: Error) -> PyErr {
         Error::Invalid { what, reason } if what == "scale.com_velocity" => {
             to_py(Error::invalid("com_velocity_scale", reason))
         }
-        Error::Invalid { what, reason } if what == "gait.swing_reach" => {
-            to_py(Error::invalid("swing_reach", reason))
-        }
-        Error::Invalid { what, reason } if what == "gait.swing_stride" => {
-            to_py(Error::invalid("swing_stride", reason))
+        Error::Invalid { what, reason } if SAME_NAME_IN_GAIT.contains(&what.as_str()) => {
+            to_py(Error::invalid(&what["gait.".len()..], reason))
         }
         Error::Invalid { what, reason } if what == "gait.touchdown_speed" => {
             to_py(Error::invalid("swing_touchdown_speed", reason))
@@ -268,6 +273,7 @@ impl EnvArgs {
                     "com_guard_next_triangle" => o.gait.com_guard_next = flag(name, &v)?,
                     "capture_point" => o.gait.capture_point = flag(name, &v)?,
                     "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
+                    "foothold_search" => o.gait.foothold_search = optional_real(name, &v)?,
                     "swing_reach" => {
                         o.gait.swing_reach = if v.is_none() {
                             None
@@ -370,6 +376,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("com_guard_next_triangle", o.gait.com_guard_next)?;
     d.set_item("capture_point", o.gait.capture_point)?;
     d.set_item("swing_stride", o.gait.swing_stride)?;
+    d.set_item("foothold_search", o.gait.foothold_search)?;
     d.set_item(
         "swing_reach",
         o.gait

@@ -13,7 +13,10 @@ use nalgebra::{UnitQuaternion, Vector2, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::foothold::{clamp_to_reach, nominal_footholds, reference_swing_velocity};
+use super::foothold::{
+    clamp_to_reach, nominal_footholds, path_clearance_height, reference_swing_velocity,
+    reference_target, select_foothold,
+};
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
 use super::observation::{write_observation, OBS_BOUND};
@@ -167,6 +170,9 @@ pub struct CrawlEnv {
     /// The home pose's footholds about its COM ([`super::foothold::nominal_footholds`]),
     /// the centres of the swing reach boxes.
     nominal_footholds: [Vector2<f64>; NUM_LEGS],
+    /// The current swing's foothold chosen on the terrain at its start
+    /// ([`super::GaitOptions::foothold_search`]; `None` outside swings and without it).
+    swing_foothold: Option<Vector2<f64>>,
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
     /// The terrain difficulty this episode's board was made with.
@@ -215,6 +221,7 @@ impl CrawlEnv {
             last_margin: 0.0,
             com_velocity: Vector3::zeros(),
             nominal_footholds: footholds,
+            swing_foothold: None,
             last_outcome: None,
             episode_seed: 0,
             episode_difficulty: options.terrain.difficulty,
@@ -383,6 +390,7 @@ impl CrawlEnv {
         let s = self.sim.state();
         self.com_target = s.com;
         self.swing_target = s.feet[self.gait.leg().index()];
+        self.swing_foothold = None;
         self.yaw0 = 0.0;
         self.steps = 0;
         self.done = false;
@@ -634,14 +642,19 @@ impl CrawlEnv {
             if let Some(stride) = self.options.gait.swing_stride {
                 let nominal = &self.nominal_footholds[leg];
                 let lifted = self.gait.elapsed() >= self.options.gait.min_swing_s;
-                v += reference_swing_velocity(
-                    &s.feet[leg],
-                    &s.com,
-                    &heading,
-                    nominal,
-                    stride,
-                    lifted,
-                );
+                let mut target = reference_target(&s.com, &heading, nominal, stride);
+                let mut clear = None;
+                if let (Some(radius), Some(map)) =
+                    (self.options.gait.foothold_search, self.sim.terrain())
+                {
+                    // Chosen once, at the swing's start; the world spot stays put.
+                    target = *self
+                        .swing_foothold
+                        .get_or_insert_with(|| select_foothold(map, &target, radius));
+                    let r = self.model.foot_radius;
+                    clear = Some(path_clearance_height(map, &s.feet[leg].xy(), &target, r));
+                }
+                v += reference_swing_velocity(&s.feet[leg], &target, lifted, clear);
             }
             let lift = self.options.gait.lift_speed(self.gait.elapsed());
             if lift > 0.0 {
@@ -719,6 +732,7 @@ impl CrawlEnv {
             });
         if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {
             self.swing_target = s.feet[self.gait.leg().index()];
+            self.swing_foothold = None;
         }
         swing_end
     }

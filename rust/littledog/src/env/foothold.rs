@@ -8,11 +8,20 @@
 //! world turned by the body's yaw), so that a crawl whose every foot lands in its box keeps
 //! the four feet in the home pose's rectangle, give or take the box: the support triangles
 //! stay wide, whatever gait the policy learns.
+//!
+//! On a terrain the reference swing can read the board ([`super::GaitOptions::foothold_search`]):
+//! its target moves to the nearest level spot within a search radius ([`select_foothold`]),
+//! and the foot rises until it clears the ground between it and the target
+//! ([`path_clearance_height`]) before it heads there. LittleDog's terrain controllers chose
+//! footholds on the board's height map in the same spirit (Kalakrishnan et al., "Learning,
+//! planning, and control for quadruped locomotion over challenging terrain", IJRR 2011, scored
+//! candidate footholds by terrain templates): a point foot on a rock's edge slides off it.
 
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 
 use crate::kinematics::Kinematics;
 use crate::model::{Model, NUM_LEGS};
+use crate::terrain::HeightMap;
 
 /// The home pose's footholds relative to its COM, body frame (x forward, y left), m.
 pub fn nominal_footholds(model: &Model) -> [Vector2<f64>; NUM_LEGS] {
@@ -66,34 +75,140 @@ pub const REFERENCE_NEAR: f64 = 0.01;
 /// touch-down's last three control steps, about LittleDog's touch-down speeds.
 pub const REFERENCE_DESCENT: f64 = 0.3;
 
-/// The reference swing's velocity for a foot at `foot` (world): zero during the lift-off
-/// (`lifted` false: the foot rises straight up first), then `REFERENCE_SWING_GAIN` times the
-/// horizontal way to the target, the nominal foothold advanced by `stride / 2` along the
-/// heading, relative to `com`, and, once within `REFERENCE_NEAR` of it,
-/// `REFERENCE_DESCENT` downwards.
-pub fn reference_swing_velocity(
-    foot: &Vector3<f64>,
+/// The reference swing's target on the ground (world x, y): the nominal foothold advanced
+/// by `stride / 2` along the heading, relative to `com`.
+pub fn reference_target(
     com: &Vector3<f64>,
     heading: &UnitQuaternion<f64>,
     nominal: &Vector2<f64>,
     stride: f64,
+) -> Vector2<f64> {
+    (com + heading * Vector3::new(nominal.x + stride / 2.0, nominal.y, 0.0)).xy()
+}
+
+/// The reference swing's velocity for a foot at `foot` (world) heading for `target` (its
+/// ground position): zero during the lift-off (`lifted` false: the foot rises straight up
+/// first); within `REFERENCE_NEAR` of the target, `REFERENCE_DESCENT` downwards; further
+/// away, `REFERENCE_SWING_GAIN` times the horizontal way to the target, except that more than
+/// `2 × REFERENCE_NEAR` away a foot below `clear` (the height it must reach first,
+/// [`path_clearance_height`], or `None`) goes `REFERENCE_RISE` straight up instead. (The
+/// band between keeps a foot that hovers about `REFERENCE_NEAR` from going down and up in
+/// turn: the swing's tracking leaves it about that short of its target.)
+pub fn reference_swing_velocity(
+    foot: &Vector3<f64>,
+    target: &Vector2<f64>,
     lifted: bool,
+    clear: Option<f64>,
 ) -> Vector3<f64> {
     if !lifted {
         return Vector3::zeros();
     }
-    let offset = heading * Vector3::new(nominal.x + stride / 2.0, nominal.y, 0.0);
-    let way = (com + offset - foot).xy();
-    let down = if way.norm() < REFERENCE_NEAR {
-        REFERENCE_DESCENT
-    } else {
-        0.0
-    };
+    let way = target - foot.xy();
+    if way.norm() < REFERENCE_NEAR {
+        return Vector3::new(0.0, 0.0, -REFERENCE_DESCENT);
+    }
+    if way.norm() > 2.0 * REFERENCE_NEAR && clear.is_some_and(|h| foot.z < h) {
+        return Vector3::new(0.0, 0.0, REFERENCE_RISE);
+    }
     Vector3::new(
         REFERENCE_SWING_GAIN * way.x,
         REFERENCE_SWING_GAIN * way.y,
-        -down,
+        0.0,
     )
+}
+
+/// Half-size of the square a foothold must be level over, m. Project choice: the foot's
+/// radius (1.03 cm) and half a centimetre for the touch-down's slide (the learned crawls'
+/// median touch-down slide is 5 mm, `training/evaluate.py`'s `touchdown_slide_m`).
+pub const FOOTHOLD_PATCH: f64 = 0.015;
+
+/// Height spread (max − min) within the patch below which a foothold counts as level, m.
+/// Project choice: a third of the foot's radius; a 1 cm cell's rock edge spreads it by the
+/// rock's height, at least 0.4 cm on the rough board at difficulty 0.1.
+pub const FOOTHOLD_LEVEL: f64 = 0.003;
+
+/// Spacing of the foothold search's candidates and of the patch's and the path's samples, m
+/// (half the boards' 1 cm cell).
+pub const FOOTHOLD_STEP: f64 = 0.005;
+
+/// How far (m) the foot's lowest point stays above the highest ground between it and its
+/// target before the reference swing moves it there. Project choice: the learned crawls'
+/// swing foot drags at 1.5 cm of mean clearance (`crawl-rough-wip`'s REPRODUCE.md).
+pub const SWING_CLEARANCE: f64 = 0.015;
+
+/// Upward speed of the reference swing while the foot is below its path's clearance, m/s (the
+/// descent's speed).
+pub const REFERENCE_RISE: f64 = REFERENCE_DESCENT;
+
+/// The spread of the ground's heights (max − min) over the square of half-size
+/// [`FOOTHOLD_PATCH`] about `p`, sampled every [`FOOTHOLD_STEP`].
+pub fn patch_spread(map: &HeightMap, p: &Vector2<f64>) -> f64 {
+    let n = (FOOTHOLD_PATCH / FOOTHOLD_STEP).round() as i32;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for i in -n..=n {
+        for j in -n..=n {
+            let z = map.height_at(
+                p.x + i as f64 * FOOTHOLD_STEP,
+                p.y + j as f64 * FOOTHOLD_STEP,
+            );
+            lo = lo.min(z);
+            hi = hi.max(z);
+        }
+    }
+    hi - lo
+}
+
+/// The foothold chosen for `wanted` (ground position, m): among the candidates on a
+/// [`FOOTHOLD_STEP`] grid within `radius` of it, the nearest whose patch is level
+/// ([`FOOTHOLD_LEVEL`]); where none is, the one whose patch spreads least (nearest first
+/// among equals, so that on an even slope it is `wanted` itself).
+pub fn select_foothold(map: &HeightMap, wanted: &Vector2<f64>, radius: f64) -> Vector2<f64> {
+    let n = (radius / FOOTHOLD_STEP).floor() as i32;
+    let mut candidates: Vec<(f64, Vector2<f64>)> = (-n..=n)
+        .flat_map(|i| (-n..=n).map(move |j| Vector2::new(i as f64, j as f64) * FOOTHOLD_STEP))
+        .filter(|d| d.norm() <= radius + 1e-12)
+        .map(|d| (d.norm(), wanted + d))
+        .collect();
+    // Stable: equal distances keep the grid's order, so the choice is deterministic.
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut best = (f64::INFINITY, *wanted);
+    for (_, c) in candidates {
+        let excess = (patch_spread(map, &c) - FOOTHOLD_LEVEL).max(0.0);
+        if excess == 0.0 {
+            return c;
+        }
+        if excess < best.0 - 1e-12 {
+            best = (excess, c);
+        }
+    }
+    best.1
+}
+
+/// The height (m) the swing foot's centre must reach before it heads from `foot` to
+/// `target`: the highest ground in the corridor between their ground positions, as wide as
+/// the foot, plus the foot's radius and [`SWING_CLEARANCE`].
+pub fn path_clearance_height(
+    map: &HeightMap,
+    foot: &Vector2<f64>,
+    target: &Vector2<f64>,
+    foot_radius: f64,
+) -> f64 {
+    let way = target - foot;
+    let along = (way.norm() / FOOTHOLD_STEP).ceil().max(1.0) as usize;
+    let side = if way.norm() > 1e-9 {
+        Vector2::new(-way.y, way.x) / way.norm()
+    } else {
+        Vector2::zeros()
+    };
+    let mut top = f64::NEG_INFINITY;
+    for k in 0..=along {
+        let c = foot + way * (k as f64 / along as f64);
+        for w in [-foot_radius, 0.0, foot_radius] {
+            let q = c + side * w;
+            top = top.max(map.height_at(q.x, q.y));
+        }
+    }
+    top + foot_radius + SWING_CLEARANCE
 }
 
 #[cfg(test)]
@@ -171,14 +286,97 @@ mod tests {
         let nominal = Vector2::new(0.07, -0.08);
         // Heading +y: forward is world +y, the leg's right (-y body) is world +x. The target
         // is com + (0.08, 0.07 + 0.05) in world (x, y).
+        let target = reference_target(&com, &heading, &nominal, 0.1);
+        assert!(
+            (target - Vector2::new(1.08, 1.12)).norm() < 1e-12,
+            "{target}"
+        );
         let foot = Vector3::new(1.08, 1.02, 0.03);
-        let v = reference_swing_velocity(&foot, &com, &heading, &nominal, 0.1, true);
+        let v = reference_swing_velocity(&foot, &target, true, None);
         assert!((v.x - 0.0).abs() < 1e-9 && (v.y - 6.0 * 0.10).abs() < 1e-9 && v.z == 0.0);
         let near = Vector3::new(1.085, 1.115, 0.03);
-        let v = reference_swing_velocity(&near, &com, &heading, &nominal, 0.1, true);
+        let v = reference_swing_velocity(&near, &target, true, None);
         assert!(v.z == -REFERENCE_DESCENT, "{v}");
         // Nothing before the lift-off.
-        let v = reference_swing_velocity(&foot, &com, &heading, &nominal, 0.1, false);
+        let v = reference_swing_velocity(&foot, &target, false, None);
         assert_eq!(v, Vector3::zeros());
+        // Below the path's clearance: straight up first; near the target it still goes down.
+        let v = reference_swing_velocity(&foot, &target, true, Some(0.05));
+        assert_eq!(v, Vector3::new(0.0, 0.0, REFERENCE_RISE));
+        let v = reference_swing_velocity(&near, &target, true, Some(0.05));
+        assert!(v.z == -REFERENCE_DESCENT, "{v}");
+        let band = Vector3::new(1.085, 1.105, 0.03);
+        let v = reference_swing_velocity(&band, &target, true, Some(0.05));
+        assert!(
+            v.z == 0.0 && v.y > 0.0,
+            "between near and twice near: across, {v}"
+        );
+    }
+
+    /// A 3 cm block on an otherwise flat 1 cm map: its vertices from x = 0.11 on are raised,
+    /// so the mesh's face runs from x = 0.10 (ground) to 0.11 (top).
+    fn ledge() -> HeightMap {
+        let mut m = HeightMap::flat(-0.2, -0.2, 0.01, 51, 41).unwrap();
+        m.raise_block((0.105, 0.3), (-0.2, 0.2), 0.03).unwrap();
+        m
+    }
+
+    #[test]
+    fn a_foothold_on_a_rock_edge_moves_to_the_nearest_level_spot() {
+        let m = ledge();
+        // Spreads, measured independently of patch_spread on a fine grid of the surface,
+        // vanish more than the patch's half-size from the face on either side.
+        let spread = |x: f64| {
+            let zs: Vec<f64> = (0..=30)
+                .map(|k| m.height_at(x - FOOTHOLD_PATCH + k as f64 * 0.001, 0.0))
+                .collect();
+            zs.iter().cloned().fold(f64::MIN, f64::max)
+                - zs.iter().cloned().fold(f64::MAX, f64::min)
+        };
+        assert!(spread(0.105) > 0.02 && spread(0.08) == 0.0 && spread(0.13) == 0.0);
+        // Wanted just below the edge: the nearest level spot is on the ground side, at most a
+        // patch from the face's foot, and the search stays within its radius.
+        let p = select_foothold(&m, &Vector2::new(0.095, 0.0), 0.03);
+        assert!(patch_spread(&m, &p) <= FOOTHOLD_LEVEL, "{p}");
+        assert!(
+            p.x <= 0.10 - FOOTHOLD_PATCH + 1e-9 && p.x >= 0.095 - 0.03 - 1e-9,
+            "{p}"
+        );
+        assert!(p.y.abs() < 1e-12, "straight back, not sideways: {p}");
+        // Wanted just above it: onto the top.
+        let p = select_foothold(&m, &Vector2::new(0.115, 0.01), 0.03);
+        assert!(
+            p.x >= 0.11 + FOOTHOLD_PATCH - 1e-9 && (p.y - 0.01).abs() < 1e-12,
+            "{p}"
+        );
+        // A level spot stays where it is.
+        let w = Vector2::new(0.0, 0.05);
+        assert_eq!(select_foothold(&m, &w, 0.03), w);
+        // Nothing level within reach (every patch spans the face): the wanted spot.
+        let w = Vector2::new(0.105, 0.0);
+        assert_eq!(select_foothold(&m, &w, 0.005), w);
+    }
+
+    #[test]
+    fn an_even_slope_keeps_the_wanted_foothold() {
+        let mut m = HeightMap::flat(-0.2, -0.2, 0.01, 41, 41).unwrap();
+        m.set_with(|x, _| 0.2 * x + 0.05).unwrap();
+        let w = Vector2::new(0.013, -0.02);
+        assert_eq!(select_foothold(&m, &w, 0.03), w);
+    }
+
+    #[test]
+    fn the_path_clearance_clears_the_highest_rock_between_foot_and_target() {
+        let m = ledge();
+        let r = 0.0103;
+        // Across the ledge: its top plus the foot's radius and the clearance.
+        let h = path_clearance_height(&m, &Vector2::new(0.0, 0.0), &Vector2::new(0.15, 0.0), r);
+        assert!((h - (0.03 + r + SWING_CLEARANCE)).abs() < 1e-12, "{h}");
+        // Parallel to it, a foot's radius off the face's foot: the ground.
+        let h = path_clearance_height(&m, &Vector2::new(0.07, -0.1), &Vector2::new(0.07, 0.1), r);
+        assert!((h - (r + SWING_CLEARANCE)).abs() < 1e-12, "{h}");
+        // A foot's width matters: 0.5 cm off the face's foot, the corridor's edge is on it.
+        let h = path_clearance_height(&m, &Vector2::new(0.095, -0.1), &Vector2::new(0.095, 0.1), r);
+        assert!(h > r + SWING_CLEARANCE + 0.01, "{h}");
     }
 }

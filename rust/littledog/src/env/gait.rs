@@ -113,6 +113,14 @@ pub struct GaitOptions {
     /// footholds drift far from nominal, and from scratch a policy spends millions of steps
     /// before it steps at all.
     pub swing_stride: Option<f64>,
+    /// The reference swing reads the terrain ([`super::foothold::select_foothold`],
+    /// [`super::foothold::path_clearance_height`]): at the swing's start its target moves to
+    /// the nearest level spot within this radius (m), and the foot rises until it clears the
+    /// ground between it and the target before it heads there. Needs `swing_stride`; on the
+    /// flat ground it changes nothing. Default `None` (off). Project choice for rough ground:
+    /// the reference crawl fell on the rough board at difficulty 0.4 with feet sliding off the
+    /// rocks' edges they had landed on.
+    pub foothold_search: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -130,6 +138,7 @@ impl Default for GaitOptions {
             capture_point: false,
             swing_reach: None,
             swing_stride: None,
+            foothold_search: None,
         }
     }
 }
@@ -184,6 +193,20 @@ impl GaitOptions {
                 return Err(Error::invalid(
                     "gait.swing_stride",
                     "must be in [0, 0.2] m or None",
+                ));
+            }
+        }
+        if let Some(r) = self.foothold_search {
+            if !(r.is_finite() && (0.0..=0.1).contains(&r)) {
+                return Err(Error::invalid(
+                    "gait.foothold_search",
+                    "must be in [0, 0.1] m or None",
+                ));
+            }
+            if self.swing_stride.is_none() {
+                return Err(Error::invalid(
+                    "gait.foothold_search",
+                    "needs swing_stride (it moves the reference swing's target)",
                 ));
             }
         }
