@@ -542,6 +542,31 @@ def test_swing_stride_makes_zero_actions_crawl_forward():
     assert abs(in_place) < 0.02, in_place
 
 
+def test_com_centering_speeds_up_the_reference_crawl():
+    """The reference crawl of ``docs/reference-crawl/config.yml`` on the flat ground with zero
+    actions, 10 s on two seeds: with ``com_centering`` the COM heads into each coming triangle
+    instead of waiting for the guard, and the crawl goes at least 15 % further without a
+    fall (about a quarter)."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/reference-crawl/config.yml").read_text())["env_kwargs"]
+    for name in ("terrain", "terrain_difficulty", "foothold_search"):
+        config.pop(name)
+
+    def walked(seed, **kwargs):
+        env = CrawlEnv(**config, **kwargs)
+        _, info = env.reset(seed=seed)
+        x0 = info["com_position"][0]
+        for _ in range(1000):
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term, (seed, kwargs)
+        return info["com_position"][0] - x0
+
+    for seed in (0, 1):
+        plain, centred = walked(seed), walked(seed, com_centering=True)
+        assert plain > 0.1 and centred > 1.15 * plain, (seed, plain, centred)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -720,6 +745,7 @@ def test_step_before_reset_and_after_close():
         ({"swing_stride": float("inf")}, "swing_stride"),
         ({"swing_stride": 0.5}, "swing_stride"),
         ({"foothold_search": 0.03}, "foothold_search"),
+        ({"com_centering": 1}, "com_centering"),
         ({"foothold_search": -0.01, "swing_stride": 0.1}, "foothold_search"),
         ({"foothold_search": 0.2, "swing_stride": 0.1}, "foothold_search"),
         ({"foothold_search": float("nan"), "swing_stride": 0.1}, "foothold_search"),

@@ -131,6 +131,9 @@ class CrawlEnv(gym.Env):
     the swing's start its target moves to the nearest spot within r that is level over the
     foot's patch (±1.5 cm, within 3 mm), and after the lift-off the foot rises until it is
     1.5 cm above the highest ground between it and the target before it heads there.
+    With ``com_centering=True`` the COM actions add to a reference COM shift towards the
+    centroid of the support the COM guard watches (at 0.5 /s of the way, at most 3 cm/s), so
+    that zero actions move the COM into each coming triangle without waiting for the guard.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -242,6 +245,7 @@ class CrawlEnv(gym.Env):
     | ``swing_reach`` | None | (forward, sideways) half-sizes (m) of the swing foot's box |
     | ``swing_stride`` | None | stride (m) of a reference swing the swing actions add to |
     | ``foothold_search`` | None | radius (m) in which the reference swing seeks level ground |
+    | ``com_centering`` | False | a reference COM shift towards the guarded support's centroid |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
@@ -310,8 +314,8 @@ class CrawlEnv(gym.Env):
       guard of the coming triangle (``com_guard_next_triangle``, off by default); then margins
       on the extrapolated COM (``capture_point``, off by default) and the swing foot's reach
       box (``swing_reach``) and reference swing (``swing_stride``), both off by default; then
-      the reference swing's terrain-aware footholds and clearance (``foothold_search``, off by
-      default).
+      the reference swing's terrain-aware footholds and clearance (``foothold_search``) and a
+      reference COM shift (``com_centering``), both off by default.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -348,6 +352,7 @@ class CrawlEnv(gym.Env):
         swing_reach: tuple[float, float] | None = _D["swing_reach"],
         swing_stride: float | None = _D["swing_stride"],
         foothold_search: float | None = _D["foothold_search"],
+        com_centering: bool = _D["com_centering"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],

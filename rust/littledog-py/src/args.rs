@@ -272,6 +272,7 @@ impl EnvArgs {
                     "swing_lift_wait" => o.gait.lift_wait_s = optional_real(name, &v)?,
                     "com_guard_next_triangle" => o.gait.com_guard_next = flag(name, &v)?,
                     "capture_point" => o.gait.capture_point = flag(name, &v)?,
+                    "com_centering" => o.gait.com_centering = flag(name, &v)?,
                     "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
                     "foothold_search" => o.gait.foothold_search = optional_real(name, &v)?,
                     "swing_reach" => {
@@ -375,6 +376,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("com_guard_margin", o.gait.com_margin)?;
     d.set_item("com_guard_next_triangle", o.gait.com_guard_next)?;
     d.set_item("capture_point", o.gait.capture_point)?;
+    d.set_item("com_centering", o.gait.com_centering)?;
     d.set_item("swing_stride", o.gait.swing_stride)?;
     d.set_item("foothold_search", o.gait.foothold_search)?;
     d.set_item(

@@ -14,8 +14,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::foothold::{
-    clamp_to_reach, nominal_footholds, path_clearance_height, reference_swing_velocity,
-    reference_target, select_foothold,
+    clamp_to_reach, nominal_footholds, path_clearance_height, reference_com_velocity,
+    reference_swing_velocity, reference_target, select_foothold,
 };
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
@@ -615,16 +615,22 @@ impl CrawlEnv {
         // over the coming triangle (`GaitOptions::com_guard_next`): the velocity damped on the
         // measured COM, and the target, which `advance` keeps within the lead of a COM that
         // ran ahead, kept in the flat region.
-        let guard = self.options.gait.com_margin.map(|m| {
-            let guarded = match placing {
-                Some((foot, _)) => StanceSet::without(foot),
-                None if self.options.gait.com_guard_next && !self.gait.swinging() => {
-                    StanceSet::without(self.gait.leg())
-                }
-                None => self.gait.stance(),
-            };
-            (m, stance_hull(guarded, &s.feet))
-        });
+        let guarded = match placing {
+            Some((foot, _)) => StanceSet::without(foot),
+            None if self.options.gait.com_guard_next && !self.gait.swinging() => {
+                StanceSet::without(self.gait.leg())
+            }
+            None => self.gait.stance(),
+        };
+        if self.options.gait.com_centering {
+            // The reference COM shift (`GaitOptions::com_centering`), under the guard.
+            v_com += reference_com_velocity(&stance_hull(guarded, &s.feet), &s.com);
+        }
+        let guard = self
+            .options
+            .gait
+            .com_margin
+            .map(|m| (m, stance_hull(guarded, &s.feet)));
         if let Some((m, hull)) = &guard {
             let g = guard_velocity(hull, &self.stability_point().xy(), &v_com.xy(), *m);
             v_com.x = g.x;

@@ -117,6 +117,34 @@ pub fn reference_swing_velocity(
     )
 }
 
+/// The reference COM shift's feedback gain, 1/s ([`super::GaitOptions::com_centering`]).
+/// Project choice, with [`REFERENCE_COM_SPEED`]: at 2 /s and 0.1 m/s (the guard's restoring
+/// speed) the reference crawl fell on the flat board within 5 s, its stance feet sliding as
+/// the COM swung across a three-foot stance; at 0.5 /s and 3 cm/s it crawls, faster than
+/// without the shift (README, "The reference crawl on rocks").
+pub const REFERENCE_COM_GAIN: f64 = 0.5;
+
+/// The reference COM shift's largest speed, m/s (see [`REFERENCE_COM_GAIN`]).
+pub const REFERENCE_COM_SPEED: f64 = 0.03;
+
+/// The reference COM velocity (horizontal, world): `REFERENCE_COM_GAIN` times the way from
+/// `com` to the centroid of the support polygon `hull` (its vertices' mean; the guarded
+/// support, the coming triangle in a shift), at most `REFERENCE_COM_SPEED`; zero for a hull
+/// of fewer than three feet. A static crawl's COM then heads well inside each triangle (a
+/// triangle's centroid is a third of each height from its edge: 3.3 cm for LittleDog's
+/// home stance) instead of stopping where the guard parks it, at its margin.
+pub fn reference_com_velocity(hull: &[Vector2<f64>], com: &Vector3<f64>) -> Vector3<f64> {
+    if hull.len() < 3 {
+        return Vector3::zeros();
+    }
+    let centroid = hull.iter().sum::<Vector2<f64>>() / hull.len() as f64;
+    let mut v = (centroid - com.xy()) * REFERENCE_COM_GAIN;
+    if v.norm() > REFERENCE_COM_SPEED {
+        v *= REFERENCE_COM_SPEED / v.norm();
+    }
+    Vector3::new(v.x, v.y, 0.0)
+}
+
 /// Half-size of the square a foothold must be level over, m. Project choice: the foot's
 /// radius (1.03 cm) and half a centimetre for the touch-down's slide (the learned crawls'
 /// median touch-down slide is 5 mm, `training/evaluate.py`'s `touchdown_slide_m`).
@@ -310,6 +338,29 @@ mod tests {
         assert!(
             v.z == 0.0 && v.y > 0.0,
             "between near and twice near: across, {v}"
+        );
+    }
+
+    #[test]
+    fn the_reference_com_shift_heads_for_the_centroid_at_a_bounded_speed() {
+        let tri = [
+            Vector2::new(0.0, 0.0),
+            Vector2::new(0.12, 0.0),
+            Vector2::new(0.0, 0.15),
+        ];
+        // Centroid (0.04, 0.05); from 1 cm left of it, 2 cm/s right.
+        let v = reference_com_velocity(&tri, &Vector3::new(0.04, 0.06, 0.13));
+        assert!(
+            (v - Vector3::new(0.0, -0.01 * REFERENCE_COM_GAIN, 0.0)).norm() < 1e-12,
+            "{v}"
+        );
+        // From far away: capped, still towards it.
+        let v = reference_com_velocity(&tri, &Vector3::new(0.54, 0.05, 0.13));
+        assert!((v.norm() - REFERENCE_COM_SPEED).abs() < 1e-12 && v.x < 0.0 && v.y.abs() < 1e-12);
+        // Two feet are no support.
+        assert_eq!(
+            reference_com_velocity(&tri[..2], &Vector3::zeros()),
+            Vector3::zeros()
         );
     }
 

@@ -121,6 +121,14 @@ pub struct GaitOptions {
     /// the reference crawl fell on the rough board at difficulty 0.4 with feet sliding off the
     /// rocks' edges they had landed on.
     pub foothold_search: Option<f64>,
+    /// A reference COM shift that the COM action adds to
+    /// ([`super::foothold::reference_com_velocity`]): towards the centroid of the support the
+    /// COM guard watches (the coming triangle in a shift, with `com_guard_next`), so that
+    /// with zero actions the COM heads into each triangle instead of waiting for the guard to
+    /// push it in. Default false. Project choice for the reference crawl (`swing_stride`):
+    /// with zero actions only the guard moved the COM, and the crawl made 1.7 cm/s on the
+    /// rocks; with the shift, 2.0 cm/s with as many falls (README).
+    pub com_centering: bool,
 }
 
 impl Default for GaitOptions {
@@ -139,6 +147,7 @@ impl Default for GaitOptions {
             swing_reach: None,
             swing_stride: None,
             foothold_search: None,
+            com_centering: false,
         }
     }
 }
