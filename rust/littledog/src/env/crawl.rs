@@ -622,15 +622,14 @@ impl CrawlEnv {
             }
             None => self.gait.stance(),
         };
-        if self.options.gait.com_centering {
+        let gait = &self.options.gait;
+        let hull = (gait.com_centering || gait.com_margin.is_some())
+            .then(|| stance_hull(guarded, &s.feet));
+        if let (true, Some(hull)) = (gait.com_centering, &hull) {
             // The reference COM shift (`GaitOptions::com_centering`), under the guard.
-            v_com += reference_com_velocity(&stance_hull(guarded, &s.feet), &s.com);
+            v_com += reference_com_velocity(hull, &s.com);
         }
-        let guard = self
-            .options
-            .gait
-            .com_margin
-            .map(|m| (m, stance_hull(guarded, &s.feet)));
+        let guard = gait.com_margin.zip(hull);
         if let Some((m, hull)) = &guard {
             let g = guard_velocity(hull, &self.stability_point().xy(), &v_com.xy(), *m);
             v_com.x = g.x;

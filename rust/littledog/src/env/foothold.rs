@@ -119,7 +119,7 @@ pub fn reference_swing_velocity(
 
 /// The reference COM shift's feedback gain, 1/s ([`super::GaitOptions::com_centering`]).
 /// Project choice, with [`REFERENCE_COM_SPEED`]: at 2 /s and 0.1 m/s (the guard's restoring
-/// speed) the reference crawl fell on the flat board within 5 s, its stance feet sliding as
+/// speed) the reference crawl fell on the flat board, its stance feet sliding as
 /// the COM swung across a three-foot stance; at 0.5 /s and 3 cm/s it crawls, faster than
 /// without the shift (README, "The reference crawl on rocks").
 pub const REFERENCE_COM_GAIN: f64 = 0.5;

@@ -152,6 +152,18 @@ impl Default for GaitOptions {
     }
 }
 
+/// Fails with `what` unless `x` is finite and in [`lo`, `hi`] (`unit` ends the message).
+fn within(what: &str, x: f64, lo: f64, hi: f64, unit: &str) -> Result<(), Error> {
+    if x.is_finite() && (lo..=hi).contains(&x) {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            what,
+            format!("must be in [{lo}, {hi}] {unit}"),
+        ))
+    }
+}
+
 impl GaitOptions {
     /// Fails unless 0 < min_swing ≤ max_swing and shift > 0, all finite and at most 10 s.
     pub fn validate(&self) -> Result<(), Error> {
@@ -165,28 +177,23 @@ impl GaitOptions {
                 "need 0 < min_swing_s <= max_swing_s <= 10 s",
             ));
         }
-        if !(self.lift_height.is_finite() && (0.0..=0.1).contains(&self.lift_height)) {
-            return Err(Error::invalid("gait.lift_height", "must be in [0, 0.1] m"));
-        }
-        if let Some(m) = self.lift_margin {
-            if !(m.is_finite() && (-0.1..=0.1).contains(&m)) {
-                return Err(Error::invalid(
-                    "gait.lift_margin",
-                    "must be in [-0.1, 0.1] m",
-                ));
-            }
-        }
-        if let Some(w) = self.lift_wait_s {
-            if !(w.is_finite() && (0.0..=10.0).contains(&w)) {
-                return Err(Error::invalid(
-                    "gait.lift_wait_s",
-                    "must be in [0, 10] s or None",
-                ));
-            }
-        }
-        if let Some(m) = self.com_margin {
-            if !(m.is_finite() && (0.0..=0.1).contains(&m)) {
-                return Err(Error::invalid("gait.com_margin", "must be in [0, 0.1] m"));
+        within("gait.lift_height", self.lift_height, 0.0, 0.1, "m")?;
+        within(
+            "gait.touchdown_speed",
+            self.touchdown_speed,
+            0.0,
+            1.0,
+            "m/s",
+        )?;
+        for (what, value, lo, hi, unit) in [
+            ("gait.lift_margin", self.lift_margin, -0.1, 0.1, "m"),
+            ("gait.lift_wait_s", self.lift_wait_s, 0.0, 10.0, "s"),
+            ("gait.com_margin", self.com_margin, 0.0, 0.1, "m"),
+            ("gait.swing_stride", self.swing_stride, 0.0, 0.2, "m"),
+            ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
+        ] {
+            if let Some(x) = value {
+                within(what, x, lo, hi, &format!("{unit} or None"))?;
             }
         }
         if let Some(r) = self.swing_reach {
@@ -197,32 +204,10 @@ impl GaitOptions {
                 ));
             }
         }
-        if let Some(d) = self.swing_stride {
-            if !(d.is_finite() && (0.0..=0.2).contains(&d)) {
-                return Err(Error::invalid(
-                    "gait.swing_stride",
-                    "must be in [0, 0.2] m or None",
-                ));
-            }
-        }
-        if let Some(r) = self.foothold_search {
-            if !(r.is_finite() && (0.0..=0.1).contains(&r)) {
-                return Err(Error::invalid(
-                    "gait.foothold_search",
-                    "must be in [0, 0.1] m or None",
-                ));
-            }
-            if self.swing_stride.is_none() {
-                return Err(Error::invalid(
-                    "gait.foothold_search",
-                    "needs swing_stride (it moves the reference swing's target)",
-                ));
-            }
-        }
-        if !(self.touchdown_speed.is_finite() && (0.0..=1.0).contains(&self.touchdown_speed)) {
+        if self.foothold_search.is_some() && self.swing_stride.is_none() {
             return Err(Error::invalid(
-                "gait.touchdown_speed",
-                "must be in [0, 1] m/s",
+                "gait.foothold_search",
+                "needs swing_stride (it moves the reference swing's target)",
             ));
         }
         Ok(())
