@@ -106,6 +106,30 @@ def test_touchdown_slide_is_the_foot_travel_after_it_lands():
     assert evaluate.touchdown_slide([episode(0.03, down=False)]) == none
 
 
+def test_gait_phases_split_the_time_and_the_distance_by_the_foot_in_the_air():
+    """Two episodes, hand-counted: 10 steps of shift moving 1 cm, 10 of an FR swing standing
+    still, 20 of an HL swing moving 3 cm; then 20 steps of shift moving 4 cm (a start at
+    x0 = 0.5). Time: 30/60, 10/60, 20/60; distance: 5/8, 0, 3/8."""
+
+    def rows(spec, x0):
+        out, x = [], x0
+        for n, swinging, leg, travel in spec:
+            for _ in range(n):
+                x += travel / n
+                out.append({"swinging": swinging, "swing_leg": leg, "x_position": x})
+        return out
+
+    first = rows([(10, False, "FR", 0.01), (10, True, "FR", 0.0), (20, True, "HL", 0.03)], 0.0)
+    second = rows([(20, False, "HR", 0.04)], 0.5)
+    m = evaluate.gait_phases([{"rows": first, "x0": 0.0}, {"rows": second, "x0": 0.5}])
+    time, advance = m["phase_time_share"], m["phase_advance_share"]
+    assert time == pytest.approx({"shift": 0.5, "front_swing": 1 / 6, "hind_swing": 1 / 3})
+    assert advance == pytest.approx({"shift": 0.625, "front_swing": 0.0, "hind_swing": 0.375})
+    assert evaluate.gait_phases([{"rows": rows([(5, False, "FL", 0.0)], 0.0), "x0": 0.0}])[
+        "phase_advance_share"
+    ] == dict.fromkeys(evaluate.PHASES, 0.0)
+
+
 def test_trace_follows_an_episode_to_its_fall():
     """The flat policy on rocks of 4.3 cm falls (as the README's table says): the trace ends
     with that fall, its steps 10 ms apart. On flat ground it walks the whole 20 s, and every

@@ -14,10 +14,14 @@ percentile) and the fraction of swing steps whose foot is on the ground, cost of
 (mechanical work Σ|τ·q̇| dt over m·g·distance), joint-limit activations, contact changes
 (touch-downs and lift-offs per foot per second), stance slide (horizontal travel of the feet
 while on the ground, per foot per metre of body travel), the touch-down slide (how far a foot
-slides in the 0.2 s after it lands, median and 90th percentile) and the mean change of the
-action from one step to the next. Draws ``OUT/com_path.png`` (top view of the COM with the
-footholds, over the episode's height map on a terrain), ``OUT/gait.png`` (which foot is down
-over time) and ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
+slides in the 0.2 s after it lands, median and 90th percentile), the mean change of the
+action from one step to the next, and where the crawl's time and distance go: the share of
+the time spent, and of the forward distance made, in four-foot phases, front-foot swings and
+hind-foot swings (``phase_time_share``, ``phase_advance_share``; a statically stable crawl can
+move its COM forward only while the support triangle allows it). Draws ``OUT/com_path.png``
+(top view of the COM with the footholds, over the episode's height map on a terrain),
+``OUT/gait.png`` (which foot is down over time) and ``OUT/speed.png``, and writes
+``OUT/episode.gif`` of the first episode.
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
 example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1 mass_matrix=substep`` to
@@ -218,6 +222,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         "mean_action_change": float(np.mean(jumps)),
         **swing_clearance(episodes),
         **touchdown_slide(episodes),
+        **gait_phases(episodes),
         "per_episode": [
             {
                 "seed": ep["seed"],
@@ -273,6 +278,37 @@ def swing_clearance(episodes) -> dict:
         "swing_clearance_m": float(gap.mean()),
         "swing_clearance_p90_m": float(np.percentile(gap, 90)),
         "grounded_swing": float(np.mean(down)),
+    }
+
+
+#: The phases :func:`gait_phases` tells apart, by the foot in the air.
+PHASES = ("shift", "front_swing", "hind_swing")
+
+
+def gait_phases(episodes) -> dict:
+    """Where a crawl's time and forward distance go, over every step of every episode: the
+    share of the steps in each of :data:`PHASES` (four feet down, a front foot swinging, a
+    hind foot swinging), and the share of the COM's forward travel made in those steps (a
+    step's travel counts for the phase it ended in; shares of a net backward travel may fall
+    outside [0, 1]). Zero shares when nothing moved."""
+    time = dict.fromkeys(PHASES, 0)
+    advance = dict.fromkeys(PHASES, 0.0)
+    for ep in episodes:
+        x = ep["x0"]
+        for r in ep["rows"]:
+            if not r["swinging"]:
+                phase = "shift"
+            else:
+                phase = "front_swing" if r["swing_leg"] in ("FL", "FR") else "hind_swing"
+            time[phase] += 1
+            advance[phase] += r["x_position"] - x
+            x = r["x_position"]
+    steps, travel = sum(time.values()), sum(advance.values())
+    return {
+        "phase_time_share": {p: time[p] / steps if steps else 0.0 for p in PHASES},
+        "phase_advance_share": {
+            p: advance[p] / travel if abs(travel) > 1e-9 else 0.0 for p in PHASES
+        },
     }
 
 
