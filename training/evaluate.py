@@ -17,8 +17,7 @@ while on the ground, per foot per metre of body travel), the touch-down slide (h
 slides in the 0.2 s after it lands, median and 90th percentile), the mean change of the
 action from one step to the next, and where the crawl's time and distance go: the share of
 the time spent, and of the forward distance made, in four-foot phases, front-foot swings and
-hind-foot swings (``phase_time_share``, ``phase_advance_share``; a statically stable crawl can
-move its COM forward only while the support triangle allows it). Draws ``OUT/com_path.png``
+hind-foot swings (``phase_time_share``, ``phase_advance_share``). Draws ``OUT/com_path.png``
 (top view of the COM with the footholds, over the episode's height map on a terrain),
 ``OUT/gait.png`` (which foot is down over time) and ``OUT/speed.png``, and writes
 ``OUT/episode.gif`` of the first episode.
