@@ -336,6 +336,56 @@ def test_com_velocity_scale_sets_the_com_speed_of_a_full_action():
     assert fast == pytest.approx(0.20, rel=0.3)
 
 
+def test_swing_velocity_scale_sets_the_swing_speed_of_a_full_action():
+    """A full forward swing action moves the swing foot at the scale given, give or take the
+    body's own sway: measured from ``info["feet"]`` over the first 0.1 s of the first swing,
+    the foot's forward speeds at scales 0.2 and 0.4 m/s differ by about 0.2 m/s."""
+
+    def forward_speed(**kwargs):
+        env = CrawlEnv(swing_lift_height=0.02, **kwargs)
+        _, info = env.reset(seed=0)
+        while not info["swinging"]:
+            _, _, _, _, info = env.step(np.zeros(6))
+        x0 = info["feet"][3][0]
+        for _ in range(10):
+            _, _, term, _, info = env.step(np.array([0, 0, 0, 1.0, 0, 0]))
+            assert not term and info["swing_leg"] == "HR"
+        return (info["feet"][3][0] - x0) / (10 * env.unwrapped.dt)
+
+    slow = forward_speed(swing_velocity_scale=(0.2, 0.3, 0.5))
+    fast = forward_speed(swing_velocity_scale=(0.4, 0.3, 0.5))
+    assert fast - slow == pytest.approx(0.2, rel=0.2), (slow, fast)
+    assert forward_speed() > fast + 0.2
+
+
+def test_a_timed_reference_swing_lands_on_its_target_in_its_duration():
+    """With ``swing_duration`` = 0.25 s (and ``swing_stride`` = 0.12, zero actions, the flat
+    ground), the first swing (HR) lifts its foot about 2 cm, lands within 1.5 cm of its target
+    (the nominal foothold from ``littledog.Robot`` 6 cm ahead of the COM at the swing's
+    start) and touches down 0.2-0.3 s after the lift-off; with 0.4 s, 0.35-0.45 s after it."""
+    robot = littledog.Robot()
+    home = robot.home_pose()
+    nominal = robot.foot_positions(home)[3, :2] - robot.com(home)[:2]
+
+    def first_swing(**kwargs):
+        env = CrawlEnv(swing_stride=0.12, swing_touchdown_speed=0.2, **kwargs)
+        _, info = env.reset(seed=0)
+        while not info["swinging"]:
+            _, _, _, _, info = env.step(np.zeros(6))
+        target = info["com_position"][:2] + nominal + [0.06, 0.0]
+        z0, top, steps = info["feet"][3][2], 0.0, 0
+        while info["swinging"]:
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            top, steps = max(top, info["feet"][3][2]), steps + 1
+        return np.linalg.norm(info["feet"][3][:2] - target), top - z0, steps * env.unwrapped.dt
+
+    miss, lift, duration = first_swing(swing_duration=0.25)
+    assert miss < 0.015 and 0.015 < lift < 0.03 and 0.2 <= duration <= 0.3, (miss, lift, duration)
+    miss, lift, slower = first_swing(swing_duration=0.4)
+    assert miss < 0.015 and 0.015 < lift < 0.03 and 0.35 <= slower <= 0.45, (miss, lift, slower)
+
+
 def _triangle_margin(points: np.ndarray, p: np.ndarray) -> float:
     """Signed distance of p inside the triangle (positive inside), from its three edges."""
     centre = points.mean(axis=0)
@@ -755,6 +805,14 @@ def test_step_before_reset_and_after_close():
         ({"com_velocity_scale": (0.1, -0.1, 0.0)}, "com_velocity_scale"),
         ({"com_velocity_scale": (0.1, float("inf"), 0.0)}, "com_velocity_scale"),
         ({"com_velocity_scale": 0.1}, "com_velocity_scale"),
+        ({"swing_velocity_scale": (1.0, 0.3)}, "swing_velocity_scale"),
+        ({"swing_velocity_scale": (1.0, -0.3, 0.5)}, "swing_velocity_scale"),
+        ({"swing_velocity_scale": (1.0, 0.3, float("nan"))}, "swing_velocity_scale"),
+        ({"swing_duration": 0.25}, "swing_duration"),
+        ({"swing_duration": 0.05, "swing_stride": 0.1}, "swing_duration"),
+        ({"swing_duration": 1.0, "swing_stride": 0.1}, "swing_duration"),
+        ({"swing_duration": float("nan"), "swing_stride": 0.1}, "swing_duration"),
+        ({"swing_duration": "fast", "swing_stride": 0.1}, "swing_duration"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

@@ -96,7 +96,8 @@ class CrawlEnv(gym.Env):
     | 4 | swing-foot velocity left (ignored during four-foot phases) | 0.3 | m/s |
     | 5 | swing-foot velocity up (ignored during four-foot phases) | 0.5 | m/s |
 
-    ``com_velocity_scale`` sets the scales of actions 0–2 (the defaults above).
+    ``com_velocity_scale`` sets the scales of actions 0–2, ``swing_velocity_scale`` those of
+    actions 3–5 (the defaults above).
 
     The desired COM and swing-foot positions integrate these velocities and may lead the
     measured ones by at most 2 cm. With ``swing_lift_height`` = h > 0 the swing foot's upward
@@ -134,6 +135,13 @@ class CrawlEnv(gym.Env):
     With ``com_centering=True`` the COM actions add to a reference COM shift towards the
     centroid of the support the COM guard watches (at 0.5 /s of the way, at most 3 cm/s), so
     that zero actions move the COM into each coming triangle without waiting for the guard.
+    With ``swing_duration`` = T as well as ``swing_stride``, the reference swing is timed: at
+    the swing's start it plans a path of T s from the foot to its target (the foothold
+    search's, if any), rising over the first quarter to 2 cm above the higher end (or to the
+    foothold search's clearance over the ground between, if higher), moving across between
+    10 % and 90 % of T and coming down over the last quarter, each part a minimum-jerk
+    blend, aimed 1 cm below the target's ground; the foot tracks it (the path's velocity plus
+    15 /s times the way to it) and goes straight down at 0.3 m/s after T.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -246,7 +254,9 @@ class CrawlEnv(gym.Env):
     | ``swing_stride`` | None | stride (m) of a reference swing the swing actions add to |
     | ``foothold_search`` | None | radius (m) in which the reference swing seeks level ground |
     | ``com_centering`` | False | a reference COM shift towards the guarded support's centroid |
+    | ``swing_duration`` | None | duration (s) of a timed reference swing (with ``swing_stride``) |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
+    | ``swing_velocity_scale`` | (1.0, 0.3, 0.5) | swing-foot velocity (m/s) at actions 3–5 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
@@ -315,7 +325,9 @@ class CrawlEnv(gym.Env):
       on the extrapolated COM (``capture_point``, off by default) and the swing foot's reach
       box (``swing_reach``) and reference swing (``swing_stride``), both off by default; then
       the reference swing's terrain-aware footholds and clearance (``foothold_search``) and a
-      reference COM shift (``com_centering``), both off by default.
+      reference COM shift (``com_centering``), both off by default; then a timed reference
+      swing (``swing_duration``, off by default) and the swing action's scale as an argument
+      (``swing_velocity_scale``, the same default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -353,7 +365,9 @@ class CrawlEnv(gym.Env):
         swing_stride: float | None = _D["swing_stride"],
         foothold_search: float | None = _D["foothold_search"],
         com_centering: bool = _D["com_centering"],
+        swing_duration: float | None = _D["swing_duration"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
+        swing_velocity_scale: tuple[float, float, float] = _D["swing_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         action_rate_cost_weight: float = _D["action_rate_cost_weight"],

@@ -157,10 +157,11 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The gait options whose Python name is the core's without its `gait.` prefix.
-const SAME_NAME_IN_GAIT: [&str; 3] = [
+const SAME_NAME_IN_GAIT: [&str; 4] = [
     "gait.swing_reach",
     "gait.swing_stride",
     "gait.foothold_search",
+    "gait.swing_duration",
 ];
 
 /// A core error with the option named as the Python argument that sets it: the core's names
@@ -168,7 +169,8 @@ const SAME_NAME_IN_GAIT: [&str; 3] = [
 /// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin` and `touchdown_speed` (Python's
 /// `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`, `com_guard_margin`,
 /// `swing_touchdown_speed`), the gait's [`SAME_NAME_IN_GAIT`] (Python's without `gait.`), the
-/// COM's action scale `scale.com_velocity` (`com_velocity_scale`) and the render options'
+/// action scales `scale.com_velocity` and `scale.swing_velocity` (`com_velocity_scale`,
+/// `swing_velocity_scale`) and the render options'
 /// `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
@@ -190,6 +192,9 @@ fn renamed(e: Error) -> PyErr {
         }
         Error::Invalid { what, reason } if what == "scale.com_velocity" => {
             to_py(Error::invalid("com_velocity_scale", reason))
+        }
+        Error::Invalid { what, reason } if what == "scale.swing_velocity" => {
+            to_py(Error::invalid("swing_velocity_scale", reason))
         }
         Error::Invalid { what, reason } if SAME_NAME_IN_GAIT.contains(&what.as_str()) => {
             to_py(Error::invalid(&what["gait.".len()..], reason))
@@ -275,6 +280,7 @@ impl EnvArgs {
                     "com_centering" => o.gait.com_centering = flag(name, &v)?,
                     "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
                     "foothold_search" => o.gait.foothold_search = optional_real(name, &v)?,
+                    "swing_duration" => o.gait.swing_duration = optional_real(name, &v)?,
                     "swing_reach" => {
                         o.gait.swing_reach = if v.is_none() {
                             None
@@ -285,6 +291,9 @@ impl EnvArgs {
                     "com_guard_margin" => o.gait.com_margin = optional_real(name, &v)?,
                     "com_velocity_scale" => {
                         o.scale.com_velocity = reals(name, &v, "three real numbers")?
+                    }
+                    "swing_velocity_scale" => {
+                        o.scale.swing_velocity = reals(name, &v, "three real numbers")?
                     }
                     "swing_touchdown_speed" => o.gait.touchdown_speed = real(name, &v)?,
                     "swing_contact_cost_weight" => {
@@ -379,6 +388,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("com_centering", o.gait.com_centering)?;
     d.set_item("swing_stride", o.gait.swing_stride)?;
     d.set_item("foothold_search", o.gait.foothold_search)?;
+    d.set_item("swing_duration", o.gait.swing_duration)?;
     d.set_item(
         "swing_reach",
         o.gait
@@ -389,6 +399,10 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item(
         "com_velocity_scale",
         pyo3::types::PyTuple::new(py, o.scale.com_velocity)?,
+    )?;
+    d.set_item(
+        "swing_velocity_scale",
+        pyo3::types::PyTuple::new(py, o.scale.swing_velocity)?,
     )?;
     d.set_item("swing_touchdown_speed", o.gait.touchdown_speed)?;
     d.set_item("swing_contact_cost_weight", w.swing_contact_cost_weight)?;

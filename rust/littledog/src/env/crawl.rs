@@ -25,6 +25,7 @@ use super::options::{ActionMode, EnvOptions};
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
+use super::swing_path::SwingPath;
 use crate::capture_point::extrapolated_com;
 use crate::cases::FallCause;
 use crate::com_guard::{clamp_point, guard_velocity};
@@ -173,6 +174,9 @@ pub struct CrawlEnv {
     /// The current swing's foothold chosen on the terrain at its start
     /// ([`super::GaitOptions::foothold_search`]; `None` outside swings and without it).
     swing_foothold: Option<Vector2<f64>>,
+    /// The current swing's timed path, planned at its start
+    /// ([`super::GaitOptions::swing_duration`]; `None` outside swings and without it).
+    swing_path: Option<SwingPath>,
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
     /// The terrain difficulty this episode's board was made with.
@@ -222,6 +226,7 @@ impl CrawlEnv {
             com_velocity: Vector3::zeros(),
             nominal_footholds: footholds,
             swing_foothold: None,
+            swing_path: None,
             last_outcome: None,
             episode_seed: 0,
             episode_difficulty: options.terrain.difficulty,
@@ -391,6 +396,7 @@ impl CrawlEnv {
         self.com_target = s.com;
         self.swing_target = s.feet[self.gait.leg().index()];
         self.swing_foothold = None;
+        self.swing_path = None;
         self.yaw0 = 0.0;
         self.steps = 0;
         self.done = false;
@@ -649,6 +655,7 @@ impl CrawlEnv {
                 let lifted = self.gait.elapsed() >= self.options.gait.min_swing_s;
                 let mut target = reference_target(&s.com, &heading, nominal, stride);
                 let mut clear = None;
+                let r = self.model.foot_radius;
                 if let (Some(radius), Some(map)) =
                     (self.options.gait.foothold_search, self.sim.terrain())
                 {
@@ -656,10 +663,21 @@ impl CrawlEnv {
                     target = *self
                         .swing_foothold
                         .get_or_insert_with(|| select_foothold(map, &target, radius));
-                    let r = self.model.foot_radius;
                     clear = Some(path_clearance_height(map, &s.feet[leg].xy(), &target, r));
                 }
-                v += reference_swing_velocity(&s.feet[leg], &target, lifted, clear);
+                match self.options.gait.swing_duration {
+                    Some(duration) => {
+                        // Planned once, at the swing's start, from the foot there.
+                        let map = self.sim.terrain();
+                        let path = self.swing_path.get_or_insert_with(|| {
+                            let ground = map.map_or(0.0, |m| m.height_at(target.x, target.y));
+                            let end = Vector3::new(target.x, target.y, ground + r);
+                            SwingPath::new(s.feet[leg], end, clear, duration)
+                        });
+                        v += path.velocity(self.gait.elapsed(), &s.feet[leg]);
+                    }
+                    None => v += reference_swing_velocity(&s.feet[leg], &target, lifted, clear),
+                }
             }
             let lift = self.options.gait.lift_speed(self.gait.elapsed());
             if lift > 0.0 {
@@ -738,6 +756,7 @@ impl CrawlEnv {
         if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {
             self.swing_target = s.feet[self.gait.leg().index()];
             self.swing_foothold = None;
+            self.swing_path = None;
         }
         swing_end
     }

@@ -129,6 +129,14 @@ pub struct GaitOptions {
     /// with zero actions only the guard moved the COM, and the crawl made 1.7 cm/s on the
     /// rocks; with the shift, 2.0 cm/s with as many falls (README).
     pub com_centering: bool,
+    /// A timed reference swing ([`super::swing_path`]): with `swing_stride`, the reference
+    /// swing follows a path of this duration (s) from the lift-off point, over the ground
+    /// between, to its target (chosen at the swing's start), instead of the untimed rise,
+    /// approach and descent of [`super::foothold::reference_swing_velocity`]. Default `None`
+    /// (off). Needs `swing_stride`; at least `min_swing_s` and at most `max_swing_s`. Project
+    /// choice for a fast crawl on rough ground: the untimed swing takes about 0.5 s, and a
+    /// crawl of four of them and four 0.1 s shifts cannot make 7.2 cm/s on LittleDog's reach.
+    pub swing_duration: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -148,6 +156,7 @@ impl Default for GaitOptions {
             swing_stride: None,
             foothold_search: None,
             com_centering: false,
+            swing_duration: None,
         }
     }
 }
@@ -201,6 +210,21 @@ impl GaitOptions {
                 return Err(Error::invalid(
                     "gait.swing_reach",
                     "must be two lengths in [0, 0.2] m or None",
+                ));
+            }
+        }
+        if let Some(d) = self.swing_duration {
+            within(
+                "gait.swing_duration",
+                d,
+                self.min_swing_s,
+                self.max_swing_s,
+                "s (min_swing_s to max_swing_s) or None",
+            )?;
+            if self.swing_stride.is_none() {
+                return Err(Error::invalid(
+                    "gait.swing_duration",
+                    "needs swing_stride (it times the reference swing)",
                 ));
             }
         }

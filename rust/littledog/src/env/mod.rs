@@ -12,6 +12,7 @@ pub mod options;
 pub mod perception;
 mod profile;
 pub mod randomization;
+pub mod swing_path;
 mod workers;
 
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
