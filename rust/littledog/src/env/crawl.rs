@@ -654,29 +654,33 @@ impl CrawlEnv {
                 let nominal = &self.nominal_footholds[leg];
                 let lifted = self.gait.elapsed() >= self.options.gait.min_swing_s;
                 let mut target = reference_target(&s.com, &heading, nominal, stride);
-                let mut clear = None;
                 let r = self.model.foot_radius;
-                if let (Some(radius), Some(map)) =
-                    (self.options.gait.foothold_search, self.sim.terrain())
-                {
+                let map = self.sim.terrain();
+                let search = self.options.gait.foothold_search.zip(map);
+                if let Some((radius, map)) = search {
                     // Chosen once, at the swing's start; the world spot stays put.
                     target = *self
                         .swing_foothold
                         .get_or_insert_with(|| select_foothold(map, &target, radius));
-                    clear = Some(path_clearance_height(map, &s.feet[leg].xy(), &target, r));
                 }
+                // The height to clear between the foot and the target (with the search only).
+                let clear = |foot: &Vector3<f64>| {
+                    search.map(|(_, map)| path_clearance_height(map, &foot.xy(), &target, r))
+                };
                 match self.options.gait.swing_duration {
                     Some(duration) => {
                         // Planned once, at the swing's start, from the foot there.
-                        let map = self.sim.terrain();
                         let path = self.swing_path.get_or_insert_with(|| {
                             let ground = map.map_or(0.0, |m| m.height_at(target.x, target.y));
                             let end = Vector3::new(target.x, target.y, ground + r);
-                            SwingPath::new(s.feet[leg], end, clear, duration)
+                            SwingPath::new(s.feet[leg], end, clear(&s.feet[leg]), duration)
                         });
                         v += path.velocity(self.gait.elapsed(), &s.feet[leg]);
                     }
-                    None => v += reference_swing_velocity(&s.feet[leg], &target, lifted, clear),
+                    None => {
+                        let clear = clear(&s.feet[leg]);
+                        v += reference_swing_velocity(&s.feet[leg], &target, lifted, clear);
+                    }
                 }
             }
             let lift = self.options.gait.lift_speed(self.gait.elapsed());

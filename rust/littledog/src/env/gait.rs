@@ -134,8 +134,9 @@ pub struct GaitOptions {
     /// between, to its target (chosen at the swing's start), instead of the untimed rise,
     /// approach and descent of [`super::foothold::reference_swing_velocity`]. Default `None`
     /// (off). Needs `swing_stride`; at least `min_swing_s` and at most `max_swing_s`. Project
-    /// choice for a fast crawl on rough ground: the untimed swing takes about 0.5 s, and a
-    /// crawl of four of them and four 0.1 s shifts cannot make 7.2 cm/s on LittleDog's reach.
+    /// choice for a fast crawl on rough ground: the untimed swing takes 0.66 s a step in the
+    /// reference crawl on the rocks (`docs/DESIGN.md` §4), and a crawl of four of them and
+    /// four 0.1 s shifts cannot make 7.2 cm/s on LittleDog's reach.
     pub swing_duration: Option<f64>,
 }
 

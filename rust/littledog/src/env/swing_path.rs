@@ -12,9 +12,9 @@
 //! path's end; a foot still in the air after it goes straight down at [`REFERENCE_DESCENT`].
 //!
 //! Where [`super::foothold`]'s untimed reference swing lifts the foot, then heads for the
-//! target at a gain and lowers it near the target, one after the other (about 0.5 s for a
-//! 5 cm step at a 5 cm lift), this one overlaps the three, so that a swing of 0.25 s
-//! carries a foot 12 cm at under 1 m/s, the servos' speed (hips 7 rad/s on 15 cm legs).
+//! target at a gain and lowers it near the target, one after the other, this one overlaps
+//! the three: a swing of 0.25 s carries a foot 10 cm at a peak of 0.94 m/s ([`ACROSS`]),
+//! within the servos' speed (hips 7 rad/s on 15 cm legs, about 1 m/s).
 
 use nalgebra::Vector3;
 
@@ -87,11 +87,6 @@ impl SwingPath {
     /// The apex's height, m.
     pub fn apex(&self) -> f64 {
         self.apex
-    }
-
-    /// Where the path ends (the target less [`SWING_PATH_SINK`]).
-    pub fn end(&self) -> Vector3<f64> {
-        self.end
     }
 
     /// The path's position and velocity `t` s into the swing; after its duration, straight
