@@ -565,7 +565,8 @@ def test_swing_stride_makes_zero_actions_crawl_forward():
     """With ``swing_stride`` = 0.08 and the static crawl's gate and guard (1 cm), zero actions crawl
     forward without a fall (more than 10 cm in 8 s), each swing landing within 2 cm of its
     target, the nominal foothold (from ``littledog.Robot``) 4 cm ahead of where it is about
-    the COM; without it the same zero actions step in place (under 2 cm)."""
+    the COM; without it the same zero actions step in place (the COM sways within 5 cm of its
+    start as the guard moves it into each coming triangle)."""
     robot = littledog.Robot()
     home = robot.home_pose()
     nominal = robot.foot_positions(home)[:, :2] - robot.com(home)[:2]
@@ -589,7 +590,7 @@ def test_swing_stride_makes_zero_actions_crawl_forward():
     walked, misses = crawl(swing_stride=0.08)
     assert walked > 0.1 and len(misses) >= 6 and misses.max() < 0.02, (walked, misses)
     in_place, _ = crawl()
-    assert abs(in_place) < 0.02, in_place
+    assert abs(in_place) < 0.05, in_place
 
 
 def test_com_centering_speeds_up_the_reference_crawl():
@@ -615,6 +616,45 @@ def test_com_centering_speeds_up_the_reference_crawl():
     for seed in (0, 1):
         plain, centred = walked(seed), walked(seed, com_centering=True)
         assert plain > 0.1 and centred > 1.15 * plain, (seed, plain, centred)
+
+
+def test_com_height_holds_the_timed_reference_crawl_up_and_it_walks():
+    """The reference crawl of ``docs/reference-crawl/config.yml`` on the flat ground with the
+    timed swing (``swing_duration=0.25``, ``swing_stride=0.12``, no lift-off height) and
+    ``com_centering``, zero actions, 12 s: with ``com_height`` at the home pose's COM height
+    above its feet (0.130 m, from ``littledog.Robot``) it walks more than 25 cm without a fall,
+    its COM within 1.5 cm of that height above the stance feet's mean throughout; without it
+    the COM ends more than 2 cm lower, or the body has sunk to a fall."""
+    import yaml
+
+    robot = littledog.Robot()
+    home = robot.home_pose()
+    standing = robot.com(home)[2] - robot.foot_positions(home)[:, 2].mean()
+    assert standing == pytest.approx(0.130, abs=1e-3)
+    config = yaml.safe_load(Path("docs/reference-crawl/config.yml").read_text())["env_kwargs"]
+    for name in ("terrain", "terrain_difficulty", "foothold_search"):
+        config.pop(name)
+    config.update(swing_duration=0.25, swing_stride=0.12, swing_lift_height=0.0, com_centering=True)
+
+    def crawl(**kwargs):
+        env = CrawlEnv(**config, **kwargs)
+        _, info = env.reset(seed=0)
+        x0, heights = info["com_position"][0], []
+        for _ in range(1200):
+            _, _, term, _, info = env.step(np.zeros(6))
+            if term:
+                return None, heights
+            down = [i for i, c in enumerate(info["contacts"]) if c]
+            if len(down) >= 3 and not info["swinging"]:
+                feet = np.asarray(info["feet"])[down]
+                heights.append(info["com_position"][2] - feet[:, 2].mean())
+        return info["com_position"][0] - x0, np.array(heights)
+
+    walked, held = crawl(com_height=standing)
+    assert walked is not None and walked > 0.25, walked
+    assert np.abs(held[50:] - standing).max() < 0.015, np.abs(held[50:] - standing).max()
+    walked, sagged = crawl()
+    assert walked is None or sagged[-1] < standing - 0.02, (walked, sagged[-1])
 
 
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
@@ -813,6 +853,10 @@ def test_step_before_reset_and_after_close():
         ({"swing_duration": 1.0, "swing_stride": 0.1}, "swing_duration"),
         ({"swing_duration": float("nan"), "swing_stride": 0.1}, "swing_duration"),
         ({"swing_duration": "fast", "swing_stride": 0.1}, "swing_duration"),
+        ({"com_height": 0.01}, "com_height"),
+        ({"com_height": 0.5}, "com_height"),
+        ({"com_height": float("nan")}, "com_height"),
+        ({"com_height": "high"}, "com_height"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

@@ -142,6 +142,10 @@ class CrawlEnv(gym.Env):
     10 % and 90 % of T and coming down over the last quarter, each part a minimum-jerk
     blend, aimed 1 cm below the target's ground; the foot tracks it (the path's velocity plus
     15 /s times the way to it) and goes straight down at 0.3 m/s after T.
+    With ``com_height`` = h, the vertical COM action adds to a reference COM height: the COM
+    heads for h above the mean height of the stance feet's centres at 2 /s of the way, at
+    most 3 cm/s (the home pose's h is 0.130 m), so that zero actions keep the body's height
+    over the feet instead of keeping whatever it sagged to.
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -255,6 +259,7 @@ class CrawlEnv(gym.Env):
     | ``foothold_search`` | None | radius (m) in which the reference swing seeks level ground |
     | ``com_centering`` | False | a reference COM shift towards the guarded support's centroid |
     | ``swing_duration`` | None | duration (s) of a timed reference swing (with ``swing_stride``) |
+    | ``com_height`` | None | a reference COM height (m) above the stance feet |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_velocity_scale`` | (1.0, 0.3, 0.5) | swing-foot velocity (m/s) at actions 3–5 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
@@ -327,7 +332,10 @@ class CrawlEnv(gym.Env):
       the reference swing's terrain-aware footholds and clearance (``foothold_search``) and a
       reference COM shift (``com_centering``), both off by default; then a timed reference
       swing (``swing_duration``, off by default) and the swing action's scale as an argument
-      (``swing_velocity_scale``, the same default).
+      (``swing_velocity_scale``, the same default); then a reference COM height
+      (``com_height``, off by default), and a foot that the static crawl's gate puts back
+      down goes at a speed set by its height above the ground (the touch-down speed at
+      1 cm and more) instead of always at the touch-down speed.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -366,6 +374,7 @@ class CrawlEnv(gym.Env):
         foothold_search: float | None = _D["foothold_search"],
         com_centering: bool = _D["com_centering"],
         swing_duration: float | None = _D["swing_duration"],
+        com_height: float | None = _D["com_height"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_velocity_scale: tuple[float, float, float] = _D["swing_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],

@@ -157,11 +157,12 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The gait options whose Python name is the core's without its `gait.` prefix.
-const SAME_NAME_IN_GAIT: [&str; 4] = [
+const SAME_NAME_IN_GAIT: [&str; 5] = [
     "gait.swing_reach",
     "gait.swing_stride",
     "gait.foothold_search",
     "gait.swing_duration",
+    "gait.com_height",
 ];
 
 /// A core error with the option named as the Python argument that sets it: the core's names
@@ -281,6 +282,7 @@ impl EnvArgs {
                     "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
                     "foothold_search" => o.gait.foothold_search = optional_real(name, &v)?,
                     "swing_duration" => o.gait.swing_duration = optional_real(name, &v)?,
+                    "com_height" => o.gait.com_height = optional_real(name, &v)?,
                     "swing_reach" => {
                         o.gait.swing_reach = if v.is_none() {
                             None
@@ -389,6 +391,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_stride", o.gait.swing_stride)?;
     d.set_item("foothold_search", o.gait.foothold_search)?;
     d.set_item("swing_duration", o.gait.swing_duration)?;
+    d.set_item("com_height", o.gait.com_height)?;
     d.set_item(
         "swing_reach",
         o.gait

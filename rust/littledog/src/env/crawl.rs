@@ -13,9 +13,10 @@ use nalgebra::{UnitQuaternion, Vector2, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
+use super::com_height::reference_height_velocity;
 use super::foothold::{
-    clamp_to_reach, nominal_footholds, path_clearance_height, reference_com_velocity,
-    reference_swing_velocity, reference_target, select_foothold,
+    clamp_to_reach, lowest_ground_under, nominal_footholds, path_clearance_height,
+    reference_com_velocity, reference_swing_velocity, reference_target, select_foothold,
 };
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
@@ -616,7 +617,12 @@ impl CrawlEnv {
         let mut v_com = heading * scaled(&a[0..3], &sc.com_velocity);
         // A foot put back down while the lift-off gate waits (`GaitScheduler::placing`): the
         // controller's swing foot over the other three, straight down.
-        let placing = self.gait.placing(s.contacts);
+        let map = self.sim.terrain();
+        let r = self.model.foot_radius;
+        let placing = self.gait.placing(s.contacts, |l| {
+            let f = s.feet[l.index()];
+            f.z - r - map.map_or(0.0, |m| lowest_ground_under(m, &f, r))
+        });
         // The COM guard (module doc of `com_guard`) over the support polygon, or in a shift
         // over the coming triangle (`GaitOptions::com_guard_next`): the velocity damped on the
         // measured COM, and the target, which `advance` keeps within the lead of a COM that
@@ -634,6 +640,11 @@ impl CrawlEnv {
         if let (true, Some(hull)) = (gait.com_centering, &hull) {
             // The reference COM shift (`GaitOptions::com_centering`), under the guard.
             v_com += reference_com_velocity(hull, &s.com);
+        }
+        if let Some(height) = gait.com_height {
+            // The reference COM height (`GaitOptions::com_height`) over the stance feet.
+            let feet = self.gait.stance().legs().map(|l| &s.feet[l.index()]);
+            v_com.z += reference_height_velocity(height, feet, &s.com);
         }
         let guard = gait.com_margin.zip(hull);
         if let Some((m, hull)) = &guard {

@@ -186,6 +186,21 @@ pub fn patch_spread(map: &HeightMap, p: &Vector2<f64>) -> f64 {
     hi - lo
 }
 
+/// The lowest ground within `radius` of `foot` (world x, y), m: the least of the heights at
+/// its centre and at the eight points `radius` away along x, y and their diagonals' square
+/// (a 3 × 3 grid). A foot hanging beside a rock's edge, its centre over the rock, is over the
+/// ground below the edge ([`super::GaitScheduler::placing`] puts it down there).
+pub fn lowest_ground_under(map: &HeightMap, foot: &Vector3<f64>, radius: f64) -> f64 {
+    let mut lo = f64::INFINITY;
+    for i in -1..=1 {
+        for j in -1..=1 {
+            let (x, y) = (foot.x + i as f64 * radius, foot.y + j as f64 * radius);
+            lo = lo.min(map.height_at(x, y));
+        }
+    }
+    lo
+}
+
 /// The foothold chosen for `wanted` (ground position, m): among the candidates on a
 /// [`FOOTHOLD_STEP`] grid within `radius` of it, the nearest whose patch is level
 /// ([`FOOTHOLD_LEVEL`]); where none is, the one whose patch spreads least (nearest first
@@ -429,5 +444,21 @@ mod tests {
         // A foot's width matters: 0.5 cm off the face's foot, the corridor's edge is on it.
         let h = path_clearance_height(&m, &Vector2::new(0.095, -0.1), &Vector2::new(0.095, 0.1), r);
         assert!(h > r + SWING_CLEARANCE + 0.01, "{h}");
+    }
+
+    #[test]
+    fn the_lowest_ground_under_a_foot_beside_a_ledge_is_below_the_ledge() {
+        // The ledge rises 3 cm from x = 0.105 (the cells from 0.11 on; the mesh slopes
+        // between 0.10 and 0.11).
+        let m = ledge();
+        let r = 0.0103;
+        let at = |x: f64| lowest_ground_under(&m, &Vector3::new(x, 0.0, 0.05), r);
+        assert!(at(0.0).abs() < 1e-12);
+        assert!((at(0.2) - 0.03).abs() < 1e-12);
+        // Centre over the ledge's top but its radius over the slope down: below the top.
+        assert!(at(0.115) < 0.03 - 0.005, "{}", at(0.115));
+        assert!(m.height_at(0.115, 0.0) > 0.03 - 1e-12);
+        // Centre 1.5 cm short of the edge: the ground below it.
+        assert!(at(0.09).abs() < 1e-12);
     }
 }

@@ -27,6 +27,19 @@ pub const CRAWL_ORDER: [Leg; 4] = [Leg::HR, Leg::FR, Leg::HL, Leg::FL];
 /// can reach.
 pub const TOUCHDOWN_SEARCH_S: f64 = 0.4;
 
+/// The placing foot's downward speed per metre of its height above the ground, 1/s
+/// ([`GaitScheduler::placing`]). Project choice: a foot 1 cm up goes down at the 0.2 m/s
+/// touch-down speed the rough-ground crawls use; with a constant 0.2 m/s, the reference crawl
+/// with the timed swing (`swing_duration=0.25`) pushed its lightly loaded front feet, whose
+/// contacts flickered 1–3 mm above the flat board, into the board, and tipped over backwards
+/// on its start pad in every episode.
+pub const PLACING_GAIN: f64 = 20.0;
+
+/// How far below the ground the placing foot aims, m ([`GaitScheduler::placing`]): a foot
+/// resting on the ground goes on down at `PLACING_GAIN × PLACING_SINK` = 4 cm/s until its
+/// contact holds. Project choice: a fifth of the foot's radius.
+pub const PLACING_SINK: f64 = 0.002;
+
 /// Phase durations, s.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaitOptions {
@@ -138,6 +151,13 @@ pub struct GaitOptions {
     /// reference crawl on the rocks (`docs/DESIGN.md` §4), and a crawl of four of them and
     /// four 0.1 s shifts cannot make 7.2 cm/s on LittleDog's reach.
     pub swing_duration: Option<f64>,
+    /// A reference COM height ([`super::com_height`]) that the vertical COM action adds to:
+    /// the COM is held this high (m) above the mean height of the stance feet's centres.
+    /// Default `None` (off: the COM's height is the policy's alone, and with zero vertical
+    /// action it stays wherever it sagged to). In [0.05, 0.2] m; the home pose's is 0.130 m.
+    /// Project choice for the reference crawl: with zero actions its body sank by 4 cm over
+    /// the rocks in 6 s, and a knee hit one.
+    pub com_height: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -158,6 +178,7 @@ impl Default for GaitOptions {
             foothold_search: None,
             com_centering: false,
             swing_duration: None,
+            com_height: None,
         }
     }
 }
@@ -201,6 +222,7 @@ impl GaitOptions {
             ("gait.com_margin", self.com_margin, 0.0, 0.1, "m"),
             ("gait.swing_stride", self.swing_stride, 0.0, 0.2, "m"),
             ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
+            ("gait.com_height", self.com_height, 0.05, 0.2, "m"),
         ] {
             if let Some(x) = value {
                 within(what, x, lo, hi, &format!("{unit} or None"))?;
@@ -334,7 +356,14 @@ impl GaitScheduler {
     /// touch-down search speed, the first foot of the coming triangle (in FL, FR, HL, HR
     /// order) that is off the ground. The whole-body IK holds a stance foot where it is, so a
     /// foot the body's sway lifted would otherwise stay up, and the gate would wait for good.
-    pub fn placing(&self, contacts: [bool; 4]) -> Option<(Leg, f64)> {
+    ///
+    /// `gap` gives a foot's height above the ground under it (m, the foot's lowest point over
+    /// the lowest ground within its radius). The foot goes down at [`PLACING_GAIN`] times its
+    /// gap plus [`PLACING_SINK`], at most the touch-down speed: a foot a centimetre up at the
+    /// full speed, one that rests on the ground without a contact (the contact flickers at
+    /// a light load) at a few cm/s, so that the IK does not drive it into the ground and
+    /// lever the body up.
+    pub fn placing(&self, contacts: [bool; 4], gap: impl Fn(Leg) -> f64) -> Option<(Leg, f64)> {
         let Phase::Shift { next } = self.phase else {
             return None;
         };
@@ -342,7 +371,10 @@ impl GaitScheduler {
         if !strict || self.options.touchdown_speed <= 0.0 {
             return None;
         }
-        lifted_in_coming_triangle(next, contacts).map(|l| (l, self.options.touchdown_speed))
+        let speed = |l: Leg| {
+            (PLACING_GAIN * (gap(l) + PLACING_SINK)).clamp(0.0, self.options.touchdown_speed)
+        };
+        lifted_in_coming_triangle(next, contacts).map(|l| (l, speed(l)))
     }
 
     /// Whether a foot is swinging.
@@ -538,7 +570,9 @@ mod tests {
         // Meanwhile a foot of the coming triangle off the ground is put back down, given a
         // touch-down speed; the foot that lifts next, and a gate with a limit, put none down.
         let placing = |options: GaitOptions, contacts: [bool; 4]| {
-            GaitScheduler::new(options).unwrap().placing(contacts)
+            GaitScheduler::new(options)
+                .unwrap()
+                .placing(contacts, |_| 0.01)
         };
         let searching = GaitOptions {
             touchdown_speed: 0.2,
@@ -547,6 +581,14 @@ mod tests {
         let mut hr_up = [true; 4];
         hr_up[Leg::HR.index()] = false;
         assert_eq!(placing(searching, fl_up), Some((Leg::FL, 0.2)));
+        // Its speed: the gain times its gap above the ground plus the sink, at most the
+        // touch-down speed, never upwards.
+        let g = GaitScheduler::new(searching).unwrap();
+        let speed_at = |gap: f64| g.placing(fl_up, |_| gap).map(|(_, v)| v).unwrap();
+        assert_eq!(speed_at(0.05), 0.2);
+        assert!((speed_at(0.001) - 20.0 * 0.003).abs() < 1e-12);
+        assert!((speed_at(0.0) - 0.04).abs() < 1e-12);
+        assert_eq!(speed_at(-0.01), 0.0);
         assert_eq!(placing(searching, hr_up), None);
         assert_eq!(placing(searching, [true; 4]), None);
         assert_eq!(placing(strict, fl_up), None);

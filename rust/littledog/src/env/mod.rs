@@ -3,6 +3,7 @@
 //! options. The Python package wraps these as `littledog/Crawl-v0` and `littledog/JointCrawl-v0`.
 
 pub mod batch;
+pub mod com_height;
 pub mod crawl;
 pub mod foothold;
 pub mod gait;
