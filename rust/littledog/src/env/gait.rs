@@ -28,8 +28,8 @@ pub const CRAWL_ORDER: [Leg; 4] = [Leg::HR, Leg::FR, Leg::HL, Leg::FL];
 pub const TOUCHDOWN_SEARCH_S: f64 = 0.4;
 
 /// The placing foot's downward speed per metre of its height above the ground, 1/s
-/// ([`GaitScheduler::placing`]). Project choice: a foot 1 cm up goes down at the 0.2 m/s
-/// touch-down speed the rough-ground crawls use; with a constant 0.2 m/s, the reference crawl
+/// ([`GaitScheduler::placing`]). Project choice: a foot 1 cm up or more goes down at the
+/// 0.2 m/s touch-down speed the rough-ground crawls use; with a constant 0.2 m/s, the reference crawl
 /// with the timed swing (`swing_duration=0.25`) pushed its lightly loaded front feet, whose
 /// contacts flickered 1–3 mm above the flat board, into the board, and tipped over backwards
 /// on its start pad in every episode.
