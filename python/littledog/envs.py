@@ -145,7 +145,8 @@ class CrawlEnv(gym.Env):
     With ``com_height`` = h, the vertical COM action adds to a reference COM height: the COM
     heads for h above the mean height of the stance feet's centres at 2 /s of the way, at
     most 3 cm/s (the home pose's h is 0.130 m), so that zero actions keep the body's height
-    over the feet instead of keeping whatever it sagged to.
+    over the feet instead of keeping whatever it sagged to; on rocks a lower h stands better
+    (``docs/timed-swing-training.md``).
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always

@@ -9,6 +9,11 @@
 //! below half its standing height (`"height"` falls, 8 of 8 episodes), and on the rough
 //! board its COM came down from 13.8 cm to 9.5 cm over feet standing on rocks, until a knee
 //! hit one. A crawl controller holds its body's height over its feet; this is that term.
+//!
+//! The height to hold is the caller's: on the rocks at difficulty 0.4 the untimed reference
+//! crawl with `com_centering` fell in 13 of 20 minute-long episodes holding the home pose's
+//! 0.13 m, in 1 holding 0.11 m and in none without the hold (its body sinks slowly, and a
+//! lower body stands better on rocks); `docs/timed-reference-crawl/config.yml` holds 0.11 m.
 
 use nalgebra::Vector3;
 

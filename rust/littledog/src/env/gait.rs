@@ -155,8 +155,10 @@ pub struct GaitOptions {
     /// the COM is held this high (m) above the mean height of the stance feet's centres.
     /// Default `None` (off: the COM's height is the policy's alone, and with zero vertical
     /// action it stays wherever it sagged to). In [0.05, 0.2] m; the home pose's is 0.130 m.
-    /// Project choice for the reference crawl: with zero actions its body sank by 4 cm over
-    /// the rocks in 6 s, and a knee hit one.
+    /// Project choice for the reference crawl on the timed swing: with zero actions its body
+    /// sank by 4 cm over the rocks in 6 s, and a knee hit one. A lower body stands better on
+    /// rocks: the untimed reference crawl, which sinks slowly, falls more with the home pose's
+    /// height held (`docs/timed-swing-training.md`).
     pub com_height: Option<f64>,
 }
 
