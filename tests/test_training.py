@@ -193,6 +193,32 @@ def test_evaluation_split_among_workers_gives_the_same_figures(runs, tmp_path):
     assert figures[0] == figures[1]
 
 
+TIMED_REFERENCE = Path(__file__).resolve().parents[1] / "docs" / "timed-reference-crawl"
+
+
+def test_a_constant_forward_push_carries_the_reference_crawl_farther(tmp_path):
+    """``--constant-action`` sends one action every step: on the timed reference crawl a
+    forward COM push of 0.2 (3 cm/s more COM command at the config's scale, 15 cm in 5 s if
+    the steps kept up) goes more than 4 cm farther than zero actions in the same 5 s (it
+    goes 7.6 cm farther on seeds 0 and 1); an action of the wrong length is refused before
+    anything runs."""
+    distances = []
+    for fixed in (["--zero-actions"], ["--constant-action", "0.2,0,0,0,0,0"]):
+        out = tmp_path / fixed[0].strip("-")
+        evaluate.main(
+            [str(TIMED_REFERENCE), *fixed, "--episodes", "2", "--seed", "0", "--out", str(out)]
+            + ["--max-seconds", "5", "--no-gif"]
+        )
+        m = json.loads((out / "metrics.json").read_text())
+        assert m["falls"] == 0
+        distances.append(m["mean_distance_m"])
+    assert distances[1] > distances[0] + 0.04, distances
+    assert m["constant_action"] == [0.2, 0.0, 0.0, 0.0, 0.0, 0.0]
+    with pytest.raises(SystemExit) as e:
+        evaluate.main([str(TIMED_REFERENCE), "--constant-action", "0.2,0", "--out", str(tmp_path)])
+    assert e.value.code == 2
+
+
 POLICY = Path(__file__).resolve().parents[1] / "policies" / "crawl-hybrid"
 
 

@@ -27,8 +27,10 @@ example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1 mass_matrix=subs
 evaluate at an earlier default physics);
 the overrides are recorded in ``metrics.json``. ``--zero-actions`` sends zero actions instead
 of the policy (RUN then needs only a ``config.yml``): it measures the environment's reference
-gait (``swing_stride``) alone. ``--workers N`` shares the episodes among N processes; every
-episode depends only on its seed, so the figures are the same for any N.
+gait (``swing_stride``) alone. ``--constant-action A0,…,A5`` sends that action every step
+instead (a reference gait under a steady command, such as a forward COM push). ``--workers
+N`` shares the episodes among N processes; every episode depends only on its seed, so the
+figures are the same for any N.
 """
 
 from __future__ import annotations
@@ -61,30 +63,33 @@ def run_config(run: Path, overrides: dict | None = None) -> dict:
     return config
 
 
-class ZeroActions:
-    """A policy that always sends zero actions, and its (identity) observation normaliser:
-    ``--zero-actions`` evaluates the environment's own gait, the reference swing
-    (``swing_stride``) under the gate and guard, with no policy."""
+class FixedActions:
+    """A policy that always sends the same action, and its (identity) observation normaliser:
+    ``--zero-actions`` (zeros) evaluates the environment's own gait, the reference swing
+    (``swing_stride``) under the gate and guard, with no policy; ``--constant-action`` that
+    gait under a steady command."""
 
-    def __init__(self, action_dim: int):
-        self.action_dim = action_dim
+    def __init__(self, action):
+        self.action = np.asarray(action, np.float32)
 
     def predict(self, obs, deterministic: bool = True):
-        return np.zeros((len(obs), self.action_dim), np.float32), None
+        return np.tile(self.action, (len(obs), 1)), None
 
     def normalize_obs(self, obs):
         return obs
 
 
-def load_run(run: Path, overrides: dict | None = None, zero_actions: bool = False):
+def load_run(run: Path, overrides: dict | None = None, fixed_action=None):
     """(config, policy, observation normaliser) of an SB3 run (``train.py``) or an RLlib run
-    (``rllib_train.py``, whose policy filters its own observations); with ``zero_actions``,
-    RUN needs only its ``config.yml`` and the policy is :class:`ZeroActions`."""
+    (``rllib_train.py``, whose policy filters its own observations); with ``fixed_action``
+    (``"zero"`` or a list of floats), RUN needs only its ``config.yml`` and the policy is
+    :class:`FixedActions`."""
     config = run_config(run, overrides)
-    if zero_actions:
+    if fixed_action is not None:
         env = gym.make(config["env_id"], **config["env_kwargs"])
-        policy = ZeroActions(env.action_space.shape[0])
+        dim = env.action_space.shape[0]
         env.close()
+        policy = FixedActions(np.zeros(dim) if fixed_action == "zero" else fixed_action)
         return config, policy, policy
     if config["algo"] == "rllib_ppo":
         from rllib_train import RLlibPolicy
@@ -147,12 +152,12 @@ def run_episodes(
     seeds: list[int],
     record_first: bool,
     max_steps: int,
-    zero_actions: bool = False,
+    fixed_action=None,
 ) -> list[dict]:
     """Loads the run and plays one deterministic episode per seed (in a worker process when
     ``--workers`` > 1: every episode depends only on its seed, so the split changes nothing)."""
     torch.set_num_threads(1)
-    config, model, norm = load_run(run, overrides, zero_actions)
+    config, model, norm = load_run(run, overrides, fixed_action)
     env = gym.make(
         config["env_id"],
         render_mode="rgb_array",
@@ -425,7 +430,16 @@ def main(argv: list[str] | None = None) -> int:
         help="send zero actions instead of the run's policy (RUN needs only config.yml): the "
         "environment's reference gait alone",
     )
+    p.add_argument(
+        "--constant-action",
+        type=lambda s: [float(x) for x in s.split(",")],
+        metavar="A0,...,A5",
+        help="send this action every step instead of the run's policy (RUN needs only config.yml)",
+    )
     args = p.parse_args(argv)
+    if args.zero_actions and args.constant_action is not None:
+        p.error("--zero-actions and --constant-action exclude each other")
+    fixed = "zero" if args.zero_actions else args.constant_action
     torch.set_num_threads(1)
     out = args.out or args.run / "eval-report"
     out.mkdir(parents=True, exist_ok=True)
@@ -434,10 +448,16 @@ def main(argv: list[str] | None = None) -> int:
     kwargs = config["env_kwargs"]
     env = gym.make(config["env_id"], render_mode="rgb_array", **kwargs)
     max_steps = int(round(args.max_seconds / env.unwrapped.dt))
+    dim = env.action_space.shape[0]
+    if args.constant_action is not None and (
+        len(args.constant_action) != dim
+        or not all(np.isfinite(x) and abs(x) <= 1.0 for x in args.constant_action)
+    ):
+        p.error(f"--constant-action needs {dim} values in [-1, 1], got {args.constant_action}")
     seeds = [args.seed + i for i in range(args.episodes)]
     workers = max(1, min(args.workers, len(seeds)))
     if workers == 1:
-        episodes = run_episodes(args.run, overrides, seeds, args.gif, max_steps, args.zero_actions)
+        episodes = run_episodes(args.run, overrides, seeds, args.gif, max_steps, fixed)
     else:
         chunks = [[int(x) for x in c] for c in np.array_split(seeds, workers)]
         ctx = multiprocessing.get_context("spawn")
@@ -449,7 +469,7 @@ def main(argv: list[str] | None = None) -> int:
                 chunks,
                 [args.gif] + [False] * (workers - 1),
                 [max_steps] * workers,
-                [args.zero_actions] * workers,
+                [fixed] * workers,
             )
             episodes = [ep for part in parts for ep in part]
     result = metrics(episodes, littledog.Robot().total_mass)
@@ -461,6 +481,7 @@ def main(argv: list[str] | None = None) -> int:
             "env_kwargs": kwargs,
             "env_overrides": overrides,
             "zero_actions": args.zero_actions,
+            "constant_action": args.constant_action,
         }
     )
     (out / "metrics.json").write_text(json.dumps(result, indent=2))
