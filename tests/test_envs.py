@@ -657,6 +657,40 @@ def test_com_height_holds_the_timed_reference_crawl_up_and_it_walks():
     assert walked is None or sagged[-1] < standing - 0.02, (walked, sagged[-1])
 
 
+def test_stance_placing_puts_stance_feet_without_a_contact_back_down():
+    """The timed reference crawl (``docs/timed-reference-crawl/config.yml``) on the flat
+    ground, zero actions, a 0.4 N·s sideways push at 0.3 s, then 1.7 s: the steps in which a
+    stance foot (one the gait has on the ground) has no contact are fewer with
+    ``stance_placing`` on every one of six seeds, and a quarter fewer in all (measured: 46
+    against 74)."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/timed-reference-crawl/config.yml").read_text())
+    config = {**config["env_kwargs"], "terrain": "flat"}
+
+    def unsupported(seed, **kwargs):
+        env = CrawlEnv(**config, **kwargs)
+        env.reset(seed=seed)
+        count = 0
+        for k in range(200):
+            if k == 30:
+                env.push([0.0, 0.4, 0.0])
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            if k >= 30:
+                swing = info["swing_leg"] if info["swinging"] else None
+                count += sum(
+                    leg != swing and not down
+                    for leg, down in zip(("FL", "FR", "HL", "HR"), info["contacts"], strict=True)
+                )
+        return count
+
+    held = [unsupported(seed) for seed in range(6)]
+    placed = [unsupported(seed, stance_placing=True) for seed in range(6)]
+    assert all(p < h for p, h in zip(placed, held, strict=True)), (placed, held)
+    assert sum(placed) < 0.75 * sum(held), (placed, held)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -857,6 +891,8 @@ def test_step_before_reset_and_after_close():
         ({"com_height": 0.5}, "com_height"),
         ({"com_height": float("nan")}, "com_height"),
         ({"com_height": "high"}, "com_height"),
+        ({"stance_placing": True}, "stance_placing"),
+        ({"stance_placing": "yes", "swing_touchdown_speed": 0.2}, "stance_placing"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

@@ -147,6 +147,12 @@ class CrawlEnv(gym.Env):
     most 3 cm/s (the home pose's h is 0.130 m), so that zero actions keep the body's height
     over the feet instead of keeping whatever it sagged to; on rocks a lower h stands better
     (``docs/timed-swing-training.md``).
+    With ``stance_placing=True`` (it needs ``swing_touchdown_speed`` > 0) every stance foot
+    without a contact, in swings and four-foot phases, is moved straight down at the gate's
+    placing speed (20 /s × (its height above the lowest ground under it + 2 mm), at most
+    ``swing_touchdown_speed``) on top of the controller's tasks, where the IK would hold it
+    where it is; it made the timed reference crawl under a forward COM command fall far less
+    on rocks and slow crawls fall more (``docs/timed-swing-training.md``).
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -261,6 +267,7 @@ class CrawlEnv(gym.Env):
     | ``com_centering`` | False | a reference COM shift towards the guarded support's centroid |
     | ``swing_duration`` | None | duration (s) of a timed reference swing (with ``swing_stride``) |
     | ``com_height`` | None | a reference COM height (m) above the stance feet |
+    | ``stance_placing`` | False | stance feet without a contact moved back down |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_velocity_scale`` | (1.0, 0.3, 0.5) | swing-foot velocity (m/s) at actions 3–5 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
@@ -336,7 +343,8 @@ class CrawlEnv(gym.Env):
       (``swing_velocity_scale``, the same default); then a reference COM height
       (``com_height``, off by default), and a foot that the static crawl's gate puts back
       down goes at a speed set by its height above the ground (the touch-down speed at
-      1 cm and more) instead of always at the touch-down speed.
+      1 cm and more) instead of always at the touch-down speed; then stance feet put back
+      down (``stance_placing``, off by default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -376,6 +384,7 @@ class CrawlEnv(gym.Env):
         com_centering: bool = _D["com_centering"],
         swing_duration: float | None = _D["swing_duration"],
         com_height: float | None = _D["com_height"],
+        stance_placing: bool = _D["stance_placing"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_velocity_scale: tuple[float, float, float] = _D["swing_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],

@@ -122,6 +122,7 @@ impl PyController {
             com_velocity: vector3(com_velocity, "com_velocity")?,
             swing,
             body_yaw,
+            stance_descent: [0.0; 4],
         };
         let sol = self.inner.solve(&cmd, &state).map_err(to_py)?;
         let d = PyDict::new(py);

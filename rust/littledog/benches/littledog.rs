@@ -69,6 +69,7 @@ fn gait_samples() -> Vec<(MeasuredState, TaskCommand)> {
                     com_velocity: Vector3::new(0.05, 0.0, 0.0),
                     swing,
                     body_yaw: 0.0,
+                    stance_descent: [0.0; 4],
                 },
             ));
         }

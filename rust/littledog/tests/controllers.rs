@@ -174,6 +174,7 @@ fn whole_body_controllers_track_the_commanded_com_velocity() {
                 com_velocity: random_vector(&mut rng, 0.03),
                 swing,
                 body_yaw: 0.0,
+                stance_descent: [0.0; 4],
             };
             let sol = ctrl.solve(&cmd, &state).unwrap();
             if sol.limit_activations() > 0 || sol.speed_scale < 1.0 {
@@ -222,6 +223,7 @@ fn single_leg_solution_is_a_consistent_body_motion() {
             com_velocity: v,
             swing: None,
             body_yaw: yaw,
+            stance_descent: [0.0; 4],
         };
         let sol = ctrl.solve(&cmd, &state).unwrap();
         if sol.limit_activations() > 0 || sol.speed_scale < 1.0 {
@@ -274,6 +276,7 @@ fn joint_limit_task_stops_a_joint_at_its_limit_and_keeps_the_com_task() {
                 com_velocity: 0.05 * dir,
                 swing: None,
                 body_yaw: 0.0,
+                stance_descent: [0.0; 4],
             };
             let mut free_opts = ControllerOptions::default();
             free_opts.limits.position_limits = false;
@@ -327,6 +330,7 @@ fn speed_limits_scale_the_whole_rate_vector() {
         com_velocity: Vector3::new(3.0, 1.0, 0.5),
         swing: None,
         body_yaw: 0.0,
+        stance_descent: [0.0; 4],
     };
     let fast = free.solve(&cmd, &state).unwrap();
     let sol = ctrl.solve(&cmd, &state).unwrap();
@@ -350,6 +354,7 @@ fn bad_input_is_a_clear_error() {
         com_velocity: Vector3::zeros(),
         swing: None,
         body_yaw: 0.0,
+        stance_descent: [0.0; 4],
     };
     for kind in ControllerKind::ALL {
         let ctrl = kind.build(&model, ControllerOptions::default()).unwrap();
@@ -375,6 +380,15 @@ fn bad_input_is_a_clear_error() {
         assert!(
             matches!(ctrl.solve(&inf, &state), Err(Error::Invalid { what, .. }) if what == "com_velocity")
         );
+        for v in [-0.1, f64::NAN] {
+            let descent = TaskCommand {
+                stance_descent: [0.0, v, 0.0, 0.0],
+                ..base
+            };
+            assert!(
+                matches!(ctrl.solve(&descent, &state), Err(Error::Invalid { what, .. }) if what == "stance_descent")
+            );
+        }
     }
     let mut opts = ControllerOptions::default();
     opts.gains.com = -1.0;
@@ -395,6 +409,7 @@ fn kinematics_handed_in_must_be_those_of_the_measured_q() {
         com_velocity: Vector3::new(0.03, 0.0, 0.0),
         swing: None,
         body_yaw: 0.0,
+        stance_descent: [0.0; 4],
     };
     for kind in ControllerKind::ALL {
         let ctrl = kind.build(&model, ControllerOptions::default()).unwrap();
@@ -446,6 +461,7 @@ fn the_joint_limit_task_engages_without_a_jump() {
                 com_velocity: -0.05 * Vector3::z(),
                 swing: None,
                 body_yaw: 0.0,
+                stance_descent: [0.0; 4],
             };
             let sol = ctrl.solve(&cmd, &state).unwrap();
             if sol.limited[j] {
@@ -471,4 +487,63 @@ fn the_joint_limit_task_engages_without_a_jump() {
         engaged_somewhere >= 4,
         "the damper engaged on {engaged_somewhere} joints"
     );
+}
+
+/// `stance_descent` moves that stance foot straight down in the world at its speed: the
+/// extra rates (with − without), stepped through the forward kinematics of the model (not
+/// its Jacobians), move the foot by R_Bᵀ(0, 0, −v)·h in the body frame, and leave the other
+/// legs' rates as they were; a foot outside the stance set is ignored. Every controller, on a
+/// tilted body with three feet down and the fourth swinging.
+#[test]
+fn stance_descent_moves_that_stance_foot_straight_down() {
+    let model = Model::littledog();
+    let mut rng = rng(77);
+    let h = 1e-6;
+    for kind in ControllerKind::ALL {
+        let ctrl = kind.build(&model, ControllerOptions::default()).unwrap();
+        for _ in 0..20 {
+            let q = random_pose(&model, &mut rng, 0.2);
+            let orientation = random_orientation(&mut rng, 0.15);
+            let state = standing_state(&model, q, orientation);
+            let kin = Kinematics::new(&model, &q);
+            let swing_foot = state.base_position + orientation * kin.feet[Leg::HR.index()];
+            let base = TaskCommand {
+                stance: StanceSet::without(Leg::HR),
+                com_position: state.base_position + orientation * kin.com,
+                com_velocity: Vector3::new(0.02, -0.01, 0.0),
+                swing: Some(SwingTarget {
+                    position: swing_foot,
+                    velocity: Vector3::new(0.1, 0.0, 0.05),
+                }),
+                body_yaw: 0.0,
+                stance_descent: [0.0; 4],
+            };
+            let v = 0.05;
+            let pressed = TaskCommand {
+                stance_descent: [0.0, v, 0.0, 0.3],
+                ..base
+            };
+            let mut free = ControllerOptions::default();
+            free.limits.position_limits = false;
+            free.limits.speed_limits = false;
+            let ctrl_free = kind.build(&model, free).unwrap();
+            let extra = ctrl_free.solve(&pressed, &state).unwrap().qdot
+                - ctrl_free.solve(&base, &state).unwrap().qdot;
+            let moved = Kinematics::new(&model, &(q + extra * h)).feet[Leg::FR.index()];
+            let foot_rate = (moved - kin.feet[Leg::FR.index()]) / h;
+            let want = orientation.inverse() * Vector3::new(0.0, 0.0, -v);
+            assert!(
+                (foot_rate - want).norm() < 1e-4 * v.max(want.norm()) + 1e-6,
+                "{kind}: {foot_rate} against {want}"
+            );
+            for leg in [Leg::FL, Leg::HL, Leg::HR] {
+                let j0 = leg.first_joint();
+                for k in 0..3 {
+                    assert!(extra[j0 + k].abs() < 1e-12, "{kind}: {leg:?} moved");
+                }
+            }
+            // With the limits on it solves too.
+            assert!(ctrl.solve(&pressed, &state).is_ok());
+        }
+    }
 }

@@ -194,6 +194,7 @@ fn task(reference: &Reference, yaw: f64) -> TaskCommand {
             velocity: s.velocity,
         }),
         body_yaw: yaw,
+        stance_descent: [0.0; 4],
     }
 }
 

@@ -19,6 +19,7 @@ pub mod gains;
 pub mod hierarchy;
 pub mod joint_limits;
 pub mod single_leg;
+pub mod stance_descent;
 pub mod whole_body;
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
@@ -30,7 +31,7 @@ pub use whole_body::{Redundancy, WholeBodyController};
 
 use crate::error::{ensure_finite, Error};
 use crate::kinematics::Kinematics;
-use crate::model::{JointVector, Leg, Model, NUM_JOINTS};
+use crate::model::{JointVector, Leg, Model, NUM_JOINTS, NUM_LEGS};
 use crate::pinv::PinvOptions;
 use crate::stance::StanceSet;
 
@@ -70,6 +71,10 @@ pub struct TaskCommand {
     /// controller and by the hybrid controller's single-leg reference (roll and pitch are
     /// commanded to zero, as in the paper's §V-A).
     pub body_yaw: f64,
+    /// Downward speed, m/s (world), at which each stance foot (FL, FR, HL, HR) is moved, on
+    /// top of the tasks ([`stance_descent`]); zero holds it where it is, the paper's
+    /// assumption. Finite and non-negative; entries of feet not in `stance` are ignored.
+    pub stance_descent: [f64; NUM_LEGS],
 }
 
 /// Options shared by every controller. Defaults are documented on each field's type.
@@ -229,6 +234,10 @@ impl<'a> StepContext<'a> {
         ensure_finite("com_position", cmd.com_position.iter())?;
         ensure_finite("com_velocity", cmd.com_velocity.iter())?;
         ensure_finite("body_yaw", [cmd.body_yaw].iter())?;
+        ensure_finite("stance_descent", cmd.stance_descent.iter())?;
+        if cmd.stance_descent.iter().any(|&v| v < 0.0) {
+            return Err(Error::invalid("stance_descent", "must be >= 0 m/s"));
+        }
         cmd.stance.require_support()?;
         let swing_leg = cmd.stance.swing_leg();
         match (swing_leg, &cmd.swing) {

@@ -16,6 +16,7 @@
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 use super::joint_limits::{solve_with_limits, LockedJoints};
+use super::stance_descent::add_stance_descent;
 use super::{
     Controller, ControllerKind, ControllerOptions, MeasuredState, Solution, StepContext,
     TaskCommand,
@@ -134,6 +135,8 @@ impl Controller for SingleLegController {
             solve_with_limits(&self.model, &self.options.limits, &state.q, |locked| {
                 Self::leg_rates(&ctx, &pdot, locked, &self.options)
             });
+        let mut qdot = qdot;
+        add_stance_descent(&ctx, cmd, &mut qdot, &self.options.pinv);
         Ok(ctx.solution(&self.model, &self.options.limits, qdot, limited))
     }
 }

@@ -30,6 +30,7 @@
 use super::hierarchy::{nested_solve, Task};
 use super::joint_limits::{solve_with_limits, LockedJoints};
 use super::single_leg::SingleLegController;
+use super::stance_descent::add_stance_descent;
 use super::{
     Controller, ControllerKind, ControllerOptions, MeasuredState, Solution, StepContext,
     TaskCommand,
@@ -153,6 +154,8 @@ impl Controller for WholeBodyController {
             // (the locked rates) as they are.
             nested_solve(&com, swing.as_ref(), &reference(locked), &opts.pinv)
         });
+        let mut qdot = qdot;
+        add_stance_descent(&ctx, cmd, &mut qdot, &opts.pinv);
         Ok(ctx.solution(&self.model, &opts.limits, qdot, limited))
     }
 }

@@ -32,7 +32,7 @@ use crate::cases::FallCause;
 use crate::com_guard::{clamp_point, guard_velocity};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
-use crate::model::{JointVector, Model, NUM_JOINTS, NUM_LEGS};
+use crate::model::{JointVector, Leg, Model, NUM_JOINTS, NUM_LEGS};
 use crate::sim::{JointCommand, PhysicsVariation, SimState, Simulation};
 use crate::stance::StanceSet;
 use crate::support::{stance_hull, stance_margin};
@@ -619,10 +619,12 @@ impl CrawlEnv {
         // controller's swing foot over the other three, straight down.
         let map = self.sim.terrain();
         let r = self.model.foot_radius;
-        let placing = self.gait.placing(s.contacts, |l| {
+        // A foot's height above the lowest ground under it.
+        let gap = |l: Leg| {
             let f = s.feet[l.index()];
             f.z - r - map.map_or(0.0, |m| lowest_ground_under(m, &f, r))
-        });
+        };
+        let placing = self.gait.placing(s.contacts, gap);
         // The COM guard (module doc of `com_guard`) over the support polygon, or in a shift
         // over the coming triangle (`GaitOptions::com_guard_next`): the velocity damped on the
         // measured COM, and the target, which `advance` keeps within the lead of a COM that
@@ -732,12 +734,20 @@ impl CrawlEnv {
             }
             None => (self.gait.stance(), swing),
         };
+        // Stance feet without a contact put back down (`GaitOptions::stance_placing`).
+        let mut stance_descent = [0.0; NUM_LEGS];
+        if self.options.gait.stance_placing {
+            for l in stance.legs().filter(|l| !s.contacts[l.index()]) {
+                stance_descent[l.index()] = self.options.gait.placing_speed(gap(l));
+            }
+        }
         TaskCommand {
             stance,
             com_position: self.com_target,
             com_velocity: v_com,
             swing,
             body_yaw: self.yaw0,
+            stance_descent,
         }
     }
 

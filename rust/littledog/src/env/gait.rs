@@ -160,6 +160,16 @@ pub struct GaitOptions {
     /// rocks: the untimed reference crawl, which sinks slowly, falls more with the home pose's
     /// height held (`docs/timed-swing-training.md`).
     pub com_height: Option<f64>,
+    /// Stance feet put back on the ground: every stance foot without a contact moves down at
+    /// the gate's placing speed ([`GaitOptions::placing_speed`]), added to the controller's
+    /// joint rates (`crate::controller::stance_descent`), in swings and four-foot phases
+    /// alike. Default false (the paper's assumption: the IK holds a stance foot where it is,
+    /// on the ground or not). Needs `touchdown_speed` > 0, its largest speed. Project choice
+    /// for the timed reference crawl under a forward COM command, where a stance foot the
+    /// body's roll lifted stayed up and the body tipped over the two feet left: at difficulty
+    /// 0.4 it fell in 1 of 40 episodes instead of 12 with a 0.2 push, and it made slow crawls
+    /// fall more (`docs/timed-swing-training.md`).
+    pub stance_placing: bool,
 }
 
 impl Default for GaitOptions {
@@ -181,6 +191,7 @@ impl Default for GaitOptions {
             com_centering: false,
             swing_duration: None,
             com_height: None,
+            stance_placing: false,
         }
     }
 }
@@ -253,6 +264,12 @@ impl GaitOptions {
                 ));
             }
         }
+        if self.stance_placing && self.touchdown_speed <= 0.0 {
+            return Err(Error::invalid(
+                "gait.stance_placing",
+                "needs swing_touchdown_speed > 0 (its largest speed)",
+            ));
+        }
         if self.foothold_search.is_some() && self.swing_stride.is_none() {
             return Err(Error::invalid(
                 "gait.foothold_search",
@@ -260,6 +277,12 @@ impl GaitOptions {
             ));
         }
         Ok(())
+    }
+
+    /// The speed, m/s, at which a foot `gap` m above the ground is put back down:
+    /// [`PLACING_GAIN`] × (`gap` + [`PLACING_SINK`]), in [0, `touchdown_speed`].
+    pub fn placing_speed(&self, gap: f64) -> f64 {
+        (PLACING_GAIN * (gap + PLACING_SINK)).clamp(0.0, self.touchdown_speed)
     }
 
     /// The least upward speed of the swing foot `elapsed` s into its swing, m/s: 0 once the
@@ -373,10 +396,7 @@ impl GaitScheduler {
         if !strict || self.options.touchdown_speed <= 0.0 {
             return None;
         }
-        let speed = |l: Leg| {
-            (PLACING_GAIN * (gap(l) + PLACING_SINK)).clamp(0.0, self.options.touchdown_speed)
-        };
-        lifted_in_coming_triangle(next, contacts).map(|l| (l, speed(l)))
+        lifted_in_coming_triangle(next, contacts).map(|l| (l, self.options.placing_speed(gap(l))))
     }
 
     /// Whether a foot is swinging.

@@ -109,6 +109,7 @@ fn step(kind: ControllerKind, vel: &[f64]) -> Result<(), String> {
         com_velocity: Vector3::new(vel[0], vel[1], vel[2]),
         swing: None,
         body_yaw: 0.0,
+        stance_descent: [0.0; 4],
     };
     let sol = ctrl.solve(&cmd, &state).map_err(|e| e.to_string())?;
     println!("controller: {}", kind.name());
