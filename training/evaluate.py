@@ -82,14 +82,11 @@ class FixedActions:
 def load_run(run: Path, overrides: dict | None = None, fixed_action=None):
     """(config, policy, observation normaliser) of an SB3 run (``train.py``) or an RLlib run
     (``rllib_train.py``, whose policy filters its own observations); with ``fixed_action``
-    (``"zero"`` or a list of floats), RUN needs only its ``config.yml`` and the policy is
+    (one action, a list of floats), RUN needs only its ``config.yml`` and the policy is
     :class:`FixedActions`."""
     config = run_config(run, overrides)
     if fixed_action is not None:
-        env = gym.make(config["env_id"], **config["env_kwargs"])
-        dim = env.action_space.shape[0]
-        env.close()
-        policy = FixedActions(np.zeros(dim) if fixed_action == "zero" else fixed_action)
+        policy = FixedActions(fixed_action)
         return config, policy, policy
     if config["algo"] == "rllib_ppo":
         from rllib_train import RLlibPolicy
@@ -439,7 +436,6 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.zero_actions and args.constant_action is not None:
         p.error("--zero-actions and --constant-action exclude each other")
-    fixed = "zero" if args.zero_actions else args.constant_action
     torch.set_num_threads(1)
     out = args.out or args.run / "eval-report"
     out.mkdir(parents=True, exist_ok=True)
@@ -454,6 +450,7 @@ def main(argv: list[str] | None = None) -> int:
         or not all(np.isfinite(x) and abs(x) <= 1.0 for x in args.constant_action)
     ):
         p.error(f"--constant-action needs {dim} values in [-1, 1], got {args.constant_action}")
+    fixed = [0.0] * dim if args.zero_actions else args.constant_action
     seeds = [args.seed + i for i in range(args.episodes)]
     workers = max(1, min(args.workers, len(seeds)))
     if workers == 1:
