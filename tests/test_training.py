@@ -1,5 +1,6 @@
 """train.py → evaluate.py end to end on a tiny budget, and the same seed giving the same run."""
 
+import csv
 import json
 from pathlib import Path
 
@@ -152,6 +153,28 @@ def test_trace_follows_an_episode_to_its_fall():
         if down == "1"
     ]
     assert -0.5 < min(gaps) and max(gaps) < 0.5
+
+
+def test_trace_plays_a_config_under_a_constant_action(tmp_path):
+    """``episode_trace.py --constant-action`` plays a run's configuration without its policy,
+    as ``evaluate.py`` does: the timed reference crawl on the flat board stands through its
+    20 s with zero actions and with a forward push of 0.2, and the push moves the stance
+    feet at other times than zero actions do (a different episode, not the same one
+    relabelled); an action of the wrong length exits with status 2 before anything runs."""
+    import episode_trace  # training/episode_trace.py
+
+    flat = {"terrain": "flat"}
+    zero, fell_zero = episode_trace.trace(TIMED_REFERENCE, 0, flat, [0.0] * 6)
+    out = tmp_path / "pushed.csv"
+    args = [str(TIMED_REFERENCE), "--seed", "0", "--env-kwarg", "terrain=flat", "--csv", str(out)]
+    assert episode_trace.main([*args, "--constant-action", "0.2,0,0,0,0,0"]) == 0
+    with out.open() as f:
+        pushed = list(csv.DictReader(f))
+    assert not fell_zero and len(zero) == len(pushed) == 2000
+    assert [r["contacts"] for r in zero] != [r["contacts"] for r in pushed]
+    with pytest.raises(SystemExit) as e:
+        episode_trace.main([*args, "--constant-action", "0.2,0"])
+    assert e.value.code == 2
 
 
 def test_same_seed_same_run(runs, tmp_path):

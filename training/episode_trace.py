@@ -12,6 +12,8 @@ swings); which feet are down (FL FR HL HR); the stability margin over the stance
 negative outside the support polygon); the body height above the local ground (m); roll and
 pitch (degrees); each foot's height above the ground under it (cm, the foot's lowest point);
 and the joints the limit task held. ``--csv FILE`` writes every step of the episode instead.
+``--zero-actions`` and ``--constant-action A0,…,A5`` play the run's configuration without
+its policy, as in ``evaluate.py`` (RUN then needs only a ``config.yml``).
 """
 
 from __future__ import annotations
@@ -35,11 +37,12 @@ def roll_pitch(q) -> tuple[float, float]:
     return float(np.degrees(roll)), float(np.degrees(pitch))
 
 
-def trace(run: Path, seed: int, overrides: dict) -> tuple[list[dict], bool]:
+def trace(run: Path, seed: int, overrides: dict, fixed_action=None) -> tuple[list[dict], bool]:
     """Every step of the episode of ``seed`` (``evaluate.run_episode``'s): the table's
-    entries, and whether it fell."""
+    entries, and whether it fell. ``fixed_action``: this action every step instead of the
+    run's policy (``evaluate.load_run``'s)."""
     torch.set_num_threads(1)
-    config, model, norm = evaluate.load_run(run, overrides)
+    config, model, norm = evaluate.load_run(run, overrides, fixed_action)
     env = gym.make(config["env_id"], **config["env_kwargs"])
     ep = evaluate.run_episode(
         env, model, norm, seed, record=False, max_steps=env.spec.max_episode_steps or 2000
@@ -83,9 +86,14 @@ def main(argv: list[str] | None = None) -> int:
         metavar="KEY=VALUE",
         help="override an environment argument of the run (as evaluate.py)",
     )
+    evaluate.add_fixed_action_arguments(p)
     args = p.parse_args(argv)
     overrides = dict(args.env_kwarg)
-    rows, fell = trace(args.run, args.seed, overrides)
+    config = evaluate.run_config(args.run, overrides)
+    env = gym.make(config["env_id"], **config["env_kwargs"])
+    fixed = evaluate.fixed_action_of(p, args, env)
+    env.close()
+    rows, fell = trace(args.run, args.seed, overrides, fixed)
     if args.csv:
         with args.csv.open("w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0]))

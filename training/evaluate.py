@@ -400,6 +400,38 @@ def plots(ep, out: Path) -> None:
     plt.close(fig)
 
 
+def add_fixed_action_arguments(p: argparse.ArgumentParser) -> None:
+    """``--zero-actions`` and ``--constant-action``: a run's configuration played without its
+    policy (``fixed_action_of`` reads them)."""
+    p.add_argument(
+        "--zero-actions",
+        action="store_true",
+        help="send zero actions instead of the run's policy (RUN needs only config.yml): the "
+        "environment's reference gait alone",
+    )
+    p.add_argument(
+        "--constant-action",
+        type=lambda s: [float(x) for x in s.split(",")],
+        metavar="A0,...,A5",
+        help="send this action every step instead of the run's policy (RUN needs only config.yml)",
+    )
+
+
+def fixed_action_of(p: argparse.ArgumentParser, args, env) -> list[float] | None:
+    """The action ``add_fixed_action_arguments``' options ask for in ``env`` (``None``: the
+    run's policy); exits through ``p.error`` (status 2) on both options together, a wrong
+    length, or a value that is not finite or beyond ±1."""
+    if args.zero_actions and args.constant_action is not None:
+        p.error("--zero-actions and --constant-action exclude each other")
+    dim = env.action_space.shape[0]
+    if args.constant_action is not None and (
+        len(args.constant_action) != dim
+        or not all(np.isfinite(x) and abs(x) <= 1.0 for x in args.constant_action)
+    ):
+        p.error(f"--constant-action needs {dim} values in [-1, 1], got {args.constant_action}")
+    return [0.0] * dim if args.zero_actions else args.constant_action
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("run", type=Path)
@@ -421,21 +453,8 @@ def main(argv: list[str] | None = None) -> int:
         metavar="KEY=VALUE",
         help="override an environment argument of the run (repeatable)",
     )
-    p.add_argument(
-        "--zero-actions",
-        action="store_true",
-        help="send zero actions instead of the run's policy (RUN needs only config.yml): the "
-        "environment's reference gait alone",
-    )
-    p.add_argument(
-        "--constant-action",
-        type=lambda s: [float(x) for x in s.split(",")],
-        metavar="A0,...,A5",
-        help="send this action every step instead of the run's policy (RUN needs only config.yml)",
-    )
+    add_fixed_action_arguments(p)
     args = p.parse_args(argv)
-    if args.zero_actions and args.constant_action is not None:
-        p.error("--zero-actions and --constant-action exclude each other")
     torch.set_num_threads(1)
     out = args.out or args.run / "eval-report"
     out.mkdir(parents=True, exist_ok=True)
@@ -444,13 +463,7 @@ def main(argv: list[str] | None = None) -> int:
     kwargs = config["env_kwargs"]
     env = gym.make(config["env_id"], render_mode="rgb_array", **kwargs)
     max_steps = int(round(args.max_seconds / env.unwrapped.dt))
-    dim = env.action_space.shape[0]
-    if args.constant_action is not None and (
-        len(args.constant_action) != dim
-        or not all(np.isfinite(x) and abs(x) <= 1.0 for x in args.constant_action)
-    ):
-        p.error(f"--constant-action needs {dim} values in [-1, 1], got {args.constant_action}")
-    fixed = [0.0] * dim if args.zero_actions else args.constant_action
+    fixed = fixed_action_of(p, args, env)
     seeds = [args.seed + i for i in range(args.episodes)]
     workers = max(1, min(args.workers, len(seeds)))
     if workers == 1:
