@@ -691,6 +691,34 @@ def test_stance_placing_puts_stance_feet_without_a_contact_back_down():
     assert sum(placed) < 0.75 * sum(held), (placed, held)
 
 
+def test_com_speed_is_a_steady_forward_push_the_forward_action_adds_to():
+    """The timed reference crawl (``docs/timed-reference-crawl/config.yml``) on the flat
+    ground for 4 s: zero actions with ``com_speed=0.0375`` step exactly as the forward action
+    0.25 at its scale of 0.15 m/s without it (observations equal bit for bit: the reference
+    is the same command, not another controller), and carry the COM more than 3 cm farther
+    than zero actions alone (measured: 17.3 cm against 10.9 cm)."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/timed-reference-crawl/config.yml").read_text())
+    config = {**config["env_kwargs"], "terrain": "flat", "com_velocity_scale": (0.15, 0.2, 0.05)}
+
+    def crawl(action, **kwargs):
+        env = CrawlEnv(**config, **kwargs)
+        env.reset(seed=2)
+        observations = []
+        for _ in range(400):
+            obs, _, term, _, info = env.step(np.asarray(action, dtype=float))
+            assert not term
+            observations.append(obs)
+        return np.array(observations), info["x_position"]
+
+    referenced, x_referenced = crawl([0.0] * 6, com_speed=0.0375)
+    pushed, _ = crawl([0.25, 0.0, 0.0, 0.0, 0.0, 0.0])
+    _, x_zero = crawl([0.0] * 6)
+    assert np.array_equal(referenced, pushed)
+    assert x_referenced > x_zero + 0.03, (x_referenced, x_zero)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -893,6 +921,10 @@ def test_step_before_reset_and_after_close():
         ({"com_height": "high"}, "com_height"),
         ({"stance_placing": True}, "stance_placing"),
         ({"stance_placing": "yes", "swing_touchdown_speed": 0.2}, "stance_placing"),
+        ({"com_speed": -0.01}, "com_speed"),
+        ({"com_speed": 0.2}, "com_speed"),
+        ({"com_speed": float("inf")}, "com_speed"),
+        ({"com_speed": "fast"}, "com_speed"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

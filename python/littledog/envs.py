@@ -153,6 +153,12 @@ class CrawlEnv(gym.Env):
     ``swing_touchdown_speed``) on top of the controller's tasks, where the IK would hold it
     where it is; it made the timed reference crawl under a forward COM command fall far less
     on rocks and slow crawls fall more (``docs/timed-swing-training.md``).
+    With ``com_speed`` = v (m/s, in [0, 0.15]) the forward COM action adds to a reference
+    forward push: zero actions command the COM forward at v along the heading, under the COM
+    guard like the action (``com_speed=0.075`` and zero actions step exactly as
+    ``action[0] = 0.5`` at the default scale), so that a policy's forward action is a
+    residual on a steady push; on the timed reference crawl at difficulty 0.4 a 4.5 cm/s push
+    fell less, and went faster, than a push learned from zero (``docs/timed-swing-training.md``).
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -268,6 +274,7 @@ class CrawlEnv(gym.Env):
     | ``swing_duration`` | None | duration (s) of a timed reference swing (with ``swing_stride``) |
     | ``com_height`` | None | a reference COM height (m) above the stance feet |
     | ``stance_placing`` | False | stance feet without a contact moved back down |
+    | ``com_speed`` | None | a reference forward COM speed (m/s) the forward action adds to |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_velocity_scale`` | (1.0, 0.3, 0.5) | swing-foot velocity (m/s) at actions 3–5 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
@@ -344,7 +351,8 @@ class CrawlEnv(gym.Env):
       (``com_height``, off by default), and a foot that the static crawl's gate puts back
       down goes at a speed set by its height above the ground (the touch-down speed at
       1 cm and more) instead of always at the touch-down speed; then stance feet put back
-      down (``stance_placing``, off by default).
+      down (``stance_placing``, off by default); then a reference forward COM speed
+      (``com_speed``, off by default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -385,6 +393,7 @@ class CrawlEnv(gym.Env):
         swing_duration: float | None = _D["swing_duration"],
         com_height: float | None = _D["com_height"],
         stance_placing: bool = _D["stance_placing"],
+        com_speed: float | None = _D["com_speed"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_velocity_scale: tuple[float, float, float] = _D["swing_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],

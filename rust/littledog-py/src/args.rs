@@ -157,13 +157,14 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The gait options whose Python name is the core's without its `gait.` prefix.
-const SAME_NAME_IN_GAIT: [&str; 6] = [
+const SAME_NAME_IN_GAIT: [&str; 7] = [
     "gait.swing_reach",
     "gait.swing_stride",
     "gait.foothold_search",
     "gait.swing_duration",
     "gait.com_height",
     "gait.stance_placing",
+    "gait.com_speed",
 ];
 
 /// A core error with the option named as the Python argument that sets it: the core's names
@@ -285,6 +286,7 @@ impl EnvArgs {
                     "swing_duration" => o.gait.swing_duration = optional_real(name, &v)?,
                     "com_height" => o.gait.com_height = optional_real(name, &v)?,
                     "stance_placing" => o.gait.stance_placing = flag(name, &v)?,
+                    "com_speed" => o.gait.com_speed = optional_real(name, &v)?,
                     "swing_reach" => {
                         o.gait.swing_reach = if v.is_none() {
                             None
@@ -395,6 +397,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_duration", o.gait.swing_duration)?;
     d.set_item("com_height", o.gait.com_height)?;
     d.set_item("stance_placing", o.gait.stance_placing)?;
+    d.set_item("com_speed", o.gait.com_speed)?;
     d.set_item(
         "swing_reach",
         o.gait

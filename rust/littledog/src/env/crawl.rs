@@ -615,6 +615,10 @@ impl CrawlEnv {
         let s = self.sim.state();
         let scaled = |v: &[f64], k: &[f64; 3]| Vector3::new(v[0] * k[0], v[1] * k[1], v[2] * k[2]);
         let mut v_com = heading * scaled(&a[0..3], &sc.com_velocity);
+        if let Some(speed) = self.options.gait.com_speed {
+            // The reference forward COM speed (`GaitOptions::com_speed`), under the guard.
+            v_com += heading * Vector3::new(speed, 0.0, 0.0);
+        }
         // A foot put back down while the lift-off gate waits (`GaitScheduler::placing`): the
         // controller's swing foot over the other three, straight down.
         let map = self.sim.terrain();

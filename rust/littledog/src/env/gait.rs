@@ -170,6 +170,15 @@ pub struct GaitOptions {
     /// 0.4 it fell in 1 of 40 episodes instead of 12 with a 0.2 push, and it made slow crawls
     /// fall more (`docs/timed-swing-training.md`).
     pub stance_placing: bool,
+    /// A reference forward COM speed (m/s, along the body's heading) that the forward COM
+    /// action adds to, under the COM guard like the action itself: with zero actions the COM
+    /// is pushed forward at this speed all the time. Default `None` (off). In [0, 0.15] m/s,
+    /// the forward action's default scale. Project choice for the timed reference crawl at
+    /// difficulty 0.4: a steady push of 4.5 cm/s (0.3 of the forward action) fell in 1 of 20
+    /// episodes at 5.0 cm/s, where the policy that learned its push from zero
+    /// (`policies/crawl-timed-wip`) fell in 2 at 3.9 cm/s; with the push as a reference a
+    /// policy's forward action is a residual on it (`docs/timed-swing-training.md`).
+    pub com_speed: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -192,6 +201,7 @@ impl Default for GaitOptions {
             swing_duration: None,
             com_height: None,
             stance_placing: false,
+            com_speed: None,
         }
     }
 }
@@ -236,6 +246,7 @@ impl GaitOptions {
             ("gait.swing_stride", self.swing_stride, 0.0, 0.2, "m"),
             ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
             ("gait.com_height", self.com_height, 0.05, 0.2, "m"),
+            ("gait.com_speed", self.com_speed, 0.0, 0.15, "m/s"),
         ] {
             if let Some(x) = value {
                 within(what, x, lo, hi, &format!("{unit} or None"))?;
