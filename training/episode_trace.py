@@ -37,13 +37,17 @@ def roll_pitch(q) -> tuple[float, float]:
     return float(np.degrees(roll)), float(np.degrees(pitch))
 
 
-def trace(run: Path, seed: int, overrides: dict, fixed_action=None) -> tuple[list[dict], bool]:
+def trace(
+    run: Path, seed: int, overrides: dict, fixed_action=None, env=None
+) -> tuple[list[dict], bool]:
     """Every step of the episode of ``seed`` (``evaluate.run_episode``'s): the table's
     entries, and whether it fell. ``fixed_action``: this action every step instead of the
-    run's policy (``evaluate.load_run``'s)."""
+    run's policy (``evaluate.load_run``'s); ``env``: the run's environment with
+    ``overrides``, if the caller has made it already."""
     torch.set_num_threads(1)
     config, model, norm = evaluate.load_run(run, overrides, fixed_action)
-    env = gym.make(config["env_id"], **config["env_kwargs"])
+    if env is None:
+        env = gym.make(config["env_id"], **config["env_kwargs"])
     ep = evaluate.run_episode(
         env, model, norm, seed, record=False, max_steps=env.spec.max_episode_steps or 2000
     )
@@ -92,8 +96,7 @@ def main(argv: list[str] | None = None) -> int:
     config = evaluate.run_config(args.run, overrides)
     env = gym.make(config["env_id"], **config["env_kwargs"])
     fixed = evaluate.fixed_action_of(p, args, env)
-    env.close()
-    rows, fell = trace(args.run, args.seed, overrides, fixed)
+    rows, fell = trace(args.run, args.seed, overrides, fixed, env)
     if args.csv:
         with args.csv.open("w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0]))

@@ -155,8 +155,8 @@ class CrawlEnv(gym.Env):
     on rocks and slow crawls fall more (``docs/timed-swing-training.md``).
     With ``com_speed`` = v (m/s, in [0, 0.15]) the forward COM action adds to a reference
     forward push: zero actions command the COM forward at v along the heading, under the COM
-    guard like the action (``com_speed=0.075`` and zero actions step exactly as
-    ``action[0] = 0.5`` at the default scale), so that a policy's forward action is a
+    guard like the action (``com_speed=0.0375`` and zero actions step exactly as
+    ``action[0] = 0.25`` at the default scale), so that a policy's forward action is a
     residual on a steady push; on the timed reference crawl at difficulty 0.4 a 4.5 cm/s push
     fell less, and went faster, than a push learned from zero (``docs/timed-swing-training.md``).
 

@@ -135,8 +135,7 @@ impl Controller for SingleLegController {
             solve_with_limits(&self.model, &self.options.limits, &state.q, |locked| {
                 Self::leg_rates(&ctx, &pdot, locked, &self.options)
             });
-        let mut qdot = qdot;
-        add_stance_descent(&ctx, cmd, &mut qdot, &self.options.pinv);
+        let qdot = add_stance_descent(&ctx, cmd, qdot, &self.options.pinv);
         Ok(ctx.solution(&self.model, &self.options.limits, qdot, limited))
     }
 }

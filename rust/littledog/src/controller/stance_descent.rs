@@ -18,14 +18,14 @@ use super::{StepContext, TaskCommand};
 use crate::model::{JointVector, Leg, JOINTS_PER_LEG};
 use crate::pinv::{damped_solve, PinvOptions};
 
-/// Adds to `qdot` the rates that move each stance foot of `cmd` with a positive descent
-/// speed straight down at that speed (module doc).
+/// `qdot` plus the rates that move each stance foot of `cmd` with a positive descent speed
+/// straight down at that speed (module doc).
 pub(crate) fn add_stance_descent(
     ctx: &StepContext,
     cmd: &TaskCommand,
-    qdot: &mut JointVector,
+    mut qdot: JointVector,
     pinv: &PinvOptions,
-) {
+) -> JointVector {
     for leg in Leg::ALL {
         let i = leg.index();
         let v = cmd.stance_descent[i];
@@ -38,4 +38,5 @@ pub(crate) fn add_stance_descent(
             }
         }
     }
+    qdot
 }

@@ -154,8 +154,7 @@ impl Controller for WholeBodyController {
             // (the locked rates) as they are.
             nested_solve(&com, swing.as_ref(), &reference(locked), &opts.pinv)
         });
-        let mut qdot = qdot;
-        add_stance_descent(&ctx, cmd, &mut qdot, &opts.pinv);
+        let qdot = add_stance_descent(&ctx, cmd, qdot, &opts.pinv);
         Ok(ctx.solution(&self.model, &opts.limits, qdot, limited))
     }
 }

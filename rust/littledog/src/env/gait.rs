@@ -174,8 +174,8 @@ pub struct GaitOptions {
     /// action adds to, under the COM guard like the action itself: with zero actions the COM
     /// is pushed forward at this speed all the time. Default `None` (off). In [0, 0.15] m/s,
     /// the forward action's default scale. Project choice for the timed reference crawl at
-    /// difficulty 0.4: a steady push of 4.5 cm/s (0.3 of the forward action) fell in none of
-    /// 20 episodes at 5.0 cm/s, where the policy that learned its push from zero
+    /// difficulty 0.4 with `stance_placing`: a steady push of 4.5 cm/s (`com_speed=0.045`)
+    /// fell in none of 20 episodes at 5.0 cm/s, where the policy that learned its push from zero
     /// (`policies/crawl-timed-wip`) fell in 2 at 3.9 cm/s; with the push as a reference a
     /// policy's forward action is a residual on it (`docs/timed-swing-training.md`).
     pub com_speed: Option<f64>,
