@@ -451,3 +451,44 @@ def test_sb3_env_method_sets_each_environments_difficulty():
     assert venv._venv.terrain_difficulties() == [0.4, 1.0]
     with pytest.raises(AttributeError):
         venv.env_method("reset")
+
+
+def test_gait_search_starts_from_the_config_and_its_best_replays(tmp_path):
+    """``search_gait.py`` plays the configuration as it is first, then options drawn within
+    the space's ranges, scores each trial by its speed less the fall cost per fall, writes
+    the best trial's configuration so that ``evaluate.py`` plays the same episodes again, and
+    gives the same trials on the same arguments; a range upside down or an option the
+    environment does not have exits with status 2."""
+    import search_gait  # training/search_gait.py
+
+    space = ["--space", "swing_stride=0.08:0.14", "--space", "swing_reach[0]=0.05:0.08"]
+    common = [str(TIMED_REFERENCE), "--trials", "4", "--episodes", "2", "--max-seconds", "3"]
+    common += ["--env-kwarg", "terrain=flat", *space]
+    tables = []
+    for name in ("a", "b"):
+        assert search_gait.main([*common, "--out", str(tmp_path / name)]) == 0
+        tables.append((tmp_path / name / "trials.csv").read_text())
+    assert tables[0] == tables[1]
+    with (tmp_path / "a" / "trials.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 4
+    assert float(rows[0]["swing_stride"]) == 0.1 and float(rows[0]["swing_reach[0]"]) == 0.06
+    for r in rows[1:]:
+        assert 0.08 <= float(r["swing_stride"]) <= 0.14
+        assert 0.05 <= float(r["swing_reach[0]"]) <= 0.08
+    for r in rows:
+        expected = float(r["speed_cm_s"]) - search_gait.FALL_COST_CM_S * int(r["falls"])
+        assert float(r["score"]) == pytest.approx(expected, abs=1e-3)
+    assert len({r["swing_stride"] for r in rows}) == 4
+    best = max(rows, key=lambda r: float(r["score"]))
+    out = tmp_path / "replay"
+    replay = [str(tmp_path / "a" / "best"), "--zero-actions", "--episodes", "2", "--seed", "1000"]
+    assert evaluate.main([*replay, "--max-seconds", "3", "--no-gif", "--out", str(out)]) == 0
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["env_kwargs"]["swing_reach"][0] == pytest.approx(float(best["swing_reach[0]"]))
+    assert m["mean_forward_speed_cm_s"] == pytest.approx(float(best["speed_cm_s"]), abs=1e-4)
+    assert m["falls"] == int(best["falls"])
+    for bad in ("swing_stride=0.14:0.08", "no_such_option=0:1"):
+        with pytest.raises(SystemExit) as e:
+            search_gait.main([*common[:-4], "--space", bad, "--out", str(tmp_path / "bad")])
+        assert e.value.code == 2

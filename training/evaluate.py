@@ -169,6 +169,35 @@ def run_episodes(
     ]
 
 
+def play(
+    run: Path,
+    overrides: dict,
+    seeds: list[int],
+    max_steps: int,
+    fixed_action=None,
+    workers: int = 1,
+    record_first: bool = False,
+) -> list[dict]:
+    """One deterministic episode per seed (:func:`run_episodes`), shared among ``workers``
+    processes; the episodes come back in the seeds' order, the same for any ``workers``."""
+    workers = max(1, min(workers, len(seeds)))
+    if workers == 1:
+        return run_episodes(run, overrides, seeds, record_first, max_steps, fixed_action)
+    chunks = [[int(x) for x in c] for c in np.array_split(seeds, workers)]
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=ctx) as pool:
+        parts = pool.map(
+            run_episodes,
+            [run] * workers,
+            [overrides] * workers,
+            chunks,
+            [record_first] + [False] * (workers - 1),
+            [max_steps] * workers,
+            [fixed_action] * workers,
+        )
+        return [ep for part in parts for ep in part]
+
+
 def metrics(episodes, mass_kg: float) -> dict:
     speeds, distances, duty, strides, margins, min_margins, cots, limits = (
         [],
@@ -465,23 +494,7 @@ def main(argv: list[str] | None = None) -> int:
     max_steps = int(round(args.max_seconds / env.unwrapped.dt))
     fixed = fixed_action_of(p, args, env)
     seeds = [args.seed + i for i in range(args.episodes)]
-    workers = max(1, min(args.workers, len(seeds)))
-    if workers == 1:
-        episodes = run_episodes(args.run, overrides, seeds, args.gif, max_steps, fixed)
-    else:
-        chunks = [[int(x) for x in c] for c in np.array_split(seeds, workers)]
-        ctx = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(workers, mp_context=ctx) as pool:
-            parts = pool.map(
-                run_episodes,
-                [args.run] * workers,
-                [overrides] * workers,
-                chunks,
-                [args.gif] + [False] * (workers - 1),
-                [max_steps] * workers,
-                [fixed] * workers,
-            )
-            episodes = [ep for part in parts for ep in part]
+    episodes = play(args.run, overrides, seeds, max_steps, fixed, args.workers, args.gif)
     result = metrics(episodes, littledog.Robot().total_mass)
     result.update(
         {
