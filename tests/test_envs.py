@@ -719,6 +719,42 @@ def test_com_speed_is_a_steady_forward_push_the_forward_action_adds_to():
     assert x_referenced > x_zero + 0.03, (x_referenced, x_zero)
 
 
+def test_swing_touchdown_force_ends_a_swing_only_once_its_foot_bears_that_load():
+    """The timed reference crawl (``docs/timed-reference-crawl/config.yml``) on the flat
+    ground, zero actions: with ``swing_touchdown_force`` = 30 N, more than the robot's weight
+    (27 N) puts on one foot standing, the first swing never touches down (the gait counts no
+    step while the swing presses the foot on, until the robot falls), where without it every
+    swing ends within 0.45 s; with 5 N the crawl goes on, and each of its first four swings
+    lasts at least as long as at the first contact (a load comes no earlier than a touch)."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/timed-reference-crawl/config.yml").read_text())
+    config = {**config["env_kwargs"], "terrain": "flat"}
+
+    def swings(**kwargs):
+        env = CrawlEnv(**config, **kwargs)
+        env.reset(seed=3)
+        lengths, start, before, steps = [], None, False, 0
+        for _ in range(400):
+            _, _, term, _, info = env.step(np.zeros(6))
+            if info["swinging"] and not before:
+                start = info["time"]
+            if before and not info["swinging"]:
+                lengths.append(info["time"] - start)
+            before, steps = info["swinging"], info["steps_taken"]
+            if term:
+                return lengths, steps, True
+        return lengths, steps, False
+
+    first_contact, steps, fell = swings()
+    assert not fell and steps >= 6 and max(first_contact) < 0.45, first_contact
+    loaded, steps, fell = swings(swing_touchdown_force=5.0)
+    assert not fell and steps >= 6, (loaded, steps)
+    assert all(b >= a - 1e-9 for a, b in zip(first_contact[:4], loaded[:4], strict=True))
+    never, steps, fell = swings(swing_touchdown_force=30.0)
+    assert never == [] and steps == 0 and fell
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -925,6 +961,11 @@ def test_step_before_reset_and_after_close():
         ({"com_speed": 0.2}, "com_speed"),
         ({"com_speed": float("inf")}, "com_speed"),
         ({"com_speed": "fast"}, "com_speed"),
+        ({"swing_touchdown_force": 0.0}, "swing_touchdown_force"),
+        ({"swing_touchdown_force": -1.0}, "swing_touchdown_force"),
+        ({"swing_touchdown_force": 31.0}, "swing_touchdown_force"),
+        ({"swing_touchdown_force": float("nan")}, "swing_touchdown_force"),
+        ({"swing_touchdown_force": "firm"}, "swing_touchdown_force"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

@@ -45,7 +45,8 @@ import littledog
 #: to reach the gait's known failures on each side (a lift-off margin above about 1.5 cm stops
 #: the crawl at the gate; swings of 0.3 s and strides of 14 cm fall in most episodes at
 #: difficulty 0.4, `docs/timed-swing-training.md`), the forward reach up to 9 cm (the leg's
-#: 17.7 cm reaches about 13 cm forward of the hip at the body's 11 cm).
+#: 17.7 cm reaches about 13 cm forward of the hip at the body's 11 cm), and the touch-down
+#: load from a graze to a third of what a foot bears in a three-foot stance (27 N / 3).
 SPACE: dict[str, tuple[float, float]] = {
     "swing_stride": (0.10, 0.17),
     "swing_reach[0]": (0.06, 0.09),
@@ -57,6 +58,7 @@ SPACE: dict[str, tuple[float, float]] = {
     "swing_lift_height": (0.035, 0.06),
     "foothold_search": (0.015, 0.04),
     "swing_touchdown_speed": (0.1, 0.3),
+    "swing_touchdown_force": (1.0, 10.0),
 }
 
 #: Speed given up per fall in a trial's score, cm/s. Project choice: the goal allows one fall

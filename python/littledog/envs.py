@@ -159,6 +159,11 @@ class CrawlEnv(gym.Env):
     ``action[0] = 0.25`` at the default scale), so that a policy's forward action is a
     residual on a steady push; on the timed reference crawl at difficulty 0.4 a 4.5 cm/s push
     fell less, and went faster, than a push learned from zero (``docs/timed-swing-training.md``).
+    With ``swing_touchdown_force`` = f (N, in (0, 30]) a swing ends at touch-down only once
+    its foot bears more than f (the vertical ground force; LittleDog's feet carry force
+    sensors), not at its first contact (0.03 N); until then the swing goes on lowering it. On
+    long strides over rocks a swing that ended at a graze left its foot a few mm up, and the
+    body tipped over that corner (``docs/timed-swing-training.md``).
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -278,6 +283,7 @@ class CrawlEnv(gym.Env):
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_velocity_scale`` | (1.0, 0.3, 0.5) | swing-foot velocity (m/s) at actions 3–5 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
+    | ``swing_touchdown_force`` | None | the load (N) a swing foot must bear to touch down |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -352,7 +358,8 @@ class CrawlEnv(gym.Env):
       down goes at a speed set by its height above the ground (the touch-down speed at
       1 cm and more) instead of always at the touch-down speed; then stance feet put back
       down (``stance_placing``, off by default); then a reference forward COM speed
-      (``com_speed``, off by default).
+      (``com_speed``, off by default); then a touch-down by load (``swing_touchdown_force``,
+      off by default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -397,6 +404,7 @@ class CrawlEnv(gym.Env):
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_velocity_scale: tuple[float, float, float] = _D["swing_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
+        swing_touchdown_force: float | None = _D["swing_touchdown_force"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         action_rate_cost_weight: float = _D["action_rate_cost_weight"],
         render_mode: str | None = None,

@@ -169,9 +169,9 @@ const SAME_NAME_IN_GAIT: [&str; 7] = [
 
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
-/// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin` and `touchdown_speed` (Python's
-/// `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`, `com_guard_margin`,
-/// `swing_touchdown_speed`), the gait's [`SAME_NAME_IN_GAIT`] (Python's without `gait.`), the
+/// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin`, `touchdown_speed` and
+/// `touchdown_force` (Python's `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`,
+/// `com_guard_margin`, `swing_touchdown_speed`, `swing_touchdown_force`), the gait's [`SAME_NAME_IN_GAIT`] (Python's without `gait.`), the
 /// action scales `scale.com_velocity` and `scale.swing_velocity` (`com_velocity_scale`,
 /// `swing_velocity_scale`) and the render options'
 /// `render.` prefix.
@@ -204,6 +204,9 @@ fn renamed(e: Error) -> PyErr {
         }
         Error::Invalid { what, reason } if what == "gait.touchdown_speed" => {
             to_py(Error::invalid("swing_touchdown_speed", reason))
+        }
+        Error::Invalid { what, reason } if what == "gait.touchdown_force" => {
+            to_py(Error::invalid("swing_touchdown_force", reason))
         }
         Error::Invalid { what, reason } if what.starts_with("render.") => {
             to_py(Error::invalid(&what["render.".len()..], reason))
@@ -302,6 +305,7 @@ impl EnvArgs {
                         o.scale.swing_velocity = reals(name, &v, "three real numbers")?
                     }
                     "swing_touchdown_speed" => o.gait.touchdown_speed = real(name, &v)?,
+                    "swing_touchdown_force" => o.gait.touchdown_force = optional_real(name, &v)?,
                     "swing_contact_cost_weight" => {
                         o.reward.swing_contact_cost_weight = real(name, &v)?
                     }
@@ -414,6 +418,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
         pyo3::types::PyTuple::new(py, o.scale.swing_velocity)?,
     )?;
     d.set_item("swing_touchdown_speed", o.gait.touchdown_speed)?;
+    d.set_item("swing_touchdown_force", o.gait.touchdown_force)?;
     d.set_item("swing_contact_cost_weight", w.swing_contact_cost_weight)?;
     d.set_item("action_rate_cost_weight", w.action_rate_cost_weight)?;
     d.set_item("width", r.width)?;

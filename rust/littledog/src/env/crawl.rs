@@ -777,9 +777,12 @@ impl CrawlEnv {
         let point = self.stability_point();
         let s = self.sim.state();
         let prev_leg = self.gait.leg();
+        let contacts = self
+            .gait
+            .touchdown_contacts(s.contacts, s.foot_forces.map(|f| f.z));
         let swing_end = self
             .gait
-            .update(self.options.sim.control_dt, s.contacts, |next| {
+            .update(self.options.sim.control_dt, contacts, |next| {
                 stance_margin(StanceSet::without(next), &s.feet, &point)
             });
         if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {

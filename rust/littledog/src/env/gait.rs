@@ -179,6 +179,16 @@ pub struct GaitOptions {
     /// (`policies/crawl-timed-wip`) fell in 2 at 3.9 cm/s; with the push as a reference a
     /// policy's forward action is a residual on it (`docs/timed-swing-training.md`).
     pub com_speed: Option<f64>,
+    /// Touch-down by load: the swing foot counts as down only once the vertical ground force
+    /// on it exceeds this (N), not at the first contact (more than
+    /// [`crate::sim::CONTACT_FORCE_THRESHOLD`], 0.03 N); until then the reference swing, the
+    /// touch-down search or the policy go on lowering it. Default `None` (the first contact).
+    /// In (0, 30] N (LittleDog weighs 27 N). Project choice for the timed reference crawl on
+    /// long strides (LittleDog's feet carry force sensors): at 14 cm strides at difficulty 0.4
+    /// a hind swing ended at a graze on a rock, with the foot then 4–8 mm above the ground and
+    /// its contact flickering, and the body tipped over that corner in the next shift
+    /// (`docs/timed-swing-training.md`).
+    pub touchdown_force: Option<f64>,
 }
 
 impl Default for GaitOptions {
@@ -202,6 +212,7 @@ impl Default for GaitOptions {
             com_height: None,
             stance_placing: false,
             com_speed: None,
+            touchdown_force: None,
         }
     }
 }
@@ -247,6 +258,7 @@ impl GaitOptions {
             ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
             ("gait.com_height", self.com_height, 0.05, 0.2, "m"),
             ("gait.com_speed", self.com_speed, 0.0, 0.15, "m/s"),
+            ("gait.touchdown_force", self.touchdown_force, 0.0, 30.0, "N"),
         ] {
             if let Some(x) = value {
                 within(what, x, lo, hi, &format!("{unit} or None"))?;
@@ -279,6 +291,12 @@ impl GaitOptions {
             return Err(Error::invalid(
                 "gait.stance_placing",
                 "needs swing_touchdown_speed > 0 (its largest speed)",
+            ));
+        }
+        if self.touchdown_force == Some(0.0) {
+            return Err(Error::invalid(
+                "gait.touchdown_force",
+                "must be in (0, 30] N or None",
             ));
         }
         if self.foothold_search.is_some() && self.swing_stride.is_none() {
@@ -408,6 +426,17 @@ impl GaitScheduler {
             return None;
         }
         lifted_in_coming_triangle(next, contacts).map(|l| (l, self.options.placing_speed(gap(l))))
+    }
+
+    /// The contacts [`GaitScheduler::update`] reads: `contacts`, but for the swing foot with
+    /// [`GaitOptions::touchdown_force`], which counts as down only while its vertical ground
+    /// force (`vertical_forces`, N, by leg) exceeds that.
+    pub fn touchdown_contacts(&self, contacts: [bool; 4], vertical_forces: [f64; 4]) -> [bool; 4] {
+        let mut out = contacts;
+        if let (Phase::Swing { leg }, Some(f)) = (self.phase, self.options.touchdown_force) {
+            out[leg.index()] = contacts[leg.index()] && vertical_forces[leg.index()] > f;
+        }
+        out
     }
 
     /// Whether a foot is swinging.
@@ -704,6 +733,58 @@ mod tests {
                 ..GaitOptions::default()
             };
             assert!(GaitScheduler::new(o).is_err());
+        }
+    }
+
+    #[test]
+    fn with_a_touch_down_force_a_graze_does_not_end_the_swing_and_a_load_does() {
+        let dt = 0.01;
+        // The swing foot (HR) leaves the ground for 0.2 s, grazes it (1 N) for 0.1 s, then
+        // bears 6 N; the scheduler reads `touchdown_contacts` as the environment gives it.
+        let swing = |force: Option<f64>| {
+            let mut g = GaitScheduler::new(GaitOptions {
+                touchdown_force: force,
+                ..GaitOptions::default()
+            })
+            .unwrap();
+            while !g.swinging() {
+                g.update(dt, [true; 4], |_| 0.0);
+            }
+            assert_eq!(g.leg(), Leg::HR);
+            for k in 0.. {
+                let load = match k {
+                    0..20 => 0.0,
+                    20..30 => 1.0,
+                    _ => 6.0,
+                };
+                let mut forces = [9.0; 4];
+                forces[Leg::HR.index()] = load;
+                let contacts = forces.map(|f| f > crate::sim::CONTACT_FORCE_THRESHOLD);
+                let seen = g.touchdown_contacts(contacts, forces);
+                if let Some(end) = g.update(dt, seen, |_| 0.0) {
+                    return (k, end);
+                }
+            }
+            unreachable!()
+        };
+        assert_eq!(swing(None), (20, SwingEnd::TouchDown));
+        assert_eq!(swing(Some(5.0)), (30, SwingEnd::TouchDown));
+        // Above every load it never lands: the 0.8 s timeout ends it.
+        assert_eq!(swing(Some(7.0)), (79, SwingEnd::Timeout));
+        // Outside a swing, and for the stance feet, the contacts pass through.
+        let g = GaitScheduler::new(GaitOptions {
+            touchdown_force: Some(5.0),
+            ..GaitOptions::default()
+        })
+        .unwrap();
+        let c = [true, false, true, false];
+        assert_eq!(g.touchdown_contacts(c, [0.1; 4]), c);
+        for bad in [f64::NAN, 0.0, -1.0, 31.0, f64::INFINITY] {
+            let o = GaitOptions {
+                touchdown_force: Some(bad),
+                ..GaitOptions::default()
+            };
+            assert!(GaitScheduler::new(o).is_err(), "{bad}");
         }
     }
 }
