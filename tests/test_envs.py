@@ -755,6 +755,35 @@ def test_swing_touchdown_force_ends_a_swing_only_once_its_foot_bears_that_load()
     assert never == [] and steps == 0 and fell
 
 
+def test_the_searched_crawl_crosses_the_rocks_faster_than_the_timed_reference_crawl():
+    """``docs/searched-crawl/config.yml`` (``training/search_gait.py``'s best, selected on
+    seeds 1000–1039) against the timed reference crawl with the same steady push and
+    ``stance_placing``, zero actions, 10 s on the rocks at difficulty 0.4 on seeds it was not
+    selected on: neither falls, and the searched one goes at least 10 % further on each
+    (measured: 17–25 %; 5.8 against 5.0 cm/s over 40 episodes, docs/timed-swing-training.md)."""
+    import yaml
+
+    def load(path):
+        return yaml.safe_load(Path(path).read_text())["env_kwargs"]
+
+    searched = load("docs/searched-crawl/config.yml")
+    timed = load("docs/timed-reference-crawl/config.yml")
+    timed.update(stance_placing=True, com_speed=0.045)
+
+    def walked(config, seed):
+        env = CrawlEnv(**config)
+        _, info = env.reset(seed=seed)
+        x0 = info["com_position"][0]
+        for _ in range(1000):
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term, (seed, info["fall_cause"])
+        return info["com_position"][0] - x0
+
+    for seed in range(2000, 2004):
+        base, found = walked(timed, seed), walked(searched, seed)
+        assert found > 1.1 * base, (seed, base, found)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
