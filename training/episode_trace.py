@@ -26,7 +26,6 @@ import evaluate
 import gymnasium as gym
 import numpy as np
 import torch
-import train
 
 
 def roll_pitch(q) -> tuple[float, float]:
@@ -82,14 +81,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--last", type=float, default=1.0, help="seconds before the end shown")
     p.add_argument("--every", type=int, default=3, help="show every N-th step")
     p.add_argument("--csv", type=Path, default=None, help="write every step here instead")
-    p.add_argument(
-        "--env-kwarg",
-        action="append",
-        type=train.key_value,
-        default=[],
-        metavar="KEY=VALUE",
-        help="override an environment argument of the run (as evaluate.py)",
-    )
+    evaluate.add_override_arguments(p)
     evaluate.add_fixed_action_arguments(p)
     args = p.parse_args(argv)
     overrides = dict(args.env_kwarg)

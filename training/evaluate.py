@@ -429,6 +429,19 @@ def plots(ep, out: Path) -> None:
     plt.close(fig)
 
 
+def add_override_arguments(p: argparse.ArgumentParser) -> None:
+    """``--env-kwarg KEY=VALUE`` (repeatable): the run's environment arguments overridden, a
+    list of (KEY, VALUE) pairs for ``run_config``'s ``overrides`` (``dict(args.env_kwarg)``)."""
+    p.add_argument(
+        "--env-kwarg",
+        action="append",
+        type=train.key_value,
+        default=[],
+        metavar="KEY=VALUE",
+        help="override an environment argument of the run (repeatable)",
+    )
+
+
 def add_fixed_action_arguments(p: argparse.ArgumentParser) -> None:
     """``--zero-actions`` and ``--constant-action``: a run's configuration played without its
     policy (``fixed_action_of`` reads them)."""
@@ -475,19 +488,13 @@ def main(argv: list[str] | None = None) -> int:
         default=1,
         help="processes sharing the episodes (same results for any number)",
     )
-    p.add_argument(
-        "--env-kwarg",
-        action="append",
-        type=train.key_value,
-        metavar="KEY=VALUE",
-        help="override an environment argument of the run (repeatable)",
-    )
+    add_override_arguments(p)
     add_fixed_action_arguments(p)
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     out = args.out or args.run / "eval-report"
     out.mkdir(parents=True, exist_ok=True)
-    overrides = dict(args.env_kwarg or [])
+    overrides = dict(args.env_kwarg)
     config = run_config(args.run, overrides)
     kwargs = config["env_kwargs"]
     env = gym.make(config["env_id"], render_mode="rgb_array", **kwargs)

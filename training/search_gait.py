@@ -34,8 +34,6 @@ from pathlib import Path
 import evaluate
 import gymnasium as gym
 import optuna
-import torch
-import train
 import yaml
 
 import littledog
@@ -136,19 +134,12 @@ def main(argv: list[str] | None = None) -> int:
         metavar="KEY=LOW:HIGH",
         help="search this option in this range (repeatable; default: SPACE)",
     )
-    p.add_argument(
-        "--env-kwarg",
-        action="append",
-        type=train.key_value,
-        metavar="KEY=VALUE",
-        help="override an environment argument of the run (repeatable)",
-    )
+    evaluate.add_override_arguments(p)
     args = p.parse_args(argv)
     if args.trials < 1 or args.episodes < 1:
         p.error("--trials and --episodes must be at least 1")
-    torch.set_num_threads(1)
     space = dict(args.space) if args.space else SPACE
-    config = evaluate.run_config(args.run, dict(args.env_kwarg or []))
+    config = evaluate.run_config(args.run, dict(args.env_kwarg))
     kwargs = config["env_kwargs"]
     try:
         start = current_values(kwargs, space)
@@ -165,9 +156,6 @@ def main(argv: list[str] | None = None) -> int:
     seeds = [args.seed + i for i in range(args.episodes)]
     args.out.mkdir(parents=True, exist_ok=True)
     mass = littledog.Robot().total_mass
-    table = open(args.out / "trials.csv", "w", newline="")
-    rows = csv.writer(table)
-    rows.writerow(["trial", *space, "falls", "speed_cm_s", "score"])
 
     def objective(trial: optuna.Trial) -> float:
         values = {k: trial.suggest_float(k, *b) for k, b in space.items()}
@@ -190,8 +178,10 @@ def main(argv: list[str] | None = None) -> int:
     inside = {k: v for k, v in start.items() if v is not None and space[k][0] <= v <= space[k][1]}
     if len(inside) == len(space):
         study.enqueue_trial(inside)
-    study.optimize(objective, n_trials=args.trials)
-    table.close()
+    with open(args.out / "trials.csv", "w", newline="") as table:
+        rows = csv.writer(table)
+        rows.writerow(["trial", *space, "falls", "speed_cm_s", "score"])
+        study.optimize(objective, n_trials=args.trials)
     best = study.best_trial
     (args.out / "best").mkdir(exist_ok=True)
     config["env_kwargs"] = with_values(kwargs, best.params)

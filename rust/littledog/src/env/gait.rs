@@ -258,7 +258,6 @@ impl GaitOptions {
             ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
             ("gait.com_height", self.com_height, 0.05, 0.2, "m"),
             ("gait.com_speed", self.com_speed, 0.0, 0.15, "m/s"),
-            ("gait.touchdown_force", self.touchdown_force, 0.0, 30.0, "N"),
         ] {
             if let Some(x) = value {
                 within(what, x, lo, hi, &format!("{unit} or None"))?;
@@ -293,11 +292,13 @@ impl GaitOptions {
                 "needs swing_touchdown_speed > 0 (its largest speed)",
             ));
         }
-        if self.touchdown_force == Some(0.0) {
-            return Err(Error::invalid(
-                "gait.touchdown_force",
-                "must be in (0, 30] N or None",
-            ));
+        if let Some(f) = self.touchdown_force {
+            if !(f.is_finite() && f > 0.0 && f <= 30.0) {
+                return Err(Error::invalid(
+                    "gait.touchdown_force",
+                    "must be in (0, 30] N or None",
+                ));
+            }
         }
         if self.foothold_search.is_some() && self.swing_stride.is_none() {
             return Err(Error::invalid(
