@@ -755,6 +755,35 @@ def test_swing_touchdown_force_ends_a_swing_only_once_its_foot_bears_that_load()
     assert never == [] and steps == 0 and fell
 
 
+def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
+    """The searched crawl (``docs/searched-crawl/config.yml``) on the flat ground, 5 s of zero
+    actions: with ``load_compensation`` the stance legs' servos are pre-deflected by their
+    loads, so the body rolls less towards each lifted corner (mean |roll| measured 0.45°
+    against 0.84°) and pitches less at the hind lift-offs; both crawls step on."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/searched-crawl/config.yml").read_text())
+    config = {**config["env_kwargs"], "terrain": "flat"}
+
+    def tilts(**kwargs):
+        env = CrawlEnv(**config, **kwargs)
+        env.reset(seed=3)
+        roll, pitch = [], []
+        for _ in range(500):
+            obs, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            w, x, y, z = (float(v) for v in obs[1:5])
+            roll.append(abs(np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))))
+            pitch.append(abs(np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))))
+        assert info["steps_taken"] >= 8
+        return np.degrees(np.mean(roll)), np.degrees(np.max(pitch))
+
+    roll, pitch = tilts()
+    roll_lc, pitch_lc = tilts(load_compensation=True)
+    assert roll_lc < 2 / 3 * roll, (roll_lc, roll)
+    assert pitch_lc < 0.8 * pitch, (pitch_lc, pitch)
+
+
 def test_the_searched_crawl_crosses_the_rocks_faster_than_the_timed_reference_crawl():
     """``docs/searched-crawl/config.yml`` (``training/search_gait.py``'s best, selected on
     seeds 1000–1039) against the timed reference crawl with the same steady push and
@@ -995,6 +1024,8 @@ def test_step_before_reset_and_after_close():
         ({"swing_touchdown_force": 31.0}, "swing_touchdown_force"),
         ({"swing_touchdown_force": float("nan")}, "swing_touchdown_force"),
         ({"swing_touchdown_force": "firm"}, "swing_touchdown_force"),
+        ({"load_compensation": "yes"}, "load_compensation"),
+        ({"load_compensation": 1.5}, "load_compensation"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

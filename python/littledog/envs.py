@@ -164,6 +164,14 @@ class CrawlEnv(gym.Env):
     sensors), not at its first contact (0.03 N); until then the swing goes on lowering it. On
     long strides over rocks a swing that ended at a graze left its foot a few mm up, and the
     body tipped over that corner (``docs/timed-swing-training.md``).
+    With ``load_compensation=True`` (task actions) the stance legs' servo targets are offset
+    by the deflection their share of the weight causes at the servos' gains, Δq = τ / k_p with
+    τ = −J_legᵀ Rᵀ (0, 0, f) and f each stance foot's vertical load from statics (the weight
+    over the stance feet with no moment about the COM): LittleDog's soft position servos
+    deflect 0.03 rad standing, and at each lift-off the three stance legs' loads jump, so the
+    body sagged towards the lifted corner before the controller's feedback took it up; on
+    the rocks at 14 cm strides the searched crawl fell in 1 of 40 episodes with it and 5
+    without (``docs/timed-swing-training.md``).
 
     ## Observation Space
     ``Box(-100, 100, (60,), float32)``, or ``(145,)`` with ``perception=True``; always
@@ -284,6 +292,7 @@ class CrawlEnv(gym.Env):
     | ``swing_velocity_scale`` | (1.0, 0.3, 0.5) | swing-foot velocity (m/s) at actions 3–5 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
     | ``swing_touchdown_force`` | None | the load (N) a swing foot must bear to touch down |
+    | ``load_compensation`` | False | servo targets offset by the stance legs' load deflections |
     | ``render_mode`` | None | ``"rgb_array"`` for frames |
     | ``width``, ``height`` | 480, 360 | frame size |
 
@@ -359,7 +368,8 @@ class CrawlEnv(gym.Env):
       1 cm and more) instead of always at the touch-down speed; then stance feet put back
       down (``stance_placing``, off by default); then a reference forward COM speed
       (``com_speed``, off by default); then a touch-down by load (``swing_touchdown_force``,
-      off by default).
+      off by default); then the servos' load compensation (``load_compensation``, off by
+      default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -405,6 +415,7 @@ class CrawlEnv(gym.Env):
         swing_velocity_scale: tuple[float, float, float] = _D["swing_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],
         swing_touchdown_force: float | None = _D["swing_touchdown_force"],
+        load_compensation: bool = _D["load_compensation"],
         swing_contact_cost_weight: float = _D["swing_contact_cost_weight"],
         action_rate_cost_weight: float = _D["action_rate_cost_weight"],
         render_mode: str | None = None,

@@ -157,7 +157,7 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The gait options whose Python name is the core's without its `gait.` prefix.
-const SAME_NAME_IN_GAIT: [&str; 7] = [
+const SAME_NAME_IN_GAIT: [&str; 8] = [
     "gait.swing_reach",
     "gait.swing_stride",
     "gait.foothold_search",
@@ -165,6 +165,7 @@ const SAME_NAME_IN_GAIT: [&str; 7] = [
     "gait.com_height",
     "gait.stance_placing",
     "gait.com_speed",
+    "gait.load_compensation",
 ];
 
 /// A core error with the option named as the Python argument that sets it: the core's names
@@ -289,6 +290,7 @@ impl EnvArgs {
                     "swing_duration" => o.gait.swing_duration = optional_real(name, &v)?,
                     "com_height" => o.gait.com_height = optional_real(name, &v)?,
                     "stance_placing" => o.gait.stance_placing = flag(name, &v)?,
+                    "load_compensation" => o.gait.load_compensation = flag(name, &v)?,
                     "com_speed" => o.gait.com_speed = optional_real(name, &v)?,
                     "swing_reach" => {
                         o.gait.swing_reach = if v.is_none() {
@@ -401,6 +403,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_duration", o.gait.swing_duration)?;
     d.set_item("com_height", o.gait.com_height)?;
     d.set_item("stance_placing", o.gait.stance_placing)?;
+    d.set_item("load_compensation", o.gait.load_compensation)?;
     d.set_item("com_speed", o.gait.com_speed)?;
     d.set_item(
         "swing_reach",

@@ -21,6 +21,7 @@ pub mod error;
 pub mod kinematics;
 pub mod leg;
 pub mod leg_ik;
+pub mod load_compensation;
 pub mod model;
 pub mod names;
 pub mod pinv;

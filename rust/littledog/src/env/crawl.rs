@@ -32,6 +32,7 @@ use crate::cases::FallCause;
 use crate::com_guard::{clamp_point, guard_velocity};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
+use crate::load_compensation::{servo_offsets, support_loads};
 use crate::model::{JointVector, Leg, Model, NUM_JOINTS, NUM_LEGS};
 use crate::sim::{JointCommand, PhysicsVariation, SimState, Simulation};
 use crate::stance::StanceSet;
@@ -588,6 +589,15 @@ impl CrawlEnv {
             Ok(sol) => {
                 self.command
                     .integrate(&sol.qdot, self.options.sim.control_dt, &s.q)?;
+                if self.options.gait.load_compensation {
+                    // The stance legs' servo targets offset by their loads' deflections
+                    // (`GaitOptions::load_compensation`).
+                    let weight = self.model.total_mass() * self.model.gravity;
+                    let loads = support_loads(&s.feet, cmd.stance, &s.com, weight);
+                    let offsets =
+                        servo_offsets(&self.model, &s.kinematics, &s.base_orientation, &loads);
+                    self.command.set_offset(&offsets)?;
+                }
                 Ok(Actuation {
                     limit_activations: sol.limit_activations(),
                     ik_failed: false,

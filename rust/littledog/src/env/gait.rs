@@ -189,6 +189,15 @@ pub struct GaitOptions {
     /// its contact flickering, and the body tipped over that corner in the next shift
     /// (`docs/timed-swing-training.md`).
     pub touchdown_force: Option<f64>,
+    /// Load compensation ([`crate::load_compensation`]): in task mode the stance legs' servo
+    /// targets are offset by the deflection their share of the weight (from statics over the
+    /// stance feet) causes at the servos' gains, so that the loads a lift-off moves onto the
+    /// three stance legs do not let the body sag towards the lifted corner. Default false
+    /// (the servo targets as the controller integrates them). Project choice for the static
+    /// crawl on rocks, whose falls at longer strides began with a lift-off after which the
+    /// body rolled towards the lifted corner and the opposite foot rose
+    /// (`docs/timed-swing-training.md`).
+    pub load_compensation: bool,
 }
 
 impl Default for GaitOptions {
@@ -213,6 +222,7 @@ impl Default for GaitOptions {
             stance_placing: false,
             com_speed: None,
             touchdown_force: None,
+            load_compensation: false,
         }
     }
 }

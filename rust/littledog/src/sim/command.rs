@@ -23,6 +23,9 @@ pub struct JointCommand {
     upper: JointVector,
     /// e_sat, the largest lead over the measured angles, rad.
     max_lead: JointVector,
+    /// Added to the position targets the servos track ([`JointCommand::target`]), rad: the
+    /// load compensation's deflections (`crate::load_compensation`). Zero unless set.
+    offset: JointVector,
 }
 
 impl JointCommand {
@@ -37,6 +40,7 @@ impl JointCommand {
             max_lead: JointVector::from_fn(|j, _| {
                 model.servo.torque_limit / model.servo.kp[j % crate::model::JOINTS_PER_LEG]
             }),
+            offset: JointVector::zeros(),
         };
         c.set_position(q)?;
         Ok(c)
@@ -85,6 +89,20 @@ impl JointCommand {
         self.position = self.clamped(q);
         self.velocity = *qdot;
         Ok(())
+    }
+
+    /// Sets the offsets added to the position targets the servos track (the integrated
+    /// targets stay as they are). Fails on a NaN or infinite offset and then changes nothing.
+    pub fn set_offset(&mut self, offset: &JointVector) -> Result<(), Error> {
+        ensure_finite("q_offset", offset.iter())?;
+        self.offset = *offset;
+        Ok(())
+    }
+
+    /// What the servos track: the position targets plus the offsets, within the joint limits
+    /// (the position targets themselves with no offset set).
+    pub fn target(&self) -> JointVector {
+        self.clamped(&(self.position + self.offset))
     }
 
     /// Keeps the position targets with a zero velocity reference.
@@ -182,5 +200,25 @@ mod tests {
         assert!(c.integrate(&bad, 0.01, &home).is_err());
         assert_eq!(c, before);
         assert!(JointCommand::hold(&model, &bad).is_err());
+    }
+
+    #[test]
+    fn the_servos_track_the_targets_plus_the_offsets_within_the_limits() {
+        let model = Model::littledog();
+        let home = model.home_pose();
+        let mut c = JointCommand::hold(&model, &home).unwrap();
+        assert_eq!(c.target(), home);
+        let mut offset = JointVector::zeros();
+        offset[1] = 0.05;
+        offset[2] = -10.0;
+        c.set_offset(&offset).unwrap();
+        let t = c.target();
+        assert!((t[1] - (home[1] + 0.05)).abs() < 1e-15);
+        assert_eq!(t[2], model.lower_limits()[2]);
+        assert_eq!(*c.position(), home, "the integrated targets stay as they were");
+        let before = c;
+        offset[4] = f64::NAN;
+        assert!(c.set_offset(&offset).is_err());
+        assert_eq!(c, before);
     }
 }

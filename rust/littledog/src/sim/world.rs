@@ -678,8 +678,8 @@ impl Simulation {
     /// One control period: the servos track `command`'s position targets (with its velocity
     /// reference in their damping term) for `control_dt / physics_dt` physics steps.
     pub fn step(&mut self, command: &JointCommand) -> Result<(), Error> {
-        let (q_target, qdot_target) = (command.position(), command.velocity());
-        self.set_motors(q_target, qdot_target);
+        let (q_target, qdot_target) = (command.target(), command.velocity());
+        self.set_motors(&q_target, qdot_target);
         let n = self.options.substeps();
         let mut force_sum = [Vector3::zeros(); NUM_LEGS];
         let inv_dt = 1.0 / self.world.integration_parameters.dt as f64;
@@ -724,7 +724,7 @@ impl Simulation {
         let time = self.state.time + n as f64 * self.options.physics_dt;
         let mean = force_sum.map(|f| f / n as f64);
         let targets = (self.state.q_target, self.state.qdot_target);
-        self.state.q_target = *q_target;
+        self.state.q_target = q_target;
         self.state.qdot_target = *qdot_target;
         if !self.read_state(time, mean, n) {
             // Joints or contact forces blew up while the body stayed finite: a blow-up too,
