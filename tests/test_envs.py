@@ -813,6 +813,42 @@ def test_the_searched_crawl_crosses_the_rocks_faster_than_the_timed_reference_cr
         assert found > 1.1 * base, (seed, base, found)
 
 
+def test_the_compensated_crawl_stands_on_the_rocks_only_with_its_load_compensation():
+    """``docs/compensated-crawl/config.yml`` (``training/search_gait.py``'s best with
+    ``load_compensation``, selected on seeds 1000–1039), zero actions, 20 s on the rocks at
+    difficulty 0.4 on seeds it was not selected on: it does not fall, and it has gone at
+    least 4 % further than the searched crawl by 10 s (measured: 6–15 %); the same gait
+    without the compensation falls on each of them (over 40 episodes: 14 falls against 3,
+    docs/timed-swing-training.md)."""
+    import yaml
+
+    def load(path):
+        return yaml.safe_load(Path(path).read_text())["env_kwargs"]
+
+    compensated = load("docs/compensated-crawl/config.yml")
+    searched = load("docs/searched-crawl/config.yml")
+
+    def walk(config, seed):
+        """(distance at 10 s, whether it fell within 20 s)."""
+        env = CrawlEnv(**config)
+        _, info = env.reset(seed=seed)
+        x0, at_10 = info["com_position"][0], None
+        for k in range(2000):
+            _, _, term, _, info = env.step(np.zeros(6))
+            if k == 999:
+                at_10 = info["com_position"][0] - x0
+            if term:
+                return at_10, True
+        return at_10, False
+
+    for seed in range(2003, 2006):
+        far, fell = walk(compensated, seed)
+        assert not fell, seed
+        near, _ = walk(searched, seed)
+        assert far > 1.04 * near, (seed, near, far)
+        assert walk({**compensated, "load_compensation": False}, seed)[1], seed
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
