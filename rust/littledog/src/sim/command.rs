@@ -215,7 +215,11 @@ mod tests {
         let t = c.target();
         assert!((t[1] - (home[1] + 0.05)).abs() < 1e-15);
         assert_eq!(t[2], model.lower_limits()[2]);
-        assert_eq!(*c.position(), home, "the integrated targets stay as they were");
+        assert_eq!(
+            *c.position(),
+            home,
+            "the integrated targets stay as they were"
+        );
         let before = c;
         offset[4] = f64::NAN;
         assert!(c.set_offset(&offset).is_err());
