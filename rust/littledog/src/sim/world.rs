@@ -675,8 +675,9 @@ impl Simulation {
         }
     }
 
-    /// One control period: the servos track `command`'s position targets (with its velocity
-    /// reference in their damping term) for `control_dt / physics_dt` physics steps.
+    /// One control period: the servos track `command`'s targets ([`JointCommand::target`], the
+    /// position targets plus any offsets, with its velocity reference in their damping term)
+    /// for `control_dt / physics_dt` physics steps.
     pub fn step(&mut self, command: &JointCommand) -> Result<(), Error> {
         let (q_target, qdot_target) = (command.target(), command.velocity());
         self.set_motors(&q_target, qdot_target);
