@@ -761,6 +761,7 @@ def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
     loads, so the body rolls less towards each lifted corner (mean |roll| measured 0.45°
     against 0.84°) and pitches less at the hind lift-offs; both crawls step on."""
     import yaml
+    from episode_trace import roll_pitch  # training/episode_trace.py
 
     config = yaml.safe_load(Path("docs/searched-crawl/config.yml").read_text())
     config = {**config["env_kwargs"], "terrain": "flat"}
@@ -768,15 +769,14 @@ def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
     def tilts(**kwargs):
         env = CrawlEnv(**config, **kwargs)
         env.reset(seed=3)
-        roll, pitch = [], []
+        tilt = []
         for _ in range(500):
             obs, _, term, _, info = env.step(np.zeros(6))
             assert not term
-            w, x, y, z = (float(v) for v in obs[1:5])
-            roll.append(abs(np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))))
-            pitch.append(abs(np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))))
+            tilt.append(np.abs(roll_pitch(obs[1:5])))
         assert info["steps_taken"] >= 8
-        return np.degrees(np.mean(roll)), np.degrees(np.max(pitch))
+        roll, pitch = np.array(tilt).T
+        return np.mean(roll), np.max(pitch)
 
     roll, pitch = tilts()
     roll_lc, pitch_lc = tilts(load_compensation=True)

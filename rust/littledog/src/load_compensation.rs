@@ -38,23 +38,24 @@ pub fn support_loads(
     if stance.count() < 3 {
         return loads;
     }
-    // Rows of A f = b: the loads' sum, and their moments about the COM in x and y.
-    let cols: Vec<(Leg, Vector3<f64>)> = stance
-        .legs()
-        .map(|l| {
-            let p = feet[l.index()] - com;
-            (l, Vector3::new(1.0, p.x, p.y))
-        })
-        .collect();
+    // Column i of A f = b: foot i's share of the loads' sum and of their moments about the
+    // COM in x and y.
+    let column = |l: Leg| {
+        let p = feet[l.index()] - com;
+        Vector3::new(1.0, p.x, p.y)
+    };
     let b = Vector3::new(weight, 0.0, 0.0);
     // f = Aᵀ (A Aᵀ)⁻¹ b: the exact solution for three feet, the least-norm one for four.
-    let aat: Matrix3<f64> = cols.iter().map(|(_, a)| a * a.transpose()).sum();
+    let aat: Matrix3<f64> = stance
+        .legs()
+        .map(|l| column(l) * column(l).transpose())
+        .sum();
     let Some(inv) = aat.try_inverse() else {
         return loads;
     };
     let y = inv * b;
-    for (l, a) in &cols {
-        loads[l.index()] = a.dot(&y).max(0.0);
+    for l in stance.legs() {
+        loads[l.index()] = column(l).dot(&y).max(0.0);
     }
     let total: f64 = loads.iter().sum();
     if total > 0.0 {
@@ -74,12 +75,13 @@ pub fn servo_offsets(
     loads: &[f64; NUM_LEGS],
 ) -> JointVector {
     let mut dq = JointVector::zeros();
+    // World up in the body frame: every load's direction.
+    let up = orientation.inverse() * Vector3::z();
     for (i, &f) in loads.iter().enumerate() {
         if f == 0.0 {
             continue;
         }
-        let force_body = orientation.inverse() * Vector3::new(0.0, 0.0, f);
-        let tau = -(kin.leg_jacobians[i].transpose() * force_body);
+        let tau = -(kin.leg_jacobians[i].transpose() * (up * f));
         for k in 0..JOINTS_PER_LEG {
             dq[JOINTS_PER_LEG * i + k] = tau[k] / model.servo.kp[k];
         }
