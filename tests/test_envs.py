@@ -849,6 +849,74 @@ def test_the_compensated_crawl_stands_on_the_rocks_only_with_its_load_compensati
         assert walk({**compensated, "load_compensation": False}, seed)[1], seed
 
 
+def test_com_speed_waits_lets_the_compensated_crawl_out_of_a_waiting_gate():
+    """``docs/compensated-crawl/config.yml``, zero actions on the rocks at difficulty 0.4, on
+    the two seeds of 2000–2019 where it fell at the lift-off gate (seeds it was not selected
+    on): under the steady push the gate held a four-foot phase for over a second, the COM
+    pinned against the coming triangle's front edge, and the body pitched over its front
+    feet by 12 s (measured: phases of 1.1 and 2.3 s, falls at 10.5 s); with
+    ``com_speed_waits`` the push pauses while the gate waits, the COM shift takes the COM in,
+    and the crawl walks on for the 12 s (its longest phases 0.4 and 1.3 s)."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/compensated-crawl/config.yml").read_text())
+    config = config["env_kwargs"]
+
+    def walk(seed, waits):
+        """(the longest four-foot phase in s, whether it fell within 12 s)."""
+        env = CrawlEnv(**config, com_speed_waits=waits)
+        env.reset(seed=seed)
+        longest = run = 0
+        for _ in range(1200):
+            _, _, term, _, info = env.step(np.zeros(6))
+            run = 0 if info["swinging"] else run + 1
+            longest = max(longest, run)
+            if term:
+                return longest * env.dt, True
+        return longest * env.dt, False
+
+    for seed in (2009, 2014):
+        held, fell = walk(seed, False)
+        assert fell and held > 1.0, (seed, held)
+        assert not walk(seed, True)[1], seed
+
+
+def test_com_speed_lead_keeps_a_pushed_crawls_com_over_its_feet():
+    """``docs/compensated-crawl/config.yml`` pushed at 6 cm/s with ``com_speed_waits``, zero
+    actions on the rocks at difficulty 0.4, on two seeds where it falls (seeds 2000–2039 it
+    was not selected on; it falls in 9 of those 40 episodes): the COM runs ahead of feet that
+    fall behind, more than 5 cm ahead of their mean (measured 8.2 and 8.8 cm) before the body
+    tips over within 12 s. With ``com_speed_lead=0.02`` the push pauses while the COM is more
+    than 2 cm ahead (along the heading, here +x, measured here against the feet's mean x),
+    the COM stays within 3.5 cm of them (measured 2.6 and 2.4 cm) and the crawl walks on
+    (2 falls in those 40 episodes)."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/compensated-crawl/config.yml").read_text())
+    config = {**config["env_kwargs"], "com_speed": 0.06, "com_speed_waits": True}
+
+    def walk(seed, lead):
+        """(the COM's largest lead over the feet's mean x after the first second, in m;
+        whether it fell within 12 s)."""
+        env = CrawlEnv(**config, com_speed_lead=lead)
+        env.reset(seed=seed)
+        most = -np.inf
+        for k in range(1200):
+            _, _, term, _, info = env.step(np.zeros(6))
+            if k >= 100:
+                ahead = info["com_position"][0] - np.mean([f[0] for f in info["feet"]])
+                most = max(most, ahead)
+            if term:
+                return most, True
+        return most, False
+
+    for seed in (2014, 2031):
+        most, fell = walk(seed, None)
+        assert fell and most > 0.05, (seed, most)
+        most, fell = walk(seed, 0.02)
+        assert not fell and most < 0.035, (seed, most)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -1062,6 +1130,13 @@ def test_step_before_reset_and_after_close():
         ({"swing_touchdown_force": "firm"}, "swing_touchdown_force"),
         ({"load_compensation": "yes"}, "load_compensation"),
         ({"load_compensation": 1.5}, "load_compensation"),
+        ({"com_speed_waits": "yes"}, "com_speed_waits"),
+        ({"com_speed_waits": True}, "com_speed_waits"),
+        ({"com_speed_lead": 0.02}, "com_speed_lead"),
+        ({"com_speed_lead": -0.01, "com_speed": 0.05}, "com_speed_lead"),
+        ({"com_speed_lead": 0.2, "com_speed": 0.05}, "com_speed_lead"),
+        ({"com_speed_lead": float("nan"), "com_speed": 0.05}, "com_speed_lead"),
+        ({"com_speed_lead": "far", "com_speed": 0.05}, "com_speed_lead"),
         ({"solver_iterations": 0}, "solver_iterations"),
         ({"pgs_iterations": 65}, "pgs_iterations"),
         ({"pgs_iterations": 2.0}, "pgs_iterations"),

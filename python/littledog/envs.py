@@ -159,6 +159,15 @@ class CrawlEnv(gym.Env):
     ``action[0] = 0.25`` at the default scale), so that a policy's forward action is a
     residual on a steady push; on the timed reference crawl at difficulty 0.4 a 4.5 cm/s push
     fell less, and went faster, than a push learned from zero (``docs/timed-swing-training.md``).
+    With ``com_speed_waits=True`` (it needs ``com_speed``) that push pauses while the lift-off
+    gate holds a four-foot phase beyond its nominal 0.1 s, so that the COM shift and the guard
+    take the COM into the coming triangle: under the push the compensated crawl's COM was
+    held against that triangle's front edge, inside the guard but short of the gate's margin,
+    for seconds, until the body pitched over its front feet (``docs/timed-swing-training.md``).
+    With ``com_speed_lead`` = d (m, in [0, 0.1]; it needs ``com_speed``) the push also pauses
+    while the COM is more than d ahead of the mean of the four feet along the heading: the
+    falls of pushed crawls on rocks began with the COM 2.4–4.4 cm ahead of feet that had
+    fallen behind, where the compensated crawl walks 0.6 cm ahead (the median).
     With ``swing_touchdown_force`` = f (N, in (0, 30]) a swing ends at touch-down only once
     its foot bears more than f (the vertical ground force; LittleDog's feet carry force
     sensors), not at its first contact (0.03 N); until then the swing goes on lowering it. On
@@ -288,6 +297,8 @@ class CrawlEnv(gym.Env):
     | ``com_height`` | None | a reference COM height (m) above the stance feet |
     | ``stance_placing`` | False | stance feet without a contact moved back down |
     | ``com_speed`` | None | a reference forward COM speed (m/s) the forward action adds to |
+    | ``com_speed_waits`` | False | that push paused while the lift-off gate waits |
+    | ``com_speed_lead`` | None | that push paused while the COM leads the feet by more (m) |
     | ``com_velocity_scale`` | (0.15, 0.1, 0.05) | COM velocity (m/s) at actions 0–2 = 1 |
     | ``swing_velocity_scale`` | (1.0, 0.3, 0.5) | swing-foot velocity (m/s) at actions 3–5 = 1 |
     | ``swing_touchdown_speed`` | 0.0 | touch-down search speed past a swing's timeout (m/s) |
@@ -369,7 +380,8 @@ class CrawlEnv(gym.Env):
       down (``stance_placing``, off by default); then a reference forward COM speed
       (``com_speed``, off by default); then a touch-down by load (``swing_touchdown_force``,
       off by default); then the servos' load compensation (``load_compensation``, off by
-      default).
+      default); then the push's pauses at the lift-off gate (``com_speed_waits``) and ahead
+      of the feet (``com_speed_lead``), both off by default.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -411,6 +423,8 @@ class CrawlEnv(gym.Env):
         com_height: float | None = _D["com_height"],
         stance_placing: bool = _D["stance_placing"],
         com_speed: float | None = _D["com_speed"],
+        com_speed_waits: bool = _D["com_speed_waits"],
+        com_speed_lead: float | None = _D["com_speed_lead"],
         com_velocity_scale: tuple[float, float, float] = _D["com_velocity_scale"],
         swing_velocity_scale: tuple[float, float, float] = _D["swing_velocity_scale"],
         swing_touchdown_speed: float = _D["swing_touchdown_speed"],

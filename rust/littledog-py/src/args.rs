@@ -157,7 +157,7 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The gait options whose Python name is the core's without its `gait.` prefix.
-const SAME_NAME_IN_GAIT: [&str; 8] = [
+const SAME_NAME_IN_GAIT: [&str; 10] = [
     "gait.swing_reach",
     "gait.swing_stride",
     "gait.foothold_search",
@@ -166,6 +166,8 @@ const SAME_NAME_IN_GAIT: [&str; 8] = [
     "gait.stance_placing",
     "gait.com_speed",
     "gait.load_compensation",
+    "gait.com_speed_waits",
+    "gait.com_speed_lead",
 ];
 
 /// A core error with the option named as the Python argument that sets it: the core's names
@@ -292,6 +294,8 @@ impl EnvArgs {
                     "stance_placing" => o.gait.stance_placing = flag(name, &v)?,
                     "load_compensation" => o.gait.load_compensation = flag(name, &v)?,
                     "com_speed" => o.gait.com_speed = optional_real(name, &v)?,
+                    "com_speed_waits" => o.gait.com_speed_waits = flag(name, &v)?,
+                    "com_speed_lead" => o.gait.com_speed_lead = optional_real(name, &v)?,
                     "swing_reach" => {
                         o.gait.swing_reach = if v.is_none() {
                             None
@@ -405,6 +409,8 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("stance_placing", o.gait.stance_placing)?;
     d.set_item("load_compensation", o.gait.load_compensation)?;
     d.set_item("com_speed", o.gait.com_speed)?;
+    d.set_item("com_speed_waits", o.gait.com_speed_waits)?;
+    d.set_item("com_speed_lead", o.gait.com_speed_lead)?;
     d.set_item(
         "swing_reach",
         o.gait

@@ -25,6 +25,7 @@ use super::options::{ActionMode, EnvOptions};
 #[cfg(feature = "profile")]
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
+use super::push::{com_lead, push_paused};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
 use super::swing_path::SwingPath;
 use crate::capture_point::extrapolated_com;
@@ -626,8 +627,14 @@ impl CrawlEnv {
         let scaled = |v: &[f64], k: &[f64; 3]| Vector3::new(v[0] * k[0], v[1] * k[1], v[2] * k[2]);
         let mut v_com = heading * scaled(&a[0..3], &sc.com_velocity);
         if let Some(speed) = self.options.gait.com_speed {
-            // The reference forward COM speed (`GaitOptions::com_speed`), under the guard.
-            v_com += heading * Vector3::new(speed, 0.0, 0.0);
+            // The reference forward COM speed (`GaitOptions::com_speed`), under the guard,
+            // but for its pauses (module doc of `push`).
+            let gait = &self.options.gait;
+            let lead = com_lead(&s.com, &s.feet, &heading);
+            let waiting = self.gait.gate_waiting();
+            if !push_paused(gait.com_speed_waits, waiting, gait.com_speed_lead, lead) {
+                v_com += heading * Vector3::new(speed, 0.0, 0.0);
+            }
         }
         // A foot put back down while the lift-off gate waits (`GaitScheduler::placing`): the
         // controller's swing foot over the other three, straight down.

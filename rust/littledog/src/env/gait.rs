@@ -179,6 +179,25 @@ pub struct GaitOptions {
     /// (`policies/crawl-timed-wip`) fell in 2 at 3.9 cm/s; with the push as a reference a
     /// policy's forward action is a residual on it (`docs/timed-swing-training.md`).
     pub com_speed: Option<f64>,
+    /// With `com_speed`, the reference push waits while the lift-off gate holds a shift
+    /// beyond `shift_s` ([`GaitScheduler::gate_waiting`]): the COM shift (`com_centering`)
+    /// and the guard then take the COM into the coming triangle, where the push kept it
+    /// pinned at the guard's margin. Default false (the push all the time). Project choice
+    /// for the compensated crawl on rocks, whose falls began with the gate waiting for
+    /// seconds, the push holding the COM against the coming triangle's front edge 3 mm
+    /// inside it (the gate asks for 3.9 mm) while the stance feet slid back, until the body
+    /// pitched over the front feet; with it the crawl fell in 1 of 40 episodes instead of 3
+    /// at the same speed (`docs/timed-swing-training.md`).
+    pub com_speed_waits: bool,
+    /// With `com_speed`, the reference push pauses while the COM is more than this (m) ahead
+    /// of the mean of the four feet along the heading ([`super::push::com_lead`]), so that a
+    /// COM the feet have fallen behind waits for them. Default `None` (off). In [0, 0.1] m.
+    /// Project choice for pushed crawls on rocks, whose falls began with the COM 2.4–4.4 cm
+    /// ahead of the feet, where the compensated crawl walks with it 0.6 cm ahead (the median)
+    /// and at most about 2.7 cm (the 99th percentile); at 2 cm, with `com_speed_waits`, the
+    /// compensated crawl pushed at 6 cm/s fell in 2 of 40 episodes instead of 9
+    /// (`docs/timed-swing-training.md`).
+    pub com_speed_lead: Option<f64>,
     /// Touch-down by load: the swing foot counts as down only once the vertical ground force
     /// on it exceeds this (N), not at the first contact (more than
     /// [`crate::sim::CONTACT_FORCE_THRESHOLD`], 0.03 N); until then the reference swing, the
@@ -221,6 +240,8 @@ impl Default for GaitOptions {
             com_height: None,
             stance_placing: false,
             com_speed: None,
+            com_speed_waits: false,
+            com_speed_lead: None,
             touchdown_force: None,
             load_compensation: false,
         }
@@ -268,6 +289,7 @@ impl GaitOptions {
             ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
             ("gait.com_height", self.com_height, 0.05, 0.2, "m"),
             ("gait.com_speed", self.com_speed, 0.0, 0.15, "m/s"),
+            ("gait.com_speed_lead", self.com_speed_lead, 0.0, 0.1, "m"),
         ] {
             if let Some(x) = value {
                 within(what, x, lo, hi, &format!("{unit} or None"))?;
@@ -301,6 +323,17 @@ impl GaitOptions {
                 "gait.stance_placing",
                 "needs swing_touchdown_speed > 0 (its largest speed)",
             ));
+        }
+        for (what, asked) in [
+            ("gait.com_speed_waits", self.com_speed_waits),
+            ("gait.com_speed_lead", self.com_speed_lead.is_some()),
+        ] {
+            if asked && self.com_speed.is_none() {
+                return Err(Error::invalid(
+                    what,
+                    "needs com_speed (it pauses that push)",
+                ));
+            }
         }
         if let Some(f) = self.touchdown_force {
             if !(f.is_finite() && f > 0.0 && f <= 30.0) {
@@ -453,6 +486,12 @@ impl GaitScheduler {
     /// Whether a foot is swinging.
     pub fn swinging(&self) -> bool {
         matches!(self.phase, Phase::Swing { .. })
+    }
+
+    /// Whether the lift-off gate holds the current shift: a four-foot phase past its nominal
+    /// `shift_s`.
+    pub fn gate_waiting(&self) -> bool {
+        !self.swinging() && self.elapsed > self.options.shift_s
     }
 
     /// The swing foot's downward speed while a touch-down search lowers it
@@ -696,6 +735,42 @@ mod tests {
             };
             assert!(GaitScheduler::new(o).is_err());
         }
+    }
+
+    #[test]
+    fn the_gate_counts_as_waiting_only_in_a_shift_past_its_nominal_length() {
+        let options = GaitOptions {
+            lift_margin: Some(0.02),
+            ..GaitOptions::default()
+        };
+        let dt = 0.01;
+        let mut g = GaitScheduler::new(options).unwrap();
+        // A margin short of the gate's: the first shift goes on past shift_s (0.1 s).
+        let mut waiting = Vec::new();
+        for _ in 0..30 {
+            g.update(dt, [true; 4], |_| 0.01);
+            waiting.push(g.gate_waiting());
+        }
+        assert!(!g.swinging());
+        let first = waiting.iter().position(|&w| w).unwrap();
+        assert!((g.elapsed() - 0.3).abs() < 1e-9);
+        // Steps 1..10 are the nominal shift; from the 11th on (elapsed 0.11 s) it waits.
+        assert_eq!(first, 10, "{waiting:?}");
+        assert!(waiting[first..].iter().all(|&w| w));
+        // Once the margin is there the foot lifts, and a swing never counts as waiting.
+        g.update(dt, [true; 4], |_| 0.03);
+        assert!(g.swinging() && !g.gate_waiting());
+        // The push's pause needs the push.
+        let lone = GaitOptions {
+            com_speed_waits: true,
+            ..GaitOptions::default()
+        };
+        assert!(lone.validate().is_err());
+        let paired = GaitOptions {
+            com_speed: Some(0.05),
+            ..lone
+        };
+        assert!(paired.validate().is_ok());
     }
 
     #[test]

@@ -12,6 +12,7 @@ pub mod observation;
 pub mod options;
 pub mod perception;
 mod profile;
+pub mod push;
 pub mod randomization;
 pub mod swing_path;
 mod workers;
