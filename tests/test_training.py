@@ -155,6 +155,20 @@ def test_trace_follows_an_episode_to_its_fall():
     assert -0.5 < min(gaps) and max(gaps) < 0.5
 
 
+def test_trace_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
+    """``episode_trace.com_lead``: a 20 × 14 cm stance about (1, 2), the body turned 90° (its
+    heading +y): a COM 3 cm along +y and 5 cm along −x of the feet's mean is 3 cm ahead;
+    unturned, the same COM is 5 cm behind."""
+    import episode_trace  # training/episode_trace.py
+
+    feet = [[1.07, 2.1, 0.03], [0.93, 2.1, 0.03], [1.07, 1.9, 0.0], [0.93, 1.9, 0.0]]
+    turned = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]
+    info = {"orientation": turned, "com_position": [0.95, 2.03, 0.14], "feet": feet}
+    assert episode_trace.com_lead(info) == pytest.approx(0.03, abs=1e-12)
+    info["orientation"] = [1.0, 0.0, 0.0, 0.0]
+    assert episode_trace.com_lead(info) == pytest.approx(-0.05, abs=1e-12)
+
+
 def test_trace_plays_a_config_under_a_constant_action(tmp_path):
     """``episode_trace.py --constant-action`` plays a run's configuration without its policy,
     as ``evaluate.py`` does: the timed reference crawl on the flat board stands through its
