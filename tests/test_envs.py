@@ -917,6 +917,42 @@ def test_com_speed_lead_keeps_a_pushed_crawls_com_over_its_feet():
         assert not fell and most < 0.035, (seed, most)
 
 
+def test_shift_duration_sets_the_four_foot_phases_the_gate_does_not_hold():
+    """``docs/compensated-crawl/config.yml`` on the flat board, 6 s of zero actions: its
+    lift-off gate opens at once at the end of every 0.1 s shift, so every four-foot phase
+    after the first lasts exactly 10 control steps; with ``shift_duration=0.03`` none lasts
+    less than 3 and most (the median) 3, the gate holding a few until the COM is in the
+    coming triangle, and the shorter shifts leave time for more swings in the same 6 s."""
+    import yaml
+
+    config = yaml.safe_load(Path("docs/compensated-crawl/config.yml").read_text())
+    config = {**config["env_kwargs"], "terrain": "flat"}
+
+    def shifts(**kwargs):
+        """(the four-foot phases' lengths in control steps, the swings begun)."""
+        env = CrawlEnv(**config, **kwargs)
+        env.reset(seed=0)
+        lengths, run, swings, was = [], 0, 0, True
+        for _ in range(600):
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            if info["swinging"]:
+                if not was:
+                    lengths.append(run)
+                    swings += 1
+                run = 0
+            else:
+                run += 1
+            was = info["swinging"]
+        return lengths[1:], swings
+
+    default, n_default = shifts()
+    short, n_short = shifts(shift_duration=0.03)
+    assert default and set(default) == {10}, default
+    assert short and min(short) == 3 and np.median(short) == 3, short
+    assert n_short > n_default, (n_short, n_default)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
@@ -1133,6 +1169,10 @@ def test_step_before_reset_and_after_close():
         ({"com_speed_waits": "yes"}, "com_speed_waits"),
         ({"com_speed_waits": True}, "com_speed_waits"),
         ({"com_speed_lead": 0.02}, "com_speed_lead"),
+        ({"shift_duration": 0.0}, "shift_duration"),
+        ({"shift_duration": 11.0}, "shift_duration"),
+        ({"shift_duration": float("nan")}, "shift_duration"),
+        ({"shift_duration": None}, "shift_duration"),
         ({"com_speed_lead": -0.01, "com_speed": 0.05}, "com_speed_lead"),
         ({"com_speed_lead": 0.2, "com_speed": 0.05}, "com_speed_lead"),
         ({"com_speed_lead": float("nan"), "com_speed": 0.05}, "com_speed_lead"),

@@ -164,6 +164,10 @@ class CrawlEnv(gym.Env):
     take the COM into the coming triangle: under the push the compensated crawl's COM was
     held against that triangle's front edge, inside the guard but short of the gate's margin,
     for seconds, until the body pitched over its front feet (``docs/timed-swing-training.md``).
+    ``shift_duration`` (s, in (0, 10]; 0.1 by default) is the least a four-foot phase lasts
+    (with the lift-off gate, until the gate opens): a crawl's cycle is four shifts and four
+    swings, and the compensated crawl's gate opens at once at the end of each 0.1 s shift,
+    so the shifts took 0.4 s of its 1.9 s cycle (``docs/timed-swing-training.md``).
     With ``com_speed_lead`` = d (m, in [0, 0.1]; it needs ``com_speed``) the push also pauses
     while the COM is more than d ahead of the mean of the four feet along the heading: the
     falls of pushed crawls on rocks began with the COM 2.4–4.4 cm ahead of feet that had
@@ -294,6 +298,7 @@ class CrawlEnv(gym.Env):
     | ``foothold_search`` | None | radius (m) in which the reference swing seeks level ground |
     | ``com_centering`` | False | a reference COM shift towards the guarded support's centroid |
     | ``swing_duration`` | None | duration (s) of a timed reference swing (with ``swing_stride``) |
+    | ``shift_duration`` | 0.1 | the least a four-foot phase lasts (s) |
     | ``com_height`` | None | a reference COM height (m) above the stance feet |
     | ``stance_placing`` | False | stance feet without a contact moved back down |
     | ``com_speed`` | None | a reference forward COM speed (m/s) the forward action adds to |
@@ -381,7 +386,8 @@ class CrawlEnv(gym.Env):
       (``com_speed``, off by default); then a touch-down by load (``swing_touchdown_force``,
       off by default); then the servos' load compensation (``load_compensation``, off by
       default); then the push's pauses at the lift-off gate (``com_speed_waits``) and ahead
-      of the feet (``com_speed_lead``), both off by default.
+      of the feet (``com_speed_lead``), both off by default, and the four-foot phase's length
+      as an argument (``shift_duration``, the same default).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
@@ -420,6 +426,7 @@ class CrawlEnv(gym.Env):
         foothold_search: float | None = _D["foothold_search"],
         com_centering: bool = _D["com_centering"],
         swing_duration: float | None = _D["swing_duration"],
+        shift_duration: float = _D["shift_duration"],
         com_height: float | None = _D["com_height"],
         stance_placing: bool = _D["stance_placing"],
         com_speed: float | None = _D["com_speed"],

@@ -172,7 +172,7 @@ const SAME_NAME_IN_GAIT: [&str; 10] = [
 
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
-/// `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin`, `touchdown_speed` and
+/// `shift_s` (Python's `shift_duration`), `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin`, `touchdown_speed` and
 /// `touchdown_force` (Python's `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`,
 /// `com_guard_margin`, `swing_touchdown_speed`, `swing_touchdown_force`), the gait's
 /// [`SAME_NAME_IN_GAIT`] (Python's without `gait.`), the action scales `scale.com_velocity`
@@ -184,6 +184,9 @@ fn renamed(e: Error) -> PyErr {
             "control_hz",
             format!("1/control_hz {reason}"),
         )),
+        Error::Invalid { what, reason } if what == "gait.shift_s" => {
+            to_py(Error::invalid("shift_duration", reason))
+        }
         Error::Invalid { what, reason } if what == "gait.lift_height" => {
             to_py(Error::invalid("swing_lift_height", reason))
         }
@@ -290,6 +293,7 @@ impl EnvArgs {
                     "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
                     "foothold_search" => o.gait.foothold_search = optional_real(name, &v)?,
                     "swing_duration" => o.gait.swing_duration = optional_real(name, &v)?,
+                    "shift_duration" => o.gait.shift_s = real(name, &v)?,
                     "com_height" => o.gait.com_height = optional_real(name, &v)?,
                     "stance_placing" => o.gait.stance_placing = flag(name, &v)?,
                     "load_compensation" => o.gait.load_compensation = flag(name, &v)?,
@@ -405,6 +409,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_stride", o.gait.swing_stride)?;
     d.set_item("foothold_search", o.gait.foothold_search)?;
     d.set_item("swing_duration", o.gait.swing_duration)?;
+    d.set_item("shift_duration", o.gait.shift_s)?;
     d.set_item("com_height", o.gait.com_height)?;
     d.set_item("stance_placing", o.gait.stance_placing)?;
     d.set_item("load_compensation", o.gait.load_compensation)?;

@@ -43,11 +43,15 @@ pub const PLACING_SINK: f64 = 0.002;
 /// Phase durations, s.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaitOptions {
-    /// Four-foot support phase. Default 0.1 s. Project choice: a crawl cycle is four shifts
-    /// and four swings, so the shift bounds the speed. With 0.4 s shifts a cycle took at
-    /// least 2 s and the 7.2 cm/s target needed 15 cm steps, beyond LittleDog's reach (about
-    /// ±6 cm about the hip at standing height); with 0.1 s and 0.2 s swings a cycle is 1.2 s
-    /// and 9 cm steps make 7.5 cm/s. The COM still moves during swings.
+    /// Four-foot support phase (Python's `shift_duration`), the least a shift lasts: with the
+    /// lift-off gate it goes on until the gate opens. Default 0.1 s. Project choice: a crawl
+    /// cycle is four shifts and four swings, so the shift bounds the speed. With 0.4 s shifts
+    /// a cycle took at least 2 s and the 7.2 cm/s target needed 15 cm steps, beyond
+    /// LittleDog's reach (about ±6 cm about the hip at standing height); with 0.1 s and 0.2 s
+    /// swings a cycle is 1.2 s and 9 cm steps make 7.5 cm/s. The COM still moves during
+    /// swings. The compensated crawl's gate opens at once at the end of every 0.1 s shift,
+    /// so 0.4 s of its 1.9 s cycle is the shifts' floor; with 0.02 s shifts and the push's
+    /// pauses it crosses the rocks faster (`docs/timed-swing-training.md`).
     pub shift_s: f64,
     /// Earliest touch-down. Default 0.1 s.
     pub min_swing_s: f64,
