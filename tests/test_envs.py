@@ -953,6 +953,40 @@ def test_shift_duration_sets_the_four_foot_phases_the_gate_does_not_hold():
     assert n_short > n_default, (n_short, n_default)
 
 
+def test_the_pushed_crawl_crosses_the_rocks_at_the_programs_speed():
+    """``docs/pushed-crawl/config.yml`` (``training/search_gait.py``'s best with the push's
+    pauses and ``shift_duration``, selected on seeds 1000–1039), zero actions, 20 s on the
+    rocks at difficulty 0.4 on seeds it was not selected on: it does not fall, it makes the
+    Learning Locomotion program's 7.2 cm/s (measured 7.29–7.51 cm/s; over 40 episodes on
+    seeds 3000–3039, 1 fall at 7.31 cm/s), and by 10 s it has gone at least 10 % further
+    than the compensated crawl it was searched from (measured 13–20 %)."""
+    import yaml
+
+    def load(path):
+        return yaml.safe_load(Path(path).read_text())["env_kwargs"]
+
+    def walk(config, seed):
+        """(distance at 10 s, distance at 20 s, whether it fell within 20 s)."""
+        env = CrawlEnv(**config)
+        _, info = env.reset(seed=seed)
+        x0, at_10 = info["com_position"][0], None
+        for k in range(2000):
+            _, _, term, _, info = env.step(np.zeros(6))
+            if k == 999:
+                at_10 = info["com_position"][0] - x0
+            if term:
+                return at_10, None, True
+        return at_10, info["com_position"][0] - x0, False
+
+    pushed = load("docs/pushed-crawl/config.yml")
+    compensated = load("docs/compensated-crawl/config.yml")
+    for seed in range(3000, 3003):
+        far, whole, fell = walk(pushed, seed)
+        assert not fell and whole / 20.0 > 0.072, (seed, whole)
+        near, _, _ = walk(compensated, seed)
+        assert far > 1.10 * near, (seed, near, far)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
