@@ -162,8 +162,9 @@ class CrawlEnv(gym.Env):
     With ``com_speed_waits=True`` (it needs ``com_speed``) that push pauses while the lift-off
     gate holds a four-foot phase beyond its nominal 0.1 s, so that the COM shift and the guard
     take the COM into the coming triangle: under the push the compensated crawl's COM was
-    held against that triangle's front edge, inside the guard but short of the gate's margin,
-    for seconds, until the body pitched over its front feet (``docs/timed-swing-training.md``).
+    held against that triangle's front edge, 3 mm inside it (short of both the guard's and
+    the gate's margins), for seconds, until the body pitched over its front feet
+    (``docs/timed-swing-training.md``).
     ``shift_duration`` (s, in (0, 10]; 0.1 by default) is the least a four-foot phase lasts
     (with the lift-off gate, until the gate opens): a crawl's cycle is four shifts and four
     swings, and the compensated crawl's gate opens at once at the end of each 0.1 s shift,

@@ -8,8 +8,9 @@
 //!
 //! - [`super::GaitOptions::com_speed_waits`]: while the lift-off gate holds a four-foot phase
 //!   past its nominal length ([`super::GaitScheduler::gate_waiting`]). Under the push the COM
-//!   stayed pinned against the coming triangle's front edge, inside the guard's margin but
-//!   short of the gate's, for seconds, until the body pitched over its front feet.
+//!   stayed pinned against the coming triangle's front edge, 3 mm inside it, short of both
+//!   the guard's 6 mm and the gate's 3.9 mm, for seconds, until the body pitched over its
+//!   front feet.
 //! - [`super::GaitOptions::com_speed_lead`]: while the COM is more than a set distance ahead
 //!   of the mean of the four feet along the heading ([`com_lead`]). The falls of pushed crawls
 //!   began with the COM 2.4–4.4 cm ahead of the feet, where it walks at 0.6 cm (the median)
