@@ -813,6 +813,28 @@ def test_the_searched_crawl_crosses_the_rocks_faster_than_the_timed_reference_cr
         assert found > 1.1 * base, (seed, base, found)
 
 
+def _env_kwargs(path):
+    """The ``env_kwargs`` of a committed configuration (``docs/*/config.yml``)."""
+    import yaml
+
+    return yaml.safe_load(Path(path).read_text())["env_kwargs"]
+
+
+def _zero_action_walk(config, seed):
+    """20 s of zero actions of ``CrawlEnv(**config)`` from ``reset(seed)``: (the COM's
+    forward distance at 10 s, at 20 s or None after a fall, whether it fell)."""
+    env = CrawlEnv(**config)
+    _, info = env.reset(seed=seed)
+    x0, at_10 = info["com_position"][0], None
+    for k in range(2000):
+        _, _, term, _, info = env.step(np.zeros(6))
+        if k == 999:
+            at_10 = info["com_position"][0] - x0
+        if term:
+            return at_10, None, True
+    return at_10, info["com_position"][0] - x0, False
+
+
 def test_the_compensated_crawl_stands_on_the_rocks_only_with_its_load_compensation():
     """``docs/compensated-crawl/config.yml`` (``training/search_gait.py``'s best with
     ``load_compensation``, selected on seeds 1000–1039), zero actions, 20 s on the rocks at
@@ -820,33 +842,14 @@ def test_the_compensated_crawl_stands_on_the_rocks_only_with_its_load_compensati
     least 4 % further than the searched crawl by 10 s (measured: 6–15 %); the same gait
     without the compensation falls on each of them (over 40 episodes: 14 falls against 3,
     docs/timed-swing-training.md)."""
-    import yaml
-
-    def load(path):
-        return yaml.safe_load(Path(path).read_text())["env_kwargs"]
-
-    compensated = load("docs/compensated-crawl/config.yml")
-    searched = load("docs/searched-crawl/config.yml")
-
-    def walk(config, seed):
-        """(distance at 10 s, whether it fell within 20 s)."""
-        env = CrawlEnv(**config)
-        _, info = env.reset(seed=seed)
-        x0, at_10 = info["com_position"][0], None
-        for k in range(2000):
-            _, _, term, _, info = env.step(np.zeros(6))
-            if k == 999:
-                at_10 = info["com_position"][0] - x0
-            if term:
-                return at_10, True
-        return at_10, False
-
+    compensated = _env_kwargs("docs/compensated-crawl/config.yml")
+    searched = _env_kwargs("docs/searched-crawl/config.yml")
     for seed in range(2003, 2006):
-        far, fell = walk(compensated, seed)
+        far, _, fell = _zero_action_walk(compensated, seed)
         assert not fell, seed
-        near, _ = walk(searched, seed)
+        near, _, _ = _zero_action_walk(searched, seed)
         assert far > 1.04 * near, (seed, near, far)
-        assert walk({**compensated, "load_compensation": False}, seed)[1], seed
+        assert _zero_action_walk({**compensated, "load_compensation": False}, seed)[2], seed
 
 
 def test_com_speed_waits_lets_the_compensated_crawl_out_of_a_waiting_gate():
@@ -857,10 +860,7 @@ def test_com_speed_waits_lets_the_compensated_crawl_out_of_a_waiting_gate():
     feet by 12 s (measured: phases of 1.1 and 2.3 s, falls at 10.5 s); with
     ``com_speed_waits`` the push pauses while the gate waits, the COM shift takes the COM in,
     and the crawl walks on for the 12 s (its longest phases 0.4 and 1.3 s)."""
-    import yaml
-
-    config = yaml.safe_load(Path("docs/compensated-crawl/config.yml").read_text())
-    config = config["env_kwargs"]
+    config = _env_kwargs("docs/compensated-crawl/config.yml")
 
     def walk(seed, waits):
         """(the longest four-foot phase in s, whether it fell within 12 s)."""
@@ -890,10 +890,8 @@ def test_com_speed_lead_keeps_a_pushed_crawls_com_over_its_feet():
     than 2 cm ahead (along the heading, here +x, measured here against the feet's mean x),
     the COM stays within 3.5 cm of them (measured 2.6 and 2.4 cm) and the crawl walks on
     (2 falls in those 40 episodes)."""
-    import yaml
-
-    config = yaml.safe_load(Path("docs/compensated-crawl/config.yml").read_text())
-    config = {**config["env_kwargs"], "com_speed": 0.06, "com_speed_waits": True}
+    config = {**_env_kwargs("docs/compensated-crawl/config.yml"), "com_speed": 0.06}
+    config["com_speed_waits"] = True
 
     def walk(seed, lead):
         """(the COM's largest lead over the feet's mean x after the first second, in m;
@@ -923,10 +921,7 @@ def test_shift_duration_sets_the_four_foot_phases_the_gate_does_not_hold():
     after the first lasts exactly 10 control steps; with ``shift_duration=0.03`` none lasts
     less than 3 and most (the median) 3, the gate holding a few until the COM is in the
     coming triangle, and the shorter shifts leave time for more swings in the same 6 s."""
-    import yaml
-
-    config = yaml.safe_load(Path("docs/compensated-crawl/config.yml").read_text())
-    config = {**config["env_kwargs"], "terrain": "flat"}
+    config = {**_env_kwargs("docs/compensated-crawl/config.yml"), "terrain": "flat"}
 
     def shifts(**kwargs):
         """(the four-foot phases' lengths in control steps, the swings begun)."""
@@ -960,30 +955,12 @@ def test_the_pushed_crawl_crosses_the_rocks_at_the_programs_speed():
     Learning Locomotion program's 7.2 cm/s (measured 7.29–7.51 cm/s; over 40 episodes on
     seeds 3000–3039, 1 fall at 7.31 cm/s), and by 10 s it has gone at least 10 % further
     than the compensated crawl it was searched from (measured 13–20 %)."""
-    import yaml
-
-    def load(path):
-        return yaml.safe_load(Path(path).read_text())["env_kwargs"]
-
-    def walk(config, seed):
-        """(distance at 10 s, distance at 20 s, whether it fell within 20 s)."""
-        env = CrawlEnv(**config)
-        _, info = env.reset(seed=seed)
-        x0, at_10 = info["com_position"][0], None
-        for k in range(2000):
-            _, _, term, _, info = env.step(np.zeros(6))
-            if k == 999:
-                at_10 = info["com_position"][0] - x0
-            if term:
-                return at_10, None, True
-        return at_10, info["com_position"][0] - x0, False
-
-    pushed = load("docs/pushed-crawl/config.yml")
-    compensated = load("docs/compensated-crawl/config.yml")
+    pushed = _env_kwargs("docs/pushed-crawl/config.yml")
+    compensated = _env_kwargs("docs/compensated-crawl/config.yml")
     for seed in range(3000, 3003):
-        far, whole, fell = walk(pushed, seed)
+        far, whole, fell = _zero_action_walk(pushed, seed)
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
-        near, _, _ = walk(compensated, seed)
+        near, _, _ = _zero_action_walk(compensated, seed)
         assert far > 1.10 * near, (seed, near, far)
 
 

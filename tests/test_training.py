@@ -155,18 +155,33 @@ def test_trace_follows_an_episode_to_its_fall():
     assert -0.5 < min(gaps) and max(gaps) < 0.5
 
 
-def test_trace_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
-    """``episode_trace.com_lead``: a 20 × 14 cm stance about (1, 2), the body turned 90° (its
+def test_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
+    """``evaluate.com_lead``: a 20 × 14 cm stance about (1, 2), the body turned 90° (its
     heading +y): a COM 3 cm along +y and 5 cm along −x of the feet's mean is 3 cm ahead;
-    unturned, the same COM is 5 cm behind."""
-    import episode_trace  # training/episode_trace.py
-
+    unturned, the same COM is 5 cm behind. ``com_lead_spread`` leaves out each episode's
+    first second and, in one that fell, its last: of a walk at 1 cm then a fall at 9 cm it
+    reports the 1 cm alone."""
     feet = [[1.07, 2.1, 0.03], [0.93, 2.1, 0.03], [1.07, 1.9, 0.0], [0.93, 1.9, 0.0]]
     turned = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]
     info = {"orientation": turned, "com_position": [0.95, 2.03, 0.14], "feet": feet}
-    assert episode_trace.com_lead(info) == pytest.approx(0.03, abs=1e-12)
+    assert evaluate.com_lead(info) == pytest.approx(0.03, abs=1e-12)
     info["orientation"] = [1.0, 0.0, 0.0, 0.0]
-    assert episode_trace.com_lead(info) == pytest.approx(-0.05, abs=1e-12)
+    assert evaluate.com_lead(info) == pytest.approx(-0.05, abs=1e-12)
+
+    def at(lead):
+        return {
+            "orientation": [1.0, 0.0, 0.0, 0.0],
+            "com_position": [lead, 0.0],
+            "feet": [[0.0] * 3] * 4,
+        }
+
+    start, walk, fall = [at(0.5)] * 10, [at(0.01)] * 30, [at(0.09)] * 10
+    episode = {"dt": 0.1, "fell": True, "rows": start + walk + fall}
+    m = evaluate.com_lead_spread([episode])
+    assert m["com_lead_median_cm"] == pytest.approx(1.0) and m["com_lead_p99_cm"] == pytest.approx(
+        1.0
+    )
+    assert evaluate.com_lead_spread([{**episode, "rows": start}])["com_lead_p99_cm"] == 0.0
 
 
 def test_trace_plays_a_config_under_a_constant_action(tmp_path):

@@ -11,7 +11,8 @@ its last ``--last`` seconds, every ``--every`` steps: time; the gait's leg (``*`
 swings); which feet are down (FL FR HL HR); the stability margin over the stance feet (m,
 negative outside the support polygon); the body height above the local ground (m); roll and
 pitch (degrees); each foot's height above the ground under it (cm, the foot's lowest point);
-how far the COM is ahead of the feet's mean (cm, ``com_lead_cm``, in the CSV only); and the
+how far the COM is ahead of the feet's mean (cm, ``com_lead_cm``, ``evaluate.com_lead``, in
+the CSV only); and the
 joints the limit task held. ``--csv FILE`` writes every step of the episode instead.
 ``--zero-actions`` and ``--constant-action A0,…,A5`` play the run's configuration without
 its policy, as in ``evaluate.py`` (RUN then needs only a ``config.yml``).
@@ -35,15 +36,6 @@ def roll_pitch(q) -> tuple[float, float]:
     roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
     return float(np.degrees(roll)), float(np.degrees(pitch))
-
-
-def com_lead(info) -> float:
-    """How far the COM is ahead of the mean of the four feet along the body's heading (m;
-    ``com_speed_lead``'s measure, computed here from ``info``)."""
-    w, x, y, z = (float(v) for v in info["orientation"])
-    yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    way = np.asarray(info["com_position"][:2]) - np.mean(np.asarray(info["feet"])[:, :2], axis=0)
-    return float(way[0] * np.cos(yaw) + way[1] * np.sin(yaw))
 
 
 def trace(
@@ -77,7 +69,7 @@ def trace(
                     f"{leg}_gap_cm": 100 * g
                     for leg, g in zip(evaluate.LEGS, info["foot_gaps"], strict=True)
                 },
-                "com_lead_cm": 100 * com_lead(info),
+                "com_lead_cm": 100 * evaluate.com_lead(info),
                 "limited": info["limit_activations"],
                 "fall_cause": info["fall_cause"],
             }

@@ -17,7 +17,9 @@ while on the ground, per foot per metre of body travel), the touch-down slide (h
 slides in the 0.2 s after it lands, median and 90th percentile), the mean change of the
 action from one step to the next, and where the crawl's time and distance go: the share of
 the time spent, and of the forward distance made, in four-foot phases, front-foot swings and
-hind-foot swings (``phase_time_share``, ``phase_advance_share``). Draws ``OUT/com_path.png``
+hind-foot swings (``phase_time_share``, ``phase_advance_share``), and how far the COM walks
+ahead of the feet's mean along the heading (``com_lead_median_cm``, ``com_lead_p99_cm``, the
+first and, before a fall, the last second of each episode left out). Draws ``OUT/com_path.png``
 (top view of the COM with the footholds, over the episode's height map on a terrain),
 ``OUT/gait.png`` (which foot is down over time) and ``OUT/speed.png``, and writes
 ``OUT/episode.gif`` of the first episode.
@@ -253,6 +255,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         **swing_clearance(episodes),
         **touchdown_slide(episodes),
         **gait_phases(episodes),
+        **com_lead_spread(episodes),
         "per_episode": [
             {
                 "seed": ep["seed"],
@@ -308,6 +311,37 @@ def swing_clearance(episodes) -> dict:
         "swing_clearance_m": float(gap.mean()),
         "swing_clearance_p90_m": float(np.percentile(gap, 90)),
         "grounded_swing": float(np.mean(down)),
+    }
+
+
+def com_lead(info) -> float:
+    """How far the COM is ahead of the mean of the four feet along the body's heading, m (what
+    the environment's ``com_speed_lead`` limits), from a step's ``info``."""
+    w, x, y, z = (float(v) for v in info["orientation"])
+    yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    way = np.asarray(info["com_position"][:2]) - np.mean(np.asarray(info["feet"])[:, :2], axis=0)
+    return float(way[0] * np.cos(yaw) + way[1] * np.sin(yaw))
+
+
+#: The steps :func:`com_lead_spread` leaves out at an episode's start (the crawl's first shift
+#: from the home pose) and before a fall (the fall itself), s. Project choice: a crawl step.
+LEAD_SKIP_S = 1.0
+
+
+def com_lead_spread(episodes) -> dict:
+    """The COM's lead over the feet (:func:`com_lead`) while the crawl walks: its median and
+    99th percentile (cm) over every step but each episode's first :data:`LEAD_SKIP_S` and, in
+    an episode that fell, its last :data:`LEAD_SKIP_S`; zeros when no step is left."""
+    leads = []
+    for ep in episodes:
+        skip = int(round(LEAD_SKIP_S / ep["dt"]))
+        rows = ep["rows"][skip : len(ep["rows"]) - skip if ep["fell"] else None]
+        leads += [com_lead(r) for r in rows]
+    if not leads:
+        return {"com_lead_median_cm": 0.0, "com_lead_p99_cm": 0.0}
+    return {
+        "com_lead_median_cm": 100 * float(np.median(leads)),
+        "com_lead_p99_cm": 100 * float(np.percentile(leads, 99)),
     }
 
 

@@ -171,8 +171,8 @@ class CrawlEnv(gym.Env):
     so the shifts took 0.4 s of its 1.9 s cycle (``docs/timed-swing-training.md``).
     With ``com_speed_lead`` = d (m, in [0, 0.1]; it needs ``com_speed``) the push also pauses
     while the COM is more than d ahead of the mean of the four feet along the heading: the
-    falls of pushed crawls on rocks began with the COM 2.4–4.4 cm ahead of feet that had
-    fallen behind, where the compensated crawl walks 0.6 cm ahead (the median).
+    falls of the compensated crawl pushed at 6 cm/s came with the COM 8–9 cm ahead of feet
+    that had fallen behind, where it walks a median 1.2 cm ahead (0.6 cm at its own push).
     With ``swing_touchdown_force`` = f (N, in (0, 30]) a swing ends at touch-down only once
     its foot bears more than f (the vertical ground force; LittleDog's feet carry force
     sensors), not at its first contact (0.03 N); until then the swing goes on lowering it. On

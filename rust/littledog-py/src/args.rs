@@ -172,12 +172,12 @@ const SAME_NAME_IN_GAIT: [&str; 10] = [
 
 /// A core error with the option named as the Python argument that sets it: the core's names
 /// are the Python ones but for `control_dt` (Python gives the control rate), the gait's
-/// `shift_s` (Python's `shift_duration`), `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin`, `touchdown_speed` and
-/// `touchdown_force` (Python's `swing_lift_height`, `swing_lift_margin`, `swing_lift_wait`,
-/// `com_guard_margin`, `swing_touchdown_speed`, `swing_touchdown_force`), the gait's
-/// [`SAME_NAME_IN_GAIT`] (Python's without `gait.`), the action scales `scale.com_velocity`
-/// and `scale.swing_velocity` (`com_velocity_scale`, `swing_velocity_scale`) and the render
-/// options' `render.` prefix.
+/// `shift_s`, `lift_height`, `lift_margin`, `lift_wait_s`, `com_margin`, `touchdown_speed` and
+/// `touchdown_force` (Python's `shift_duration`, `swing_lift_height`, `swing_lift_margin`,
+/// `swing_lift_wait`, `com_guard_margin`, `swing_touchdown_speed`, `swing_touchdown_force`),
+/// the gait's [`SAME_NAME_IN_GAIT`] (Python's without `gait.`), the action scales
+/// `scale.com_velocity` and `scale.swing_velocity` (`com_velocity_scale`,
+/// `swing_velocity_scale`) and the render options' `render.` prefix.
 fn renamed(e: Error) -> PyErr {
     match e {
         Error::Invalid { what, reason } if what == "control_dt" => to_py(Error::invalid(

@@ -630,7 +630,7 @@ impl CrawlEnv {
             // The reference forward COM speed (`GaitOptions::com_speed`), under the guard,
             // but for its pauses (module doc of `push`).
             let gait = &self.options.gait;
-            let lead = com_lead(&s.com, &s.feet, &heading);
+            let lead = || com_lead(&s.com, &s.feet, &heading);
             let waiting = self.gait.gate_waiting();
             if !push_paused(gait.com_speed_waits, waiting, gait.com_speed_lead, lead) {
                 v_com += heading * Vector3::new(speed, 0.0, 0.0);

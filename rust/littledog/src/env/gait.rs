@@ -186,7 +186,7 @@ pub struct GaitOptions {
     /// With `com_speed`, the reference push waits while the lift-off gate holds a shift
     /// beyond `shift_s` ([`GaitScheduler::gate_waiting`]): the COM shift (`com_centering`)
     /// and the guard then take the COM into the coming triangle, where the push kept it
-    /// pinned at the guard's margin. Default false (the push all the time). Project choice
+    /// pinned against the triangle's front edge. Default false (the push all the time). Project choice
     /// for the compensated crawl on rocks, whose falls began with the gate waiting for
     /// seconds, the push holding the COM against the coming triangle's front edge 3 mm
     /// inside it (the gate asks for 3.9 mm) while the stance feet slid back, until the body
@@ -196,9 +196,10 @@ pub struct GaitOptions {
     /// With `com_speed`, the reference push pauses while the COM is more than this (m) ahead
     /// of the mean of the four feet along the heading ([`super::push::com_lead`]), so that a
     /// COM the feet have fallen behind waits for them. Default `None` (off). In [0, 0.1] m.
-    /// Project choice for pushed crawls on rocks, whose falls began with the COM 2.4–4.4 cm
-    /// ahead of the feet, where the compensated crawl walks with it 0.6 cm ahead (the median)
-    /// and at most about 2.7 cm (the 99th percentile); at 2 cm, with `com_speed_waits`, the
+    /// Project choice for pushed crawls on rocks: pushed at 6 cm/s the compensated crawl
+    /// walks with the COM a median 1.2 cm ahead of the feet (3.2 cm at the 99th percentile;
+    /// 0.6 and 2.5 cm at its own push), and its falls came with it 8–9 cm ahead; at 2 cm,
+    /// with `com_speed_waits`, the
     /// compensated crawl pushed at 6 cm/s fell in 2 of 40 episodes instead of 9
     /// (`docs/timed-swing-training.md`).
     pub com_speed_lead: Option<f64>,

@@ -12,9 +12,10 @@
 //!   the guard's 6 mm and the gate's 3.9 mm, for seconds, until the body pitched over its
 //!   front feet.
 //! - [`super::GaitOptions::com_speed_lead`]: while the COM is more than a set distance ahead
-//!   of the mean of the four feet along the heading ([`com_lead`]). The falls of pushed crawls
-//!   began with the COM 2.4–4.4 cm ahead of the feet, where it walks at 0.6 cm (the median)
-//!   and 2.7 cm (the 99th percentile): the feet had fallen behind a COM that kept going.
+//!   of the mean of the four feet along the heading ([`com_lead`]). Pushed at 6 cm/s, the
+//!   compensated crawl's falls came with the COM 8–9 cm ahead of the feet, where it walks a
+//!   median 1.2 cm (3.2 cm at the 99th percentile): the feet had fallen behind a COM that
+//!   kept going.
 
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -34,9 +35,15 @@ pub fn com_lead(
 }
 
 /// Whether the push pauses this control step: with `waits`, while the gate is waiting
-/// (`gate_waiting`); with a `lead_limit`, while `lead` ([`com_lead`]) exceeds it.
-pub fn push_paused(waits: bool, gate_waiting: bool, lead_limit: Option<f64>, lead: f64) -> bool {
-    (waits && gate_waiting) || lead_limit.is_some_and(|limit| lead > limit)
+/// (`gate_waiting`); with a `lead_limit`, while the COM's lead ([`com_lead`], which `lead`
+/// computes only then) exceeds it.
+pub fn push_paused(
+    waits: bool,
+    gate_waiting: bool,
+    lead_limit: Option<f64>,
+    lead: impl FnOnce() -> f64,
+) -> bool {
+    (waits && gate_waiting) || lead_limit.is_some_and(|limit| lead() > limit)
 }
 
 #[cfg(test)]
@@ -63,11 +70,12 @@ mod tests {
 
     #[test]
     fn the_push_pauses_only_for_the_conditions_asked_for() {
-        assert!(!push_paused(false, true, None, 1.0));
-        assert!(push_paused(true, true, None, 0.0));
-        assert!(!push_paused(true, false, None, 1.0));
-        assert!(push_paused(false, false, Some(0.02), 0.021));
-        assert!(!push_paused(false, false, Some(0.02), 0.02));
-        assert!(!push_paused(true, false, Some(0.02), -0.1));
+        let never = || -> f64 { panic!("the lead is not needed without a limit") };
+        assert!(!push_paused(false, true, None, never));
+        assert!(push_paused(true, true, None, never));
+        assert!(!push_paused(true, false, None, never));
+        assert!(push_paused(false, false, Some(0.02), || 0.021));
+        assert!(!push_paused(false, false, Some(0.02), || 0.02));
+        assert!(!push_paused(true, false, Some(0.02), || -0.1));
     }
 }
