@@ -964,6 +964,19 @@ def test_the_pushed_crawl_crosses_the_rocks_at_the_programs_speed():
         assert far > 1.10 * near, (seed, near, far)
 
 
+def test_the_lowered_crawl_crosses_the_rocks_at_the_programs_speed():
+    """``docs/lowered-crawl/config.yml`` (the pushed crawl with its body 8 mm lower, selected
+    on seeds 4000–4099, where it fell in 5 of 100 and the pushed crawl in 14), zero actions,
+    20 s on the rocks at difficulty 0.4 on the first seeds of a block it was not selected
+    on: it does not fall and it makes the program's 7.2 cm/s (measured 7.41–7.67 cm/s; over
+    100 episodes on seeds 7000–7099, 7 falls at 7.46 cm/s)."""
+    lowered = _env_kwargs("docs/lowered-crawl/config.yml")
+    assert lowered["com_height"] == 0.106
+    for seed in range(7000, 7003):
+        _, whole, fell = _zero_action_walk(lowered, seed)
+        assert not fell and whole / 20.0 > 0.072, (seed, whole)
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a
