@@ -155,6 +155,39 @@ def test_trace_follows_an_episode_to_its_fall():
     assert -0.5 < min(gaps) and max(gaps) < 0.5
 
 
+def test_fall_onset_names_the_feet_that_stumbled_or_came_off_before_the_tilt():
+    """``episode_trace.fall_onset`` on a hand-made fall, 10 ms steps: level for 2 s, then
+    tilted 6° and 1° more each step. The onset is the last level step (2.00 s). In the half second
+    before it the FR swing foot touches a rock 2 cm up (a stumble) and the HL stance foot is
+    2 cm up; earlier, at 1.2 s, the HR foot was 3 cm up and FL swung on a rock, both outside
+    the window; after the onset everything is left out; a swing foot 3 cm up in the air (no
+    contact) is neither."""
+    import episode_trace  # training/episode_trace.py
+
+    def row(t, tilt, leg="FR", swinging=True, contacts="1011", **gaps):
+        return {
+            "t": t,
+            "leg": leg,
+            "swinging": swinging,
+            "contacts": contacts,
+            "roll_deg": 0.0,
+            "pitch_deg": tilt,
+            **{f"{g}_gap_cm": gaps.get(g, 0.0) for g in ["FL", "FR", "HL", "HR"]},
+        }
+
+    rows = [row(k / 100, 0.0, FR=3.0, contacts="1011") for k in range(201)]
+    rows[120] = row(1.2, 0.0, leg="FL", contacts="1111", FL=2.0, HR=3.0)
+    rows[170] = row(1.7, 0.0, contacts="1111", FR=2.0)
+    rows[180] = row(1.8, 0.0, contacts="1001", HL=2.0, FR=3.0)
+    rows += [row(2.0 + k / 100, 5.0 + k, HR=4.0, contacts="1111", FL=4.0) for k in range(1, 40)]
+    onset = episode_trace.fall_onset(rows)
+    assert onset["onset_t"] == pytest.approx(2.0)
+    assert onset["stumble"] == ["FR"] and onset["stance_off"] == ["HL"]
+    # Five degrees is still level: a tilt of exactly 5 leaves the onset where it is.
+    rows[201]["pitch_deg"] = 5.0
+    assert episode_trace.fall_onset(rows)["onset_t"] == pytest.approx(2.01)
+
+
 def test_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
     """``evaluate.com_lead``: a 20 × 14 cm stance about (1, 2), the body turned 90° (its
     heading +y): a COM 3 cm along +y and 5 cm along −x of the feet's mean is 3 cm ahead;

@@ -185,13 +185,12 @@ pub struct GaitOptions {
     pub com_speed: Option<f64>,
     /// With `com_speed`, the reference push waits while the lift-off gate holds a shift
     /// beyond `shift_s` ([`GaitScheduler::gate_waiting`]): the COM shift (`com_centering`)
-    /// and the guard then take the COM into the coming triangle, where the push kept it
-    /// pinned against the triangle's front edge. Default false (the push all the time). Project choice
-    /// for the compensated crawl on rocks, whose falls began with the gate waiting for
-    /// seconds, the push holding the COM against the coming triangle's front edge 3 mm
-    /// inside it (the gate asks for 3.9 mm) while the stance feet slid back, until the body
-    /// pitched over the front feet; with it the crawl fell in 1 of 40 episodes instead of 3
-    /// at the same speed (`docs/timed-swing-training.md`).
+    /// and the guard then take the COM into the coming triangle. Default false (the push all
+    /// the time). Project choice for the compensated crawl on rocks, whose falls began with
+    /// the gate waiting for seconds, the push holding the COM against the coming triangle's
+    /// front edge 3 mm inside it (the gate asks for 3.9 mm) while the stance feet slid back,
+    /// until the body pitched over the front feet; with it the crawl fell in 1 of 40
+    /// episodes instead of 3 at the same speed (`docs/timed-swing-training.md`).
     pub com_speed_waits: bool,
     /// With `com_speed`, the reference push pauses while the COM is more than this (m) ahead
     /// of the mean of the four feet along the heading ([`super::push::com_lead`]), so that a
@@ -199,9 +198,8 @@ pub struct GaitOptions {
     /// Project choice for pushed crawls on rocks: pushed at 6 cm/s the compensated crawl
     /// walks with the COM a median 1.2 cm ahead of the feet (3.2 cm at the 99th percentile;
     /// 0.6 and 2.5 cm at its own push), and its falls came with it 8–9 cm ahead; at 2 cm,
-    /// with `com_speed_waits`, the
-    /// compensated crawl pushed at 6 cm/s fell in 2 of 40 episodes instead of 9
-    /// (`docs/timed-swing-training.md`).
+    /// with `com_speed_waits`, the compensated crawl pushed at 6 cm/s fell in 2 of 40
+    /// episodes instead of 9 (`docs/timed-swing-training.md`).
     pub com_speed_lead: Option<f64>,
     /// Touch-down by load: the swing foot counts as down only once the vertical ground force
     /// on it exceeds this (N), not at the first contact (more than
