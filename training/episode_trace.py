@@ -14,9 +14,9 @@ pitch (degrees); each foot's height above the ground under it (cm, the foot's lo
 how far the COM is ahead of the feet's mean (cm, ``com_lead_cm``, ``evaluate.com_lead``, in
 the CSV only); and the joints the limit task held. After a fall a line says how it began
 (:func:`fall_onset`: when the body began to tilt, and which feet stumbled on a rock's side or
-came off the ground before). ``--csv FILE`` writes every step of the episode instead.
-``--zero-actions`` and ``--constant-action A0,…,A5`` play the run's configuration without
-its policy, as in ``evaluate.py`` (RUN then needs only a ``config.yml``).
+stood above the ground under them before). ``--csv FILE`` writes every step of the episode
+instead. ``--zero-actions`` and ``--constant-action A0,…,A5`` play the run's configuration
+without its policy, as in ``evaluate.py`` (RUN then needs only a ``config.yml``).
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ def roll_pitch(q) -> tuple[float, float]:
 #: ``docs/timed-swing-training.md``): the tilt (larger of |roll| and |pitch|, degrees) past
 #: which the body has begun to fall, the time before that onset it looks back over (s), the
 #: gap (cm) above which a swing foot in contact is on a rock's side (a stumble), and the gap
-#: (cm) above which a stance foot has come off the ground.
+#: (cm) above which a stance foot stands above the ground under it (off it, or on an edge).
 ONSET_TILT_DEG = 5.0
 ONSET_WINDOW_S = 0.5
 STUMBLE_GAP_CM = 1.0
@@ -55,7 +55,9 @@ def fall_onset(rows: list[dict]) -> dict:
     start of the last stretch with the tilt above :data:`ONSET_TILT_DEG`; ``stumble``, the
     legs whose swing foot touched the ground more than :data:`STUMBLE_GAP_CM` above it in the
     :data:`ONSET_WINDOW_S` before (and at) the onset; ``stance_off``, the legs whose foot,
-    not swinging, was more than :data:`STANCE_OFF_GAP_CM` above the ground then."""
+    not swinging, was more than :data:`STANCE_OFF_GAP_CM` above the ground under it then: off
+    the ground, or resting on a rock's edge over lower ground (the gap is measured under the
+    foot's centre, so the two read the same)."""
     k = len(rows) - 1
     while k > 0 and max(abs(rows[k]["roll_deg"]), abs(rows[k]["pitch_deg"])) > ONSET_TILT_DEG:
         k -= 1
