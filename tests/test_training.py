@@ -2,6 +2,7 @@
 
 import csv
 import json
+import math
 from pathlib import Path
 
 import evaluate  # training/, on pytest's pythonpath (pyproject.toml)
@@ -83,6 +84,34 @@ def test_action_change_is_the_mean_absolute_step_of_the_action():
     assert evaluate.action_change(ramp) == 0.375
 
 
+def test_fall_statistics_are_the_wilson_interval_and_the_binomial_chance_of_a_block():
+    """``evaluate.fall_statistics`` against the Wilson score interval's closed form and the
+    binomial probability of at most one fall in 20, worked out here without scipy."""
+    fell = [False] * 100
+    for i in (3, 17, 24, 58, 97):  # 5 falls in 100: blocks of 20 with 2, 1, 1, 0 and 1
+        fell[i] = True
+    m = evaluate.fall_statistics(fell)
+    z, n, k = 1.959963984540054, 100, 5
+    centre = (k + z * z / 2) / (n + z * z)
+    half = z / (n + z * z) * math.sqrt(k * (n - k) / n + z * z / 4)
+    assert m["fall_rate"] == 0.05
+    assert m["fall_rate_ci95"] == pytest.approx([centre - half, centre + half], abs=1e-12)
+    assert m["fall_rate_ci95"] == pytest.approx([0.0215, 0.1118], abs=1e-4)
+
+    def within(p):
+        return (1 - p) ** 20 + 20 * p * (1 - p) ** 19
+
+    assert m["goal_block_chance"] == pytest.approx(within(0.05), abs=1e-12)
+    assert m["goal_block_chance"] == pytest.approx(0.7358, abs=1e-4)
+    low, high = m["fall_rate_ci95"]
+    assert m["goal_block_chance_ci95"] == pytest.approx([within(high), within(low)], abs=1e-12)
+    assert (m["goal_blocks"], m["goal_blocks_met"]) == (5, 4)
+    # A shorter last block is left out; no fall at all still leaves the rate uncertain.
+    m = evaluate.fall_statistics([False] * 30)
+    assert (m["goal_blocks"], m["goal_blocks_met"], m["fall_rate"]) == (1, 1, 0.0)
+    assert m["fall_rate_ci95"][0] == 0.0 and 0.1 < m["fall_rate_ci95"][1] < 0.12
+
+
 def test_touchdown_slide_is_the_foot_travel_after_it_lands():
     """A foot that lands and then slides 3 cm, and one that stays put: median 1.5 cm, and
     the 90th percentile near the larger; a touch-down too close to the end is not counted,
@@ -129,6 +158,28 @@ def test_gait_phases_split_the_time_and_the_distance_by_the_foot_in_the_air():
     assert evaluate.gait_phases([{"rows": rows([(5, False, "FL", 0.0)], 0.0), "x0": 0.0}])[
         "phase_advance_share"
     ] == dict.fromkeys(evaluate.PHASES, 0.0)
+
+
+def test_stance_foot_off_counts_the_swings_that_stand_on_two_feet():
+    """A hand-made episode: 4 front-swing steps, one with the opposite hind foot off; 5 hind
+    swing steps, two with a stance foot off (the swinging foot's own contact does not count);
+    shifts with a foot off do not count at all."""
+
+    def row(leg, swinging, contacts):
+        return {"swing_leg": leg, "swinging": swinging, "contacts": contacts}
+
+    rows = [row("FL", True, [False, True, True, True])] * 3
+    rows += [row("FL", True, [True, True, True, False])]
+    rows += [row("HR", True, [True, True, True, True])] * 3
+    rows += [row("HR", True, [False, True, True, False])]
+    rows += [row("HR", True, [True, True, False, True])]
+    rows += [row("FR", False, [True, False, True, True])] * 4
+    m = evaluate.stance_foot_off([{"rows": rows}])["stance_foot_off_share"]
+    assert m == pytest.approx({"front": 0.25, "hind": 0.4})
+    assert evaluate.stance_foot_off([{"rows": rows[-4:]}])["stance_foot_off_share"] == {
+        "front": 0.0,
+        "hind": 0.0,
+    }
 
 
 def test_trace_follows_an_episode_to_its_fall():

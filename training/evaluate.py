@@ -17,10 +17,14 @@ while on the ground, per foot per metre of body travel), the touch-down slide (h
 slides in the 0.2 s after it lands, median and 90th percentile), the mean change of the
 action from one step to the next, and where the crawl's time and distance go: the share of
 the time spent, and of the forward distance made, in four-foot phases, front-foot swings and
-hind-foot swings (``phase_time_share``, ``phase_advance_share``), and how far the COM walks
+hind-foot swings (``phase_time_share``, ``phase_advance_share``), how often a front or a hind
+swing stands on two feet instead of three (``stance_foot_off_share``), how far the COM walks
 ahead of the feet's mean along the heading (``com_lead_median_cm``, ``com_lead_p99_cm``, the
-first and, before a fall, the last second of each episode left out). Draws ``OUT/com_path.png``
-(top view of the COM with the footholds, over the episode's height map on a terrain),
+first and, before a fall, the last second of each episode left out), and what the falls say
+of the fall rate (:func:`fall_statistics`): its 95 % Wilson interval, the chance that a block
+of ``GOAL_BLOCK`` episodes at that rate falls at most ``GOAL_FALLS`` times (the rough-terrain
+goal's test) and how many of the evaluation's own blocks did. Draws ``OUT/com_path.png`` (top
+view of the COM with the footholds, over the episode's height map on a terrain),
 ``OUT/gait.png`` (which foot is down over time) and ``OUT/speed.png``, and writes
 ``OUT/episode.gif`` of the first episode.
 
@@ -49,6 +53,7 @@ import numpy as np
 import torch
 import train
 import yaml
+from scipy import stats
 from stable_baselines3.common.vec_env import VecNormalize
 
 import littledog
@@ -56,6 +61,11 @@ from littledog.sb3 import SB3CrawlVecEnv
 
 BODY_LENGTH_M = 0.30
 LEGS = ["FL", "FR", "HL", "HR"]
+
+#: The rough-terrain goal's test (README, "Rough ground"): at most ``GOAL_FALLS`` falls in
+#: ``GOAL_BLOCK`` episodes of 20 s.
+GOAL_BLOCK = 20
+GOAL_FALLS = 1
 
 
 def run_config(run: Path, overrides: dict | None = None) -> dict:
@@ -255,7 +265,9 @@ def metrics(episodes, mass_kg: float) -> dict:
         **swing_clearance(episodes),
         **touchdown_slide(episodes),
         **gait_phases(episodes),
+        **stance_foot_off(episodes),
         **com_lead_spread(episodes),
+        **fall_statistics([ep["fell"] for ep in sorted(episodes, key=lambda ep: ep["seed"])]),
         "per_episode": [
             {
                 "seed": ep["seed"],
@@ -266,6 +278,35 @@ def metrics(episodes, mass_kg: float) -> dict:
             }
             for ep, v in zip(episodes, speeds, strict=True)
         ],
+    }
+
+
+def fall_statistics(fell: list[bool]) -> dict:
+    """What the falls of these episodes (in seed order) say of the fall rate: the rate and its
+    95 % Wilson score interval (``scipy.stats.binomtest``); the chance that a block of
+    :data:`GOAL_BLOCK` episodes falls at most :data:`GOAL_FALLS` times, at that rate and at
+    the interval's ends (binomial: each episode falls or not on its own seed); and how many of
+    the consecutive blocks of :data:`GOAL_BLOCK` episodes here (a shorter last one left out)
+    fell at most :data:`GOAL_FALLS` times. A crawl that falls in 5 % of its episodes meets "at
+    most 1 fall in 20" in 74 % of its blocks; 95 % of them takes a rate of at most 1.8 %."""
+    n, k = len(fell), int(sum(fell))
+    blocks = [fell[i : i + GOAL_BLOCK] for i in range(0, n - GOAL_BLOCK + 1, GOAL_BLOCK)]
+    if n:
+        ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+        rate, low, high = k / n, float(ci.low), float(ci.high)
+    else:
+        rate, low, high = 0.0, 0.0, 1.0
+
+    def within(p: float) -> float:
+        return float(stats.binom.cdf(GOAL_FALLS, GOAL_BLOCK, p))
+
+    return {
+        "fall_rate": rate,
+        "fall_rate_ci95": [low, high],
+        "goal_block_chance": within(rate),
+        "goal_block_chance_ci95": [within(high), within(low)],
+        "goal_blocks": len(blocks),
+        "goal_blocks_met": sum(sum(b) <= GOAL_FALLS for b in blocks),
     }
 
 
@@ -374,6 +415,22 @@ def gait_phases(episodes) -> dict:
             p: advance[p] / travel if abs(travel) > 1e-9 else 0.0 for p in PHASES
         },
     }
+
+
+def stance_foot_off(episodes) -> dict:
+    """How often a crawl's swing stands on fewer than its three stance feet: the share of the
+    steps with a front foot swinging, and of those with a hind foot swinging, in which one of
+    the other three feet has no contact (the body balancing on a diagonal pair, the third
+    stance foot lifted off by its tipping or put down elsewhere; 0 when no foot swung)."""
+    off = {"front": [0, 0], "hind": [0, 0]}
+    for ep in episodes:
+        for r in ep["rows"]:
+            if r["swinging"]:
+                leg = LEGS.index(r["swing_leg"])
+                kind = off["front" if leg < 2 else "hind"]
+                kind[0] += int(not all(c for i, c in enumerate(r["contacts"]) if i != leg))
+                kind[1] += 1
+    return {"stance_foot_off_share": {k: n / m if m else 0.0 for k, (n, m) in off.items()}}
 
 
 #: How long after a touch-down the foot's slide is measured, s: one four-foot phase and the
