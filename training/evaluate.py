@@ -291,11 +291,8 @@ def fall_statistics(fell: list[bool]) -> dict:
     most 1 fall in 20" in 74 % of its blocks; 95 % of them takes a rate of at most 1.8 %."""
     n, k = len(fell), int(sum(fell))
     blocks = [fell[i : i + GOAL_BLOCK] for i in range(0, n - GOAL_BLOCK + 1, GOAL_BLOCK)]
-    if n:
-        ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
-        rate, low, high = k / n, float(ci.low), float(ci.high)
-    else:
-        rate, low, high = 0.0, 0.0, 1.0
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    rate, low, high = k / n, float(ci.low), float(ci.high)
 
     def within(p: float) -> float:
         return float(stats.binom.cdf(GOAL_FALLS, GOAL_BLOCK, p))
