@@ -761,7 +761,7 @@ def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
     loads, so the body rolls less towards each lifted corner (mean |roll| measured 0.45°
     against 0.84°) and pitches less at the hind lift-offs; both crawls step on."""
     import yaml
-    from episode_trace import roll_pitch  # training/episode_trace.py
+    from falls import roll_pitch  # training/falls.py
 
     config = yaml.safe_load(Path("docs/searched-crawl/config.yml").read_text())
     config = {**config["env_kwargs"], "terrain": "flat"}

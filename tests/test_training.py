@@ -1,5 +1,6 @@
 """train.py → evaluate.py end to end on a tiny budget, and the same seed giving the same run."""
 
+import argparse
 import csv
 import json
 import math
@@ -209,13 +210,13 @@ def test_trace_follows_an_episode_to_its_fall():
 
 
 def test_fall_onset_names_the_feet_that_stumbled_or_came_off_before_the_tilt():
-    """``episode_trace.fall_onset`` on a hand-made fall, 10 ms steps: level for 2 s, then
-    tilted 6° and 1° more each step. The onset is the last level step (2.00 s). In the half second
-    before it the FR swing foot touches a rock 2 cm up (a stumble) and the HL stance foot is
-    2 cm up; earlier, at 1.2 s, the HR foot was 3 cm up and FL swung on a rock, both outside
-    the window; after the onset everything is left out; a swing foot 3 cm up in the air (no
-    contact) is neither."""
-    import episode_trace  # training/episode_trace.py
+    """``falls.fall_onset`` on a hand-made fall, 10 ms steps: level for 2 s, then tilted 6°
+    and 1° more each step. The onset is the last level step (2.00 s), in the FR swing. In the
+    half second before it the FR swing foot touches a rock 2 cm up (a stumble) and the HL
+    stance foot is 2 cm up; earlier, at 1.2 s, the HR foot was 3 cm up and FL swung on a rock,
+    both outside the window; after the onset everything is left out; a swing foot 3 cm up in
+    the air (no contact) is neither."""
+    import falls  # training/falls.py
 
     def row(t, tilt, leg="FR", swinging=True, contacts="1011", **gaps):
         return {
@@ -233,12 +234,127 @@ def test_fall_onset_names_the_feet_that_stumbled_or_came_off_before_the_tilt():
     rows[170] = row(1.7, 0.0, contacts="1111", FR=2.0)
     rows[180] = row(1.8, 0.0, contacts="1001", HL=2.0, FR=3.0)
     rows += [row(2.0 + k / 100, 5.0 + k, HR=4.0, contacts="1111", FL=4.0) for k in range(1, 40)]
-    onset = episode_trace.fall_onset(rows)
-    assert onset["onset_t"] == pytest.approx(2.0)
+    onset = falls.fall_onset(rows)
+    assert onset["onset_t"] == pytest.approx(2.0) and onset["swing"] == "FR"
     assert onset["stumble"] == ["FR"] and onset["stance_off"] == ["HL"]
     # Five degrees is still level: a tilt of exactly 5 leaves the onset where it is.
     rows[201]["pitch_deg"] = 5.0
-    assert episode_trace.fall_onset(rows)["onset_t"] == pytest.approx(2.01)
+    assert falls.fall_onset(rows)["onset_t"] == pytest.approx(2.01)
+    # The same fall with the onset in a four-foot phase.
+    rows[201]["swinging"] = False
+    assert falls.fall_onset(rows)["swing"] is None
+
+
+def _wxyz(rotation) -> list[float]:
+    x, y, z, w = rotation.as_quat()
+    return [w, x, y, z]
+
+
+def test_fall_kind_reads_which_way_the_body_went():
+    """``falls.fall_kind`` on orientations built by scipy's ``Rotation`` (not the module's own
+    formula): a body whose left side (+y) scipy's rotation lowers rolled left, one whose nose
+    (+x) it lowers pitched forward; the opposite rotations the other ways; below 10° the fall
+    ended level, and the larger of roll and pitch decides."""
+    import falls  # training/falls.py
+    from scipy.spatial.transform import Rotation
+
+    def kind(axes: str, degrees) -> str:
+        roll, pitch = falls.roll_pitch(_wxyz(Rotation.from_euler(axes, degrees, degrees=True)))
+        return falls.fall_kind({"roll_deg": roll, "pitch_deg": pitch})
+
+    left = Rotation.from_euler("x", -30, degrees=True)
+    assert left.apply([0.0, 1.0, 0.0])[2] < 0  # the left side is down
+    nose_down = Rotation.from_euler("y", 30, degrees=True)
+    assert nose_down.apply([1.0, 0.0, 0.0])[2] < 0  # the nose is down
+    assert kind("x", -30) == "roll_left" and kind("x", 30) == "roll_right"
+    assert kind("y", 30) == "pitch_forward" and kind("y", -30) == "pitch_back"
+    assert kind("xy", [8, -9]) == "level"
+    assert kind("xy", [-25, 12]) == "roll_left" and kind("xy", [12, 25]) == "pitch_forward"
+    kinds = {"level", "roll_left", "roll_right", "pitch_forward", "pitch_back"}
+    assert set(falls.FALL_KINDS) == kinds
+
+
+def test_fall_anatomy_counts_the_falls_by_kind_and_onset():
+    """``falls.fall_anatomy`` over hand-made episodes in ``evaluate.run_episode``'s row format
+    (10 ms steps): one rolls onto its left side after an HR swing in which FL stood 2 cm above
+    the ground; one pitches forward after a stumble of its FR swing foot; one ends level (a
+    knee on a rock) in a four-foot phase; one walks to the end and is not counted."""
+    import falls  # training/falls.py
+    from scipy.spatial.transform import Rotation
+
+    def info(t, leg, swinging, degrees=(0.0, 0.0), contacts=(1, 1, 1, 1), gaps=(0, 0, 0, 0)):
+        return {
+            "time": t,
+            "swing_leg": leg,
+            "swinging": swinging,
+            "contacts": [bool(c) for c in contacts],
+            "stability_margin": 0.01,
+            "body_height": 0.12,
+            "orientation": _wxyz(Rotation.from_euler("xy", degrees, degrees=True)),
+            "foot_gaps": np.array(gaps, dtype=float),
+            "limit_activations": 0,
+            "fall_cause": "",
+        }
+
+    def episode(seed, fell, walk, fall):
+        rows = [info(k / 100, *walk) for k in range(100)]
+        rows += [info(1.0 + k / 100, walk[0], walk[1], d) for k, d in enumerate(fall, 1)]
+        return {"seed": seed, "fell": fell, "rows": rows}
+
+    roll = [(-6.0 - 4 * k, 0.0) for k in range(10)]
+    pitch = [(0.0, 6.0 + 4 * k) for k in range(10)]
+    eps = [
+        episode(3, True, ("HR", True, (0.0, 0.0), (1, 1, 1, 0), (0.02, 0, 0, 0.03)), roll),
+        episode(5, True, ("FR", True, (0.0, 0.0), (1, 1, 1, 1), (0, 0.02, 0, 0)), pitch),
+        episode(8, True, ("HL", False, (0.0, 0.0)), [(1.0, -2.0)]),
+        episode(9, False, ("HL", True, (0.0, 0.0)), roll),
+    ]
+    m = falls.fall_anatomy(eps)
+    assert m["fall_kinds"] == {
+        "level": 1,
+        "roll_left": 1,
+        "roll_right": 0,
+        "pitch_forward": 1,
+        "pitch_back": 0,
+    }
+    assert m["fall_onsets"] == {"stumble": 1, "stance_off": 1, "neither": 1}
+    assert m["fall_onset_swings"] == {"FL": 0, "FR": 1, "HL": 0, "HR": 1, "shift": 1}
+    assert [(f["seed"], f["kind"]) for f in m["per_fall"]] == [
+        (3, "roll_left"),
+        (5, "pitch_forward"),
+        (8, "level"),
+    ]
+    assert m["per_fall"][0]["stance_off"] == ["FL"] and m["per_fall"][1]["stumble"] == ["FR"]
+    assert m["per_fall"][0]["onset_t"] == pytest.approx(0.99)  # the last level step
+
+
+def test_seed_list_takes_seeds_and_ranges_and_refuses_the_rest():
+    """``evaluate.py --seeds``: seeds and inclusive ranges in the order given; a range that
+    runs backwards, a repeated seed, a negative or malformed entry are argparse errors."""
+    assert evaluate.seed_list("7,20000-20002") == [7, 20000, 20001, 20002]
+    assert evaluate.seed_list("5") == [5]
+    for bad in ("5-3", "1,1", "0-2,2", "-3", "a", "", "1,,2", "1-"):
+        with pytest.raises(argparse.ArgumentTypeError):
+            evaluate.seed_list(bad)
+
+
+def test_evaluate_tallies_the_falls_of_the_seeds_it_is_given(tmp_path):
+    """The flat policy on rocks of 4.3 cm, the seeds given as a list: ``metrics.json`` plays
+    exactly those, in that order, and each of its falls is counted once by kind and once by
+    onset, with its seed in ``per_fall``."""
+    out = tmp_path / "rocks"
+    evaluate.main(
+        [str(POLICY), "--seeds", "1000,1003-1004", "--out", str(out), "--no-gif"]
+        + ["--env-kwarg", "terrain=rough", "--env-kwarg", "terrain_difficulty=0.4"]
+    )
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["seeds"] == [1000, 1003, 1004] and m["episodes"] == 3
+    assert [e["seed"] for e in m["per_episode"]] == [1000, 1003, 1004]
+    fell = [e["seed"] for e in m["per_episode"] if e["fell"]]
+    assert 1000 in fell and m["falls"] == len(fell)
+    assert sum(m["fall_kinds"].values()) == sum(m["fall_onsets"].values()) == len(fell)
+    assert sum(m["fall_onset_swings"].values()) == len(fell)
+    assert [f["seed"] for f in m["per_fall"]] == fell
 
 
 def test_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():

@@ -13,10 +13,11 @@ negative outside the support polygon); the body height above the local ground (m
 pitch (degrees); each foot's height above the ground under it (cm, the foot's lowest point);
 how far the COM is ahead of the feet's mean (cm, ``com_lead_cm``, ``evaluate.com_lead``, in
 the CSV only); and the joints the limit task held. After a fall a line says how it began
-(:func:`fall_onset`: when the body began to tilt, and which feet stumbled on a rock's side or
-stood above the ground under them before). ``--csv FILE`` writes every step of the episode
-instead. ``--zero-actions`` and ``--constant-action A0,…,A5`` play the run's configuration
-without its policy, as in ``evaluate.py`` (RUN then needs only a ``config.yml``).
+(``training/falls.py``'s ``fall_onset``: when the body began to tilt, in which swing, and
+which feet stumbled on a rock's side or stood above the ground under them before). ``--csv
+FILE`` writes every step of the episode instead. ``--zero-actions`` and ``--constant-action
+A0,…,A5`` play the run's configuration without its policy, as in ``evaluate.py`` (RUN then
+needs only a ``config.yml``).
 """
 
 from __future__ import annotations
@@ -27,58 +28,8 @@ from pathlib import Path
 
 import evaluate
 import gymnasium as gym
-import numpy as np
 import torch
-
-
-def roll_pitch(q) -> tuple[float, float]:
-    """Roll and pitch (degrees) of the quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in q)
-    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
-    return float(np.degrees(roll)), float(np.degrees(pitch))
-
-
-#: How :func:`fall_onset` reads a fall (project choices, from the traced falls of
-#: ``docs/timed-swing-training.md``): the tilt (larger of |roll| and |pitch|, degrees) past
-#: which the body has begun to fall, the time before that onset it looks back over (s), the
-#: gap (cm) above which a swing foot in contact is on a rock's side (a stumble), and the gap
-#: (cm) above which a stance foot stands above the ground under it (off it, or on an edge).
-ONSET_TILT_DEG = 5.0
-ONSET_WINDOW_S = 0.5
-STUMBLE_GAP_CM = 1.0
-STANCE_OFF_GAP_CM = 1.5
-
-
-def fall_onset(rows: list[dict]) -> dict:
-    """How a fall began, from :func:`trace`'s rows of an episode that fell: ``onset_t``, the
-    start of the last stretch with the tilt above :data:`ONSET_TILT_DEG`; ``stumble``, the
-    legs whose swing foot touched the ground more than :data:`STUMBLE_GAP_CM` above it in the
-    :data:`ONSET_WINDOW_S` before (and at) the onset; ``stance_off``, the legs whose foot,
-    not swinging, was more than :data:`STANCE_OFF_GAP_CM` above the ground under it then: off
-    the ground, or resting on a rock's edge over lower ground (the gap is measured under the
-    foot's centre, so the two read the same)."""
-    k = len(rows) - 1
-    while k > 0 and max(abs(rows[k]["roll_deg"]), abs(rows[k]["pitch_deg"])) > ONSET_TILT_DEG:
-        k -= 1
-    t0 = rows[k]["t"]
-    stumble, off = set(), set()
-    for r in rows[: k + 1]:
-        if r["t"] < t0 - ONSET_WINDOW_S - 1e-9:
-            continue
-        for i, leg in enumerate(evaluate.LEGS):
-            gap, down = r[f"{leg}_gap_cm"], r["contacts"][i] == "1"
-            if r["swinging"] and r["leg"] == leg:
-                if down and gap > STUMBLE_GAP_CM:
-                    stumble.add(leg)
-            elif gap > STANCE_OFF_GAP_CM:
-                off.add(leg)
-    order = evaluate.LEGS.index
-    return {
-        "onset_t": t0,
-        "stumble": sorted(stumble, key=order),
-        "stance_off": sorted(off, key=order),
-    }
+from falls import ONSET_TILT_DEG, ONSET_WINDOW_S, fall_onset, trace_row
 
 
 def trace(
@@ -97,26 +48,10 @@ def trace(
     )
     rows = []
     for info in ep["rows"]:
-        roll, pitch = roll_pitch(info["orientation"])
-        rows.append(
-            {
-                "t": info["time"],
-                "leg": info["swing_leg"],
-                "swinging": bool(info["swinging"]),
-                "contacts": "".join("1" if c else "0" for c in info["contacts"]),
-                "margin_m": info["stability_margin"],
-                "height_m": info["body_height"],
-                "roll_deg": roll,
-                "pitch_deg": pitch,
-                **{
-                    f"{leg}_gap_cm": 100 * g
-                    for leg, g in zip(evaluate.LEGS, info["foot_gaps"], strict=True)
-                },
-                "com_lead_cm": 100 * evaluate.com_lead(info),
-                "limited": info["limit_activations"],
-                "fall_cause": info["fall_cause"],
-            }
-        )
+        row = trace_row(info)
+        limited, cause = row.pop("limited"), row.pop("fall_cause")
+        row.update(com_lead_cm=100 * evaluate.com_lead(info), limited=limited, fall_cause=cause)
+        rows.append(row)
     return rows, ep["fell"]
 
 
@@ -148,8 +83,9 @@ def main(argv: list[str] | None = None) -> int:
     if fell:
         o = fall_onset(rows)
         stumble, off = ",".join(o["stumble"]) or "none", ",".join(o["stance_off"]) or "none"
+        during = f"the {o['swing']} swing" if o["swing"] else "a four-foot phase"
         print(
-            f"onset {o['onset_t']:.2f} s (tilt past {ONSET_TILT_DEG:g} deg); in the "
+            f"onset {o['onset_t']:.2f} s (tilt past {ONSET_TILT_DEG:g} deg, in {during}); in the "
             f"{ONSET_WINDOW_S:g} s before it, stumbling swing foot: {stumble}; "
             f"stance foot off the ground: {off}"
         )

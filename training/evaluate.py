@@ -23,10 +23,15 @@ ahead of the feet's mean along the heading (``com_lead_median_cm``, ``com_lead_p
 first and, before a fall, the last second of each episode left out), and what the falls say
 of the fall rate (:func:`fall_statistics`): its 95 % Wilson interval, the chance that a block
 of ``GOAL_BLOCK`` episodes at that rate falls at most ``GOAL_FALLS`` times (the rough-terrain
-goal's test) and how many of the evaluation's own blocks did. Draws ``OUT/com_path.png`` (top
+goal's test) and how many of the evaluation's own blocks did; and how the falls went
+(``training/falls.py``'s ``fall_anatomy``): how many ended level (a knee on a rock), rolled
+left or right or pitched forward or back (``fall_kinds``), how many began with a stumbling
+swing foot, a stance foot above the ground under it or neither (``fall_onsets``), in which
+swing (``fall_onset_swings``), and each fall's (``per_fall``). Draws ``OUT/com_path.png`` (top
 view of the COM with the footholds, over the episode's height map on a terrain),
 ``OUT/gait.png`` (which foot is down over time) and ``OUT/speed.png``, and writes
-``OUT/episode.gif`` of the first episode.
+``OUT/episode.gif`` of the first episode. ``--seeds 20009,21000-21099`` plays those seeds
+instead of ``--episodes`` from ``--seed`` (a list and ranges, in that order).
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
 example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1 mass_matrix=substep`` to
@@ -53,6 +58,7 @@ import numpy as np
 import torch
 import train
 import yaml
+from falls import LEGS, fall_anatomy
 from scipy import stats
 from stable_baselines3.common.vec_env import VecNormalize
 
@@ -60,7 +66,6 @@ import littledog
 from littledog.sb3 import SB3CrawlVecEnv
 
 BODY_LENGTH_M = 0.30
-LEGS = ["FL", "FR", "HL", "HR"]
 
 #: The rough-terrain goal's test (README, "Rough ground"): at most ``GOAL_FALLS`` falls in
 #: ``GOAL_BLOCK`` episodes of 20 s.
@@ -268,6 +273,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         **stance_foot_off(episodes),
         **com_lead_spread(episodes),
         **fall_statistics([ep["fell"] for ep in sorted(episodes, key=lambda ep: ep["seed"])]),
+        **fall_anatomy(episodes),
         "per_episode": [
             {
                 "seed": ep["seed"],
@@ -517,6 +523,24 @@ def plots(ep, out: Path) -> None:
     plt.close(fig)
 
 
+def seed_list(text: str) -> list[int]:
+    """``--seeds``' value: comma-separated seeds and inclusive ranges ``A-B`` (non-negative,
+    each range ascending), in the order given, e.g. ``"7,20000-20002"`` → 7, 20000, 20001,
+    20002. A seed given twice, a malformed entry or an empty list is an error."""
+    seeds: list[int] = []
+    for part in text.split(","):
+        lo, sep, hi = part.strip().partition("-")
+        if not lo.isdigit() or (sep and not hi.isdigit()):
+            raise argparse.ArgumentTypeError(f"not a seed or a range A-B of seeds: {part!r}")
+        a, b = int(lo), int(hi) if sep else int(lo)
+        if b < a:
+            raise argparse.ArgumentTypeError(f"range {part!r} runs backwards")
+        seeds.extend(range(a, b + 1))
+    if len(set(seeds)) != len(seeds):
+        raise argparse.ArgumentTypeError(f"a seed appears twice in {text!r}")
+    return seeds
+
+
 def add_override_arguments(p: argparse.ArgumentParser) -> None:
     """``--env-kwarg KEY=VALUE`` (repeatable): the run's environment arguments overridden, a
     list of (KEY, VALUE) pairs for ``run_config``'s ``overrides`` (``dict(args.env_kwarg)``)."""
@@ -567,6 +591,13 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("run", type=Path)
     p.add_argument("--episodes", type=int, default=20)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--seeds",
+        type=seed_list,
+        default=None,
+        metavar="S,A-B,...",
+        help="play these seeds (a list and inclusive ranges) instead of --episodes from --seed",
+    )
     p.add_argument("--out", type=Path, default=None, help="default: RUN/eval-report")
     p.add_argument("--max-seconds", type=float, default=20.0)
     p.add_argument("--no-gif", dest="gif", action="store_false")
@@ -588,13 +619,14 @@ def main(argv: list[str] | None = None) -> int:
     env = gym.make(config["env_id"], render_mode="rgb_array", **kwargs)
     max_steps = int(round(args.max_seconds / env.unwrapped.dt))
     fixed = fixed_action_of(p, args, env)
-    seeds = [args.seed + i for i in range(args.episodes)]
+    seeds = args.seeds or [args.seed + i for i in range(args.episodes)]
     episodes = play(args.run, overrides, seeds, max_steps, fixed, args.workers, args.gif)
     result = metrics(episodes, littledog.Robot().total_mass)
     result.update(
         {
             "run": str(args.run),
-            "seed": args.seed,
+            "seed": seeds[0],
+            "seeds": seeds,
             "max_seconds": args.max_seconds,
             "env_kwargs": kwargs,
             "env_overrides": overrides,
@@ -612,7 +644,7 @@ def main(argv: list[str] | None = None) -> int:
             out / "episode.gif", np.stack(episodes[0]["frames"]), duration=1000 / fps, loop=0
         )
     for k, v in result.items():
-        if k != "per_episode":
+        if k not in ("per_episode", "per_fall", "seeds"):
             print(f"{k:36s} {v}")
     fell = [e["seed"] for e in result["per_episode"] if e["fell"]]
     print(f"{'seeds of the episodes that fell':36s} {fell or 'none'}")
