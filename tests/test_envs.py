@@ -977,6 +977,52 @@ def test_the_lowered_crawl_crosses_the_rocks_at_the_programs_speed():
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
+def test_swing_foothold_is_the_spot_each_swing_foot_lands_on():
+    """``info["swing_foothold"]`` on the rocks (the lowered crawl, zero actions, 4 s): NaN
+    after a reset, in every four-foot phase and on the step that lifts a foot (the search
+    runs at the swing's first command, the next step), one spot for the rest of the swing, and
+    each swing foot lands (in the simulation, ``info["feet"]`` at its touch-down) within 2 cm
+    of it, a foothold search radius (3 cm) apart from the next swing's; the vector env
+    reports the same spots. Without a search (the default, flat) it is NaN throughout."""
+    lowered = _env_kwargs("docs/lowered-crawl/config.yml")
+    env = CrawlEnv(**lowered)
+    _, info = env.reset(seed=21001)
+    assert info["swing_foothold"].shape == (2,) and np.isnan(info["swing_foothold"]).all()
+    trace, landed, spot, started = [info["swing_foothold"]], [], None, False
+    for _ in range(400):
+        _, _, term, _, info = env.step(np.zeros(6))
+        assert not term
+        trace.append(info["swing_foothold"])
+        here = info["swing_foothold"]
+        if info["swinging"] and not started:
+            # The step whose gait update lifts the foot: the spot is chosen at the next one.
+            assert np.isnan(here).all()
+            started = True
+        elif info["swinging"]:
+            assert np.isfinite(here).all()
+            assert spot is None or np.array_equal(spot[1], here)
+            spot = (info["swing_leg"], here.copy())
+        else:
+            assert np.isnan(here).all()
+            started = False
+            if spot is not None:
+                leg = ["FL", "FR", "HL", "HR"].index(spot[0])
+                landed.append(np.linalg.norm(info["feet"][leg][:2] - spot[1]))
+                spot = None
+    assert len(landed) >= 6 and max(landed) < 0.02, landed
+    venv = CrawlVectorEnv(num_envs=2, **lowered)
+    _, vinfo = venv.reset(seed=21001)
+    np.testing.assert_array_equal(vinfo["swing_foothold"][0], trace[0])
+    for k in range(1, 200):
+        _, _, _, _, vinfo = venv.step(np.zeros((2, 6)))
+        np.testing.assert_array_equal(vinfo["swing_foothold"][0], trace[k], f"step {k}")
+    flat = CrawlEnv()
+    flat.reset(seed=0)
+    for _ in range(100):
+        _, _, _, _, info = flat.step(np.zeros(6))
+        assert np.isnan(info["swing_foothold"]).all()
+
+
 def test_com_guard_keeps_the_com_inside_the_support_polygon():
     """With ``com_guard_margin`` = 3 cm, COM commands pushing at full speed forward, back,
     sideways and diagonally for a whole four-foot phase (0.9 s: the lift-off gate waits for a

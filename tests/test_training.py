@@ -328,6 +328,44 @@ def test_fall_anatomy_counts_the_falls_by_kind_and_onset():
     assert m["per_fall"][0]["onset_t"] == pytest.approx(0.99)  # the last level step
 
 
+def test_landing_error_measures_each_landing_against_its_foothold():
+    """``evaluate.landing_error`` on hand-made swings, the body turned 90° (heading +y): a
+    foot aimed at (1, 2) that lands at (1.003, 1.996) is 5 mm off and 4 mm short; one that
+    lands 1 mm past (1, 2) along +y is 1 mm off and −1 mm short; a swing that ends in the
+    air and one without a foothold are not counted. Median, 90th percentile (linear, 4.6 mm)
+    and median shortfall follow; with no foothold anywhere all three are ``None``."""
+    turned = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]
+    nan = np.array([np.nan, np.nan])
+
+    def swing(aim, land, down=True):
+        feet = np.zeros((4, 3))
+        feet[3, :2] = land
+        during = {"swinging": True, "swing_leg": "HR", "swing_foothold": np.array(aim)}
+        after = {
+            "swinging": False,
+            "swing_leg": "FR",
+            "swing_foothold": nan,
+            "contacts": [True, True, True, down],
+            "feet": feet,
+            "orientation": turned,
+        }
+        return [during, after]
+
+    rows = (
+        swing([1.0, 2.0], [1.003, 1.996])
+        + swing([1.0, 2.0], [1.0, 2.001])
+        + swing([1.0, 2.0], [1.05, 2.0], down=False)
+        + swing(nan, [1.05, 2.0])
+    )
+    m = evaluate.landing_error([{"rows": rows}])
+    assert m["landing_swings"] == 2
+    assert m["landing_error_median_mm"] == pytest.approx(3.0)
+    assert m["landing_error_p90_mm"] == pytest.approx(4.6)
+    assert m["landing_short_median_mm"] == pytest.approx(1.5)
+    none = evaluate.landing_error([{"rows": swing(nan, [1.0, 2.0])}])
+    assert none["landing_swings"] == 0 and none["landing_error_median_mm"] is None
+
+
 def test_seed_list_takes_seeds_and_ranges_and_refuses_the_rest():
     """``evaluate.py --seeds``: seeds and inclusive ranges in the order given; a range that
     runs backwards, a repeated seed, a negative or malformed entry are argparse errors."""

@@ -4,34 +4,35 @@ Usage::
 
     python training/evaluate.py runs/NAME --episodes 20 --seed 0 --out out/eval
 
-RUN is a ``training/train.py`` run (stable-baselines3) or a ``training/rllib_train.py`` run
-(Ray RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's
-environment for at most 20 s each (``--max-seconds``), and reports, printed and in
-``OUT/metrics.json``: episodes, falls (and how many of each ``info["fall_cause"]``), mean
-forward speed (cm/s and body lengths per second; body length 0.30 m), distance, duty factor,
-stride frequency, mean and minimum stability margin, swing-foot clearance (mean and 90th
-percentile) and the fraction of swing steps whose foot is on the ground, cost of transport
-(mechanical work Σ|τ·q̇| dt over m·g·distance), joint-limit activations, contact changes
-(touch-downs and lift-offs per foot per second), stance slide (horizontal travel of the feet
-while on the ground, per foot per metre of body travel), the touch-down slide (how far a foot
-slides in the 0.2 s after it lands, median and 90th percentile), the mean change of the
-action from one step to the next, and where the crawl's time and distance go: the share of
-the time spent, and of the forward distance made, in four-foot phases, front-foot swings and
-hind-foot swings (``phase_time_share``, ``phase_advance_share``), how often a front or a hind
-swing stands on two feet instead of three (``stance_foot_off_share``), how far the COM walks
-ahead of the feet's mean along the heading (``com_lead_median_cm``, ``com_lead_p99_cm``, the
-first and, before a fall, the last second of each episode left out), and what the falls say
-of the fall rate (:func:`fall_statistics`): its 95 % Wilson interval, the chance that a block
-of ``GOAL_BLOCK`` episodes at that rate falls at most ``GOAL_FALLS`` times (the rough-terrain
-goal's test) and how many of the evaluation's own blocks did; and how the falls went
-(``training/falls.py``'s ``fall_anatomy``): how many ended level (a knee on a rock), rolled
-left or right or pitched forward or back (``fall_kinds``), how many began with a stumbling
-swing foot, a stance foot above the ground under it or neither (``fall_onsets``), in which
-swing (``fall_onset_swings``), and each fall's (``per_fall``). Draws ``OUT/com_path.png`` (top
-view of the COM with the footholds, over the episode's height map on a terrain),
-``OUT/gait.png`` (which foot is down over time) and ``OUT/speed.png``, and writes
-``OUT/episode.gif`` of the first episode. ``--seeds 20009,21000-21099`` plays those seeds
-instead of ``--episodes`` from ``--seed`` (a list and ranges, in that order).
+RUN is a ``training/train.py`` run (stable-baselines3) or a ``training/rllib_train.py`` run (Ray
+RLlib). Runs ``--episodes`` deterministic episodes (seeds S, S+1, …) of the run's environment for at
+most 20 s each (``--max-seconds``), and reports, printed and in ``OUT/metrics.json``: episodes,
+falls (and how many of each ``info["fall_cause"]``), mean forward speed (cm/s and body lengths per
+second; body length 0.30 m), distance, duty factor, stride frequency, mean and minimum stability
+margin, swing-foot clearance (mean and 90th percentile) and the fraction of swing steps whose foot
+is on the ground, cost of transport (mechanical work Σ|τ·q̇| dt over m·g·distance), joint-limit
+activations, contact changes (touch-downs and lift-offs per foot per second), stance slide
+(horizontal travel of the feet while on the ground, per foot per metre of body travel), the
+touch-down slide (how far a foot slides in the 0.2 s after it lands, median and 90th percentile),
+where the swing feet land against the footholds the foothold search chose for them
+(``landing_error_median_mm``, ``landing_error_p90_mm``, and how far short along the heading,
+``landing_short_median_mm``), the mean change of the action from one step to the next, and where the
+crawl's time and distance go: the share of the time spent, and of the forward distance made, in
+four-foot phases, front-foot swings and hind-foot swings (``phase_time_share``,
+``phase_advance_share``), how often a front or a hind swing stands on two feet instead of three
+(``stance_foot_off_share``), how far the COM walks ahead of the feet's mean along the heading
+(``com_lead_median_cm``, ``com_lead_p99_cm``, the first and, before a fall, the last second of each
+episode left out), and what the falls say of the fall rate (:func:`fall_statistics`): its 95 %
+Wilson interval, the chance that a block of ``GOAL_BLOCK`` episodes at that rate falls at most
+``GOAL_FALLS`` times (the rough-terrain goal's test) and how many of the evaluation's own blocks
+did; and how the falls went (``training/falls.py``'s ``fall_anatomy``): how many ended level (a knee
+on a rock), rolled left or right or pitched forward or back (``fall_kinds``), how many began with a
+stumbling swing foot, a stance foot above the ground under it or neither (``fall_onsets``), in which
+swing (``fall_onset_swings``), and each fall's (``per_fall``). Draws ``OUT/com_path.png`` (top view
+of the COM with the footholds, over the episode's height map on a terrain), ``OUT/gait.png`` (which
+foot is down over time) and ``OUT/speed.png``, and writes ``OUT/episode.gif`` of the first episode.
+``--seeds 20009,21000-21099`` plays those seeds instead of ``--episodes`` from ``--seed`` (a list
+and ranges, in that order).
 
 ``--env-kwarg KEY=VALUE`` overrides an environment argument of the run's configuration (for
 example ``physics_dt=0.001 solver_iterations=4 pgs_iterations=1 mass_matrix=substep`` to
@@ -269,6 +270,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         "mean_action_change": float(np.mean(jumps)),
         **swing_clearance(episodes),
         **touchdown_slide(episodes),
+        **landing_error(episodes),
         **gait_phases(episodes),
         **stance_foot_off(episodes),
         **com_lead_spread(episodes),
@@ -361,10 +363,16 @@ def swing_clearance(episodes) -> dict:
 def com_lead(info) -> float:
     """How far the COM is ahead of the mean of the four feet along the body's heading, m (what
     the environment's ``com_speed_lead`` limits), from a step's ``info``."""
+    way = np.asarray(info["com_position"][:2]) - np.mean(np.asarray(info["feet"])[:, :2], axis=0)
+    return float(np.dot(way, heading(info)))
+
+
+def heading(info) -> np.ndarray:
+    """The body's heading in the ground plane (a unit x, y vector), from the yaw of a step's
+    ``info["orientation"]`` (w, x, y, z)."""
     w, x, y, z = (float(v) for v in info["orientation"])
     yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    way = np.asarray(info["com_position"][:2]) - np.mean(np.asarray(info["feet"])[:, :2], axis=0)
-    return float(way[0] * np.cos(yaw) + way[1] * np.sin(yaw))
+    return np.array([np.cos(yaw), np.sin(yaw)])
 
 
 #: The steps :func:`com_lead_spread` leaves out at an episode's start (the crawl's first shift
@@ -461,6 +469,42 @@ def touchdown_slide(episodes) -> dict:
     return {
         "touchdown_slide_m": float(np.median(slides)),
         "touchdown_slide_p90_m": float(np.percentile(slides, 90)),
+    }
+
+
+def landing_error(episodes) -> dict:
+    """Where the swing feet land against the footholds they aimed at (``info["swing_foothold"]``,
+    chosen by the foothold search): over every swing that ended with its foot on the ground,
+    the horizontal distance from the foothold to the landed foot's centre (median and 90th
+    percentile, mm) and the median shortfall along the body's heading (mm, positive where the
+    foot landed short of it, behind it); ``None`` for all three, and 0 swings, where no swing
+    had a foothold (no search, or the flat board)."""
+    errors, short = [], []
+    for ep in episodes:
+        rows = ep["rows"]
+        for k in range(1, len(rows)):
+            before, after = rows[k - 1], rows[k]
+            if not before["swinging"] or after["swinging"]:
+                continue
+            i = LEGS.index(before["swing_leg"])
+            aim = np.asarray(before["swing_foothold"], dtype=float)
+            if not after["contacts"][i] or not np.all(np.isfinite(aim)):
+                continue
+            d = np.asarray(after["feet"][i][:2], dtype=float) - aim
+            errors.append(float(np.linalg.norm(d)))
+            short.append(-float(np.dot(d, heading(after))))
+    if not errors:
+        return {
+            "landing_swings": 0,
+            "landing_error_median_mm": None,
+            "landing_error_p90_mm": None,
+            "landing_short_median_mm": None,
+        }
+    return {
+        "landing_swings": len(errors),
+        "landing_error_median_mm": 1000 * float(np.median(errors)),
+        "landing_error_p90_mm": 1000 * float(np.percentile(errors, 90)),
+        "landing_short_median_mm": 1000 * float(np.median(short)),
     }
 
 

@@ -250,6 +250,13 @@ class CrawlEnv(gym.Env):
     | ``limit_activations`` | int | joints whose position-limit task was active this step |
     | ``diverged`` | bool | the simulation blew up (the episode ends) |
     | ``fall_cause`` | str | why the episode ended (Episode End), else ``""`` |
+    | ``swing_foothold`` | ndarray (2,) float64 | the swing's foothold (x, y, m), else NaN |
+
+    ``swing_foothold`` is the ground spot the swing foot aims at, chosen by the foothold
+    search (``foothold_search`` on a terrain) at the swing's first command; NaN without a
+    search, in a four-foot phase, on the step that lifts the foot (``swinging`` turns true
+    before that command), and from the step the swing ends (whose ``feet`` are where it
+    landed).
 
     ## Starting State
     The home standing pose plus uniform noise of ±``reset_noise_scale`` rad on every joint,

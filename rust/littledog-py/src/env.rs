@@ -51,6 +51,7 @@ struct InfoArrays<'py> {
     com: Bound<'py, PyArray1<f64>>,
     contacts: Bound<'py, PyArray1<bool>>,
     feet: Bound<'py, PyArray2<f64>>,
+    foothold: Bound<'py, PyArray1<f64>>,
 }
 
 impl<'py> InfoArrays<'py> {
@@ -59,6 +60,7 @@ impl<'py> InfoArrays<'py> {
             com: PyArray1::zeros(py, 3, false),
             contacts: PyArray1::from_slice(py, &[false; 4]),
             feet: PyArray2::zeros(py, [4, 3], false),
+            foothold: PyArray1::zeros(py, 2, false),
         }
     }
 }
@@ -321,7 +323,7 @@ impl PyCrawlEnv {
     fn fill_info(&self, d: &Bound<'_, PyDict>, arrays: InfoArrays<'_>) -> PyResult<()> {
         let py = d.py();
         let i = self.inner.info();
-        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause] =
+        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold] =
             &info_keys(py).facts;
         d.set_item(swing_leg, leg_name(py, i.swing_leg))?;
         d.set_item(swinging, i.swinging)?;
@@ -345,10 +347,13 @@ impl PyCrawlEnv {
             for (row, foot) in p.chunks_exact_mut(3).zip(&i.feet) {
                 row.copy_from_slice(foot.as_slice());
             }
+            let h = arrays.foothold.as_slice_mut().expect("contiguous");
+            h.copy_from_slice(&foothold_xy(i.swing_foothold));
         }
         d.set_item(com, arrays.com)?;
         d.set_item(contacts, arrays.contacts)?;
         d.set_item(feet, arrays.feet)?;
+        d.set_item(foothold, arrays.foothold)?;
         Ok(())
     }
 
@@ -511,7 +516,7 @@ fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
     let py = d.py();
     let n = infos.len();
     let reals = |f: fn(&StepInfo) -> f64| PyArray1::from_vec(py, infos.iter().map(f).collect());
-    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause] =
+    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold] =
         StepInfo::NAMES;
     let legs: Vec<&str> = infos.iter().map(|i| i.swing_leg.name()).collect();
     d.set_item(swing_leg, legs)?;
@@ -542,7 +547,17 @@ fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
     d.set_item(diverged, flags(py, &dv))?;
     let causes: Vec<&str> = infos.iter().map(|i| fall_name(i.fall_cause)).collect();
     d.set_item(fall_cause, causes)?;
+    let h: Vec<f64> = infos
+        .iter()
+        .flat_map(|i| foothold_xy(i.swing_foothold))
+        .collect();
+    d.set_item(foothold, PyArray1::from_vec(py, h).reshape([n, 2])?)?;
     Ok(())
+}
+
+/// `info["swing_foothold"]`: the foothold's x, y, or NaN, NaN without one.
+fn foothold_xy(foothold: Option<nalgebra::Vector2<f64>>) -> [f64; 2] {
+    foothold.map_or([f64::NAN; 2], |h| [h.x, h.y])
 }
 
 /// `info["fall_cause"]`: the cause's name, or "" while the episode goes on.

@@ -345,6 +345,7 @@ impl CrawlEnv {
             limit_activations: last.map_or(0, |o| o.limit_activations),
             diverged: last.is_some_and(|o| o.diverged),
             fall_cause: last.and_then(|o| o.fall),
+            swing_foothold: self.swing_foothold,
         }
     }
 

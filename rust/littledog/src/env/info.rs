@@ -2,7 +2,7 @@
 //! `info`): the gait's phase and the body's whereabouts, read from the environment's current
 //! state. The single environment and the batch report the same [`StepInfo`].
 
-use nalgebra::Vector3;
+use nalgebra::{Vector2, Vector3};
 
 use crate::cases::FallCause;
 use crate::model::{Leg, NUM_LEGS};
@@ -36,6 +36,11 @@ pub struct StepInfo {
     pub diverged: bool,
     /// Why the last step ended the episode (`None` while it goes on, and after a reset).
     pub fall_cause: Option<FallCause>,
+    /// The ground spot (world x, y, m) the swing foot aims at, chosen by the foothold search
+    /// (`GaitOptions::foothold_search`, on a terrain) at the swing's first command, the step
+    /// after the one whose gait update lifted the foot; `None` without a search, in a
+    /// four-foot phase, on that first step, and from the step the swing ends.
+    pub swing_foothold: Option<Vector2<f64>>,
 }
 
 impl Default for StepInfo {
@@ -54,6 +59,7 @@ impl Default for StepInfo {
             limit_activations: 0,
             diverged: false,
             fall_cause: None,
+            swing_foothold: None,
         }
     }
 }
@@ -61,7 +67,7 @@ impl Default for StepInfo {
 impl StepInfo {
     /// The keys of the Python `info` dict these fields fill (`com_position`'s x is also given
     /// as `x_position`, as Gymnasium's MuJoCo environments do).
-    pub const NAMES: [&'static str; 14] = [
+    pub const NAMES: [&'static str; 15] = [
         "swing_leg",
         "swinging",
         "phase_progress",
@@ -76,5 +82,6 @@ impl StepInfo {
         "limit_activations",
         "diverged",
         "fall_cause",
+        "swing_foothold",
     ];
 }
