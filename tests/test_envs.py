@@ -977,6 +977,32 @@ def test_the_lowered_crawl_crosses_the_rocks_at_the_programs_speed():
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
+def test_swing_widening_lands_the_feet_wider_by_that_much():
+    """``swing_widening``: the lowered crawl on the flat ground, 6 s of zero actions, with
+    its footholds 1 cm wider on each side lands its swing feet (their simulated positions at
+    touch-down, ``info["feet"]``, from the COM across the heading) 0.7–1.3 cm further out
+    than without, on the left and on the right; both walk without a fall."""
+    lowered = {**_env_kwargs("docs/lowered-crawl/config.yml"), "terrain": "flat"}
+
+    def landings(**kwargs):
+        env = CrawlEnv(**lowered, **kwargs)
+        _, info = env.reset(seed=0)
+        out = {"left": [], "right": []}
+        for _ in range(600):
+            was, leg = info["swinging"], info["swing_leg"]
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            if was and not info["swinging"]:
+                i = ["FL", "FR", "HL", "HR"].index(leg)
+                side = info["feet"][i][1] - info["com_position"][1]
+                out["left" if i % 2 == 0 else "right"].append(abs(side))
+        return {k: np.mean(v[2:]) for k, v in out.items()}
+
+    narrow, wide = landings(), landings(swing_widening=0.01)
+    for side in ("left", "right"):
+        assert 0.007 < wide[side] - narrow[side] < 0.013, (side, narrow, wide)
+
+
 def test_swing_foothold_is_the_spot_each_swing_foot_lands_on():
     """``info["swing_foothold"]`` on the rocks (the lowered crawl, zero actions, 4 s): NaN
     after a reset, in every four-foot phase and on the step that lifts a foot (the search
@@ -1205,6 +1231,10 @@ def test_step_before_reset_and_after_close():
         ({"foothold_search": -0.01, "swing_stride": 0.1}, "foothold_search"),
         ({"foothold_search": 0.2, "swing_stride": 0.1}, "foothold_search"),
         ({"foothold_search": float("nan"), "swing_stride": 0.1}, "foothold_search"),
+        ({"swing_widening": 0.01}, "swing_widening"),
+        ({"swing_widening": -0.01, "swing_stride": 0.1}, "swing_widening"),
+        ({"swing_widening": 0.06, "swing_stride": 0.1}, "swing_widening"),
+        ({"swing_widening": float("nan"), "swing_stride": 0.1}, "swing_widening"),
         ({"swing_touchdown_speed": -0.1}, "swing_touchdown_speed"),
         ({"swing_touchdown_speed": float("nan")}, "swing_touchdown_speed"),
         ({"com_velocity_scale": (0.1, 0.1)}, "com_velocity_scale"),

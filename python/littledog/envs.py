@@ -132,6 +132,10 @@ class CrawlEnv(gym.Env):
     the swing's start its target moves to the nearest spot within r that is level over the
     foot's patch (±1.5 cm, within 3 mm), and after the lift-off the foot rises until it is
     1.5 cm above the highest ground between it and the target before it heads there.
+    With ``swing_widening`` = w (m, in [0, 0.05]) as well as ``swing_stride``, the reference
+    swing's targets lie w outside the nominal footholds on each side (the ``swing_reach`` box
+    stays about the nominal ones): a wider stance, whose hind swings stand on a wider
+    triangle.
     With ``com_centering=True`` the COM actions add to a reference COM shift towards the
     centroid of the support the COM guard watches (at 0.5 /s of the way, at most 3 cm/s), so
     that zero actions move the COM into each coming triangle without waiting for the guard.
@@ -304,6 +308,7 @@ class CrawlEnv(gym.Env):
     | ``swing_reach`` | None | (forward, sideways) half-sizes (m) of the swing foot's box |
     | ``swing_stride`` | None | stride (m) of a reference swing the swing actions add to |
     | ``foothold_search`` | None | radius (m) in which the reference swing seeks level ground |
+    | ``swing_widening`` | None | the reference swing's targets this much (m) wider each side |
     | ``com_centering`` | False | a reference COM shift towards the guarded support's centroid |
     | ``swing_duration`` | None | duration (s) of a timed reference swing (with ``swing_stride``) |
     | ``shift_duration`` | 0.1 | the least a four-foot phase lasts (s) |
@@ -432,6 +437,7 @@ class CrawlEnv(gym.Env):
         swing_reach: tuple[float, float] | None = _D["swing_reach"],
         swing_stride: float | None = _D["swing_stride"],
         foothold_search: float | None = _D["foothold_search"],
+        swing_widening: float | None = _D["swing_widening"],
         com_centering: bool = _D["com_centering"],
         swing_duration: float | None = _D["swing_duration"],
         shift_duration: float = _D["shift_duration"],

@@ -157,10 +157,11 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The gait options whose Python name is the core's without its `gait.` prefix.
-const SAME_NAME_IN_GAIT: [&str; 10] = [
+const SAME_NAME_IN_GAIT: [&str; 11] = [
     "gait.swing_reach",
     "gait.swing_stride",
     "gait.foothold_search",
+    "gait.swing_widening",
     "gait.swing_duration",
     "gait.com_height",
     "gait.stance_placing",
@@ -292,6 +293,7 @@ impl EnvArgs {
                     "com_centering" => o.gait.com_centering = flag(name, &v)?,
                     "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
                     "foothold_search" => o.gait.foothold_search = optional_real(name, &v)?,
+                    "swing_widening" => o.gait.swing_widening = optional_real(name, &v)?,
                     "swing_duration" => o.gait.swing_duration = optional_real(name, &v)?,
                     "shift_duration" => o.gait.shift_s = real(name, &v)?,
                     "com_height" => o.gait.com_height = optional_real(name, &v)?,
@@ -408,6 +410,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("com_centering", o.gait.com_centering)?;
     d.set_item("swing_stride", o.gait.swing_stride)?;
     d.set_item("foothold_search", o.gait.foothold_search)?;
+    d.set_item("swing_widening", o.gait.swing_widening)?;
     d.set_item("swing_duration", o.gait.swing_duration)?;
     d.set_item("shift_duration", o.gait.shift_s)?;
     d.set_item("com_height", o.gait.com_height)?;

@@ -17,6 +17,7 @@ use super::com_height::reference_height_velocity;
 use super::foothold::{
     clamp_to_reach, lowest_ground_under, nominal_footholds, path_clearance_height,
     reference_com_velocity, reference_swing_velocity, reference_target, select_foothold,
+    widened_foothold,
 };
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
@@ -686,9 +687,13 @@ impl CrawlEnv {
             let mut v = heading * scaled(&a[3..6], &sc.swing_velocity);
             let leg = self.gait.leg().index();
             if let Some(stride) = self.options.gait.swing_stride {
-                let nominal = &self.nominal_footholds[leg];
+                let nominal = match self.options.gait.swing_widening {
+                    // The reference footholds wider (`GaitOptions::swing_widening`).
+                    Some(w) => widened_foothold(&self.nominal_footholds[leg], w),
+                    None => self.nominal_footholds[leg],
+                };
                 let lifted = self.gait.elapsed() >= self.options.gait.min_swing_s;
-                let mut target = reference_target(&s.com, &heading, nominal, stride);
+                let mut target = reference_target(&s.com, &heading, &nominal, stride);
                 let r = self.model.foot_radius;
                 let map = self.sim.terrain();
                 let search = self.options.gait.foothold_search.zip(map);

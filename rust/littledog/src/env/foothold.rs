@@ -29,6 +29,12 @@ pub fn nominal_footholds(model: &Model) -> [Vector2<f64>; NUM_LEGS] {
     std::array::from_fn(|i| (kin.feet[i] - kin.com).xy())
 }
 
+/// `nominal` (a nominal foothold, body frame: x forward, y left) moved `widening` m outwards,
+/// away from the body's midline: to the left for a left foot, to the right for a right one.
+pub fn widened_foothold(nominal: &Vector2<f64>, widening: f64) -> Vector2<f64> {
+    Vector2::new(nominal.x, nominal.y + nominal.y.signum() * widening)
+}
+
 /// Keeps the swing target's ground position within `reach` = (forward, sideways) half-sizes
 /// of the box about `nominal` (heading frame, relative to `com`), and removes the part of the
 /// swing velocity that would carry it further out along a side it is on. The height and the
@@ -268,6 +274,19 @@ mod tests {
         assert!((n[0].x - n[1].x).abs() < 1e-12 && (n[0].y + n[1].y).abs() < 1e-12);
         assert!((n[2].x - n[3].x).abs() < 1e-12 && (n[2].y + n[3].y).abs() < 1e-12);
         assert!(n[0].x > 0.03 && n[2].x < -0.03 && n[0].y > 0.03);
+    }
+
+    #[test]
+    fn widening_moves_each_foothold_out_from_the_midline_and_nowhere_else() {
+        let n = nominal_footholds(&Model::littledog());
+        let w = widened_foothold(&n[0], 0.01);
+        assert!((w.x - n[0].x).abs() < 1e-15 && (w.y - (n[0].y + 0.01)).abs() < 1e-15);
+        let w = widened_foothold(&n[3], 0.01);
+        assert!((w.x - n[3].x).abs() < 1e-15 && (w.y - (n[3].y - 0.01)).abs() < 1e-15);
+        // The left and right footholds stay mirror images; no widening leaves them as they are.
+        let (l, r) = (widened_foothold(&n[2], 0.02), widened_foothold(&n[3], 0.02));
+        assert!((l.y + r.y).abs() < 1e-12 && l.y - r.y > n[2].y - n[3].y + 0.04 - 1e-12);
+        assert_eq!(widened_foothold(&n[1], 0.0), n[1]);
     }
 
     #[test]

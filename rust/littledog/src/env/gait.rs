@@ -138,6 +138,14 @@ pub struct GaitOptions {
     /// the reference crawl fell on the rough board at difficulty 0.4 with feet sliding off the
     /// rocks' edges they had landed on.
     pub foothold_search: Option<f64>,
+    /// The reference swing's targets this far (m) outside the home pose's footholds on each
+    /// side, away from the body's midline ([`super::foothold::widened_foothold`]); the
+    /// `swing_reach` box stays about the home pose's. Needs `swing_stride`. Default `None`
+    /// (the home pose's width). Project choice for rough ground: two thirds of the lowered
+    /// crawl's falls began in a hind swing, and most of those rolled over the stance side of
+    /// the narrow triangle a hind swing stands on; 1 cm wider, its falls over 800 unseen
+    /// episodes at difficulty 0.4 came down from 67 to 38 (`docs/timed-swing-training.md`).
+    pub swing_widening: Option<f64>,
     /// A reference COM shift that the COM action adds to
     /// ([`super::foothold::reference_com_velocity`]): towards the centroid of the support the
     /// COM guard watches (the coming triangle in a shift, with `com_guard_next`), so that
@@ -238,6 +246,7 @@ impl Default for GaitOptions {
             swing_reach: None,
             swing_stride: None,
             foothold_search: None,
+            swing_widening: None,
             com_centering: false,
             swing_duration: None,
             com_height: None,
@@ -290,6 +299,7 @@ impl GaitOptions {
             ("gait.com_margin", self.com_margin, 0.0, 0.1, "m"),
             ("gait.swing_stride", self.swing_stride, 0.0, 0.2, "m"),
             ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
+            ("gait.swing_widening", self.swing_widening, 0.0, 0.05, "m"),
             ("gait.com_height", self.com_height, 0.05, 0.2, "m"),
             ("gait.com_speed", self.com_speed, 0.0, 0.15, "m/s"),
             ("gait.com_speed_lead", self.com_speed_lead, 0.0, 0.1, "m"),
@@ -349,6 +359,12 @@ impl GaitOptions {
         if self.foothold_search.is_some() && self.swing_stride.is_none() {
             return Err(Error::invalid(
                 "gait.foothold_search",
+                "needs swing_stride (it moves the reference swing's target)",
+            ));
+        }
+        if self.swing_widening.is_some() && self.swing_stride.is_none() {
+            return Err(Error::invalid(
+                "gait.swing_widening",
                 "needs swing_stride (it moves the reference swing's target)",
             ));
         }
