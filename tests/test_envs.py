@@ -977,6 +977,20 @@ def test_the_lowered_crawl_crosses_the_rocks_at_the_programs_speed():
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
+def test_the_wide_crawl_is_the_lowered_crawl_wider_and_crosses_the_rocks():
+    """``docs/wide-crawl/config.yml`` is the lowered crawl's configuration with
+    ``swing_widening`` 0.01 and nothing else changed; zero actions, 20 s on the rocks at
+    difficulty 0.4 on the first seeds of a block it was not chosen on, it does not fall and
+    makes the program's 7.2 cm/s (measured 7.35–7.65 cm/s; over 400 episodes on seeds
+    23000–23399, 23 falls at 7.47 cm/s)."""
+    wide = _env_kwargs("docs/wide-crawl/config.yml")
+    lowered = _env_kwargs("docs/lowered-crawl/config.yml")
+    assert wide == {**lowered, "swing_widening": 0.01}
+    for seed in range(24000, 24003):
+        _, whole, fell = _zero_action_walk(wide, seed)
+        assert not fell and whole / 20.0 > 0.072, (seed, whole)
+
+
 def test_swing_widening_lands_the_feet_wider_by_that_much():
     """``swing_widening``: the lowered crawl on the flat ground, 6 s of zero actions, with
     its footholds 1 cm wider on each side lands its swing feet (their simulated positions at
