@@ -1018,32 +1018,37 @@ def test_swing_widening_lands_the_feet_wider_by_that_much():
 
 
 def test_swing_foothold_is_the_spot_each_swing_foot_lands_on():
-    """``info["swing_foothold"]`` on the rocks (the lowered crawl, zero actions, 4 s): NaN
-    after a reset, in every four-foot phase and on the step that lifts a foot (the search
-    runs at the swing's first command, the next step), one spot for the rest of the swing, and
-    each swing foot lands (in the simulation, ``info["feet"]`` at its touch-down) within 2 cm
-    of it, a foothold search radius (3 cm) apart from the next swing's; the vector env
-    reports the same spots. Without a search (the default, flat) it is NaN throughout."""
+    """``info["swing_foothold"]`` on the rocks (the lowered crawl, zero actions, 4 s): none
+    (``swing_foothold_chosen`` false, the spot zeros) after a reset, in every four-foot phase
+    and on the step that lifts a foot (the search runs at the swing's first command, the next
+    step); one spot for the rest of the swing, and each swing foot lands (in the simulation,
+    ``info["feet"]`` at its touch-down) within 2 cm of it; the vector env reports the same
+    spots. Without a search (the default, flat) there is none throughout."""
     lowered = _env_kwargs("docs/lowered-crawl/config.yml")
     env = CrawlEnv(**lowered)
     _, info = env.reset(seed=21001)
-    assert info["swing_foothold"].shape == (2,) and np.isnan(info["swing_foothold"]).all()
-    trace, landed, spot, started = [info["swing_foothold"]], [], None, False
+    assert info["swing_foothold"].shape == (2,) and info["swing_foothold"].dtype == np.float64
+
+    def none(info):
+        return not info["swing_foothold_chosen"] and not info["swing_foothold"].any()
+
+    assert none(info)
+    trace, landed, spot, started = [info], [], None, False
     for _ in range(400):
         _, _, term, _, info = env.step(np.zeros(6))
         assert not term
-        trace.append(info["swing_foothold"])
+        trace.append(info)
         here = info["swing_foothold"]
         if info["swinging"] and not started:
             # The step whose gait update lifts the foot: the spot is chosen at the next one.
-            assert np.isnan(here).all()
+            assert none(info)
             started = True
         elif info["swinging"]:
-            assert np.isfinite(here).all()
+            assert info["swing_foothold_chosen"] and np.isfinite(here).all()
             assert spot is None or np.array_equal(spot[1], here)
             spot = (info["swing_leg"], here.copy())
         else:
-            assert np.isnan(here).all()
+            assert none(info)
             started = False
             if spot is not None:
                 leg = ["FL", "FR", "HL", "HR"].index(spot[0])
@@ -1052,15 +1057,16 @@ def test_swing_foothold_is_the_spot_each_swing_foot_lands_on():
     assert len(landed) >= 6 and max(landed) < 0.02, landed
     venv = CrawlVectorEnv(num_envs=2, **lowered)
     _, vinfo = venv.reset(seed=21001)
-    np.testing.assert_array_equal(vinfo["swing_foothold"][0], trace[0])
-    for k in range(1, 200):
-        _, _, _, _, vinfo = venv.step(np.zeros((2, 6)))
-        np.testing.assert_array_equal(vinfo["swing_foothold"][0], trace[k], f"step {k}")
+    for k in range(200):
+        if k:
+            _, _, _, _, vinfo = venv.step(np.zeros((2, 6)))
+        for key in ("swing_foothold", "swing_foothold_chosen"):
+            np.testing.assert_array_equal(vinfo[key][0], trace[k][key], f"step {k} {key}")
     flat = CrawlEnv()
     flat.reset(seed=0)
     for _ in range(100):
         _, _, _, _, info = flat.step(np.zeros(6))
-        assert np.isnan(info["swing_foothold"]).all()
+        assert none(info)
 
 
 def test_com_guard_keeps_the_com_inside_the_support_polygon():

@@ -333,18 +333,26 @@ def test_landing_error_measures_each_landing_against_its_foothold():
     foot aimed at (1, 2) that lands at (1.003, 1.996) is 5 mm off and 4 mm short; one that
     lands 1 mm past (1, 2) along +y is 1 mm off and −1 mm short; a swing that ends in the
     air and one without a foothold are not counted. Median, 90th percentile (linear, 4.6 mm)
-    and median shortfall follow; with no foothold anywhere all three are ``None``."""
+    and median shortfall follow; with no foothold anywhere (``swing_foothold_chosen`` false)
+    all three are ``None``."""
     turned = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]
     nan = np.array([np.nan, np.nan])
 
     def swing(aim, land, down=True):
         feet = np.zeros((4, 3))
         feet[3, :2] = land
-        during = {"swinging": True, "swing_leg": "HR", "swing_foothold": np.array(aim)}
+        chosen = bool(np.isfinite(aim).all())
+        during = {
+            "swinging": True,
+            "swing_leg": "HR",
+            "swing_foothold": np.nan_to_num(np.array(aim)),
+            "swing_foothold_chosen": chosen,
+        }
         after = {
             "swinging": False,
             "swing_leg": "FR",
-            "swing_foothold": nan,
+            "swing_foothold": np.zeros(2),
+            "swing_foothold_chosen": False,
             "contacts": [True, True, True, down],
             "feet": feet,
             "orientation": turned,

@@ -488,7 +488,7 @@ def landing_error(episodes) -> dict:
                 continue
             i = LEGS.index(before["swing_leg"])
             aim = np.asarray(before["swing_foothold"], dtype=float)
-            if not after["contacts"][i] or not np.all(np.isfinite(aim)):
+            if not after["contacts"][i] or not before["swing_foothold_chosen"]:
                 continue
             d = np.asarray(after["feet"][i][:2], dtype=float) - aim
             errors.append(float(np.linalg.norm(d)))

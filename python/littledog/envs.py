@@ -254,13 +254,14 @@ class CrawlEnv(gym.Env):
     | ``limit_activations`` | int | joints whose position-limit task was active this step |
     | ``diverged`` | bool | the simulation blew up (the episode ends) |
     | ``fall_cause`` | str | why the episode ended (Episode End), else ``""`` |
-    | ``swing_foothold`` | ndarray (2,) float64 | the swing's foothold (x, y, m), else NaN |
+    | ``swing_foothold`` | ndarray (2,) float64 | the swing's chosen foothold (x, y, m), else 0 |
+    | ``swing_foothold_chosen`` | bool | ``swing_foothold`` holds a foothold |
 
     ``swing_foothold`` is the ground spot the swing foot aims at, chosen by the foothold
-    search (``foothold_search`` on a terrain) at the swing's first command; NaN without a
-    search, in a four-foot phase, on the step that lifts the foot (``swinging`` turns true
-    before that command), and from the step the swing ends (whose ``feet`` are where it
-    landed).
+    search (``foothold_search`` on a terrain) at the swing's first command; where there is
+    none it is (0, 0) and ``swing_foothold_chosen`` is false: without a search, in a four-foot
+    phase, on the step that lifts the foot (``swinging`` turns true before that command), and
+    from the step the swing ends (whose ``feet`` are where it landed).
 
     ## Starting State
     The home standing pose plus uniform noise of ±``reset_noise_scale`` rad on every joint,

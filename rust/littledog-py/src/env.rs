@@ -323,7 +323,7 @@ impl PyCrawlEnv {
     fn fill_info(&self, d: &Bound<'_, PyDict>, arrays: InfoArrays<'_>) -> PyResult<()> {
         let py = d.py();
         let i = self.inner.info();
-        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold] =
+        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold, chosen] =
             &info_keys(py).facts;
         d.set_item(swing_leg, leg_name(py, i.swing_leg))?;
         d.set_item(swinging, i.swinging)?;
@@ -336,6 +336,7 @@ impl PyCrawlEnv {
         d.set_item(limits, i.limit_activations)?;
         d.set_item(diverged, i.diverged)?;
         d.set_item(fall_cause, fall_name(i.fall_cause))?;
+        d.set_item(chosen, i.swing_foothold.is_some())?;
         // SAFETY: the arrays were created by `InfoArrays::new`, are contiguous, and nothing
         // else refers to them yet.
         unsafe {
@@ -516,7 +517,7 @@ fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
     let py = d.py();
     let n = infos.len();
     let reals = |f: fn(&StepInfo) -> f64| PyArray1::from_vec(py, infos.iter().map(f).collect());
-    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold] =
+    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold, chosen] =
         StepInfo::NAMES;
     let legs: Vec<&str> = infos.iter().map(|i| i.swing_leg.name()).collect();
     d.set_item(swing_leg, legs)?;
@@ -552,12 +553,15 @@ fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
         .flat_map(|i| foothold_xy(i.swing_foothold))
         .collect();
     d.set_item(foothold, PyArray1::from_vec(py, h).reshape([n, 2])?)?;
+    let c: Vec<bool> = infos.iter().map(|i| i.swing_foothold.is_some()).collect();
+    d.set_item(chosen, flags(py, &c))?;
     Ok(())
 }
 
-/// `info["swing_foothold"]`: the foothold's x, y, or NaN, NaN without one.
+/// `info["swing_foothold"]`: the foothold's x, y, or zeros without one
+/// (`info["swing_foothold_chosen"]` says which).
 fn foothold_xy(foothold: Option<nalgebra::Vector2<f64>>) -> [f64; 2] {
-    foothold.map_or([f64::NAN; 2], |h| [h.x, h.y])
+    foothold.map_or([0.0; 2], |h| [h.x, h.y])
 }
 
 /// `info["fall_cause"]`: the cause's name, or "" while the episode goes on.

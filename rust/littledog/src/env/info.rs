@@ -66,8 +66,10 @@ impl Default for StepInfo {
 
 impl StepInfo {
     /// The keys of the Python `info` dict these fields fill (`com_position`'s x is also given
-    /// as `x_position`, as Gymnasium's MuJoCo environments do).
-    pub const NAMES: [&'static str; 15] = [
+    /// as `x_position`, as Gymnasium's MuJoCo environments do; `swing_foothold` as its x, y,
+    /// zeros for `None`, and whether it is `Some` as `swing_foothold_chosen`: an info value
+    /// must equal itself, for Gymnasium's determinism check, which NaN does not).
+    pub const NAMES: [&'static str; 16] = [
         "swing_leg",
         "swinging",
         "phase_progress",
@@ -83,5 +85,6 @@ impl StepInfo {
         "diverged",
         "fall_cause",
         "swing_foothold",
+        "swing_foothold_chosen",
     ];
 }
