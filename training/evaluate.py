@@ -449,6 +449,18 @@ def stance_foot_off(episodes) -> dict:
 TOUCHDOWN_WINDOW_S = 0.2
 
 
+def touchdowns(rows):
+    """The touch-downs that ended a swing in an episode's rows: ``(k, i)`` for every step
+    ``k`` whose gait update ended the swing of leg ``i`` (``rows[k - 1]`` still swings,
+    ``rows[k]`` does not) with that foot on the ground; a swing that timed out with the foot
+    in the air is not one."""
+    for k in range(1, len(rows)):
+        if rows[k - 1]["swinging"] and not rows[k]["swinging"]:
+            i = LEGS.index(rows[k - 1]["swing_leg"])
+            if rows[k]["contacts"][i]:
+                yield k, i
+
+
 def touchdown_slide(episodes) -> dict:
     """How far a foot slides horizontally in the :data:`TOUCHDOWN_WINDOW_S` after the
     touch-down that ended its swing (median and 90th percentile over every touch-down followed
@@ -457,11 +469,8 @@ def touchdown_slide(episodes) -> dict:
     slides = []
     for ep in episodes:
         rows, window = ep["rows"], int(round(TOUCHDOWN_WINDOW_S / ep["dt"]))
-        for k in range(1, len(rows) - window):
-            if rows[k - 1]["swinging"] and not rows[k]["swinging"]:
-                i = LEGS.index(rows[k - 1]["swing_leg"])
-                if not rows[k]["contacts"][i]:
-                    continue
+        for k, i in touchdowns(rows):
+            if k < len(rows) - window:
                 moved = rows[k + window]["feet"][i][:2] - rows[k]["feet"][i][:2]
                 slides.append(float(np.linalg.norm(moved)))
     if not slides:
@@ -482,14 +491,11 @@ def landing_error(episodes) -> dict:
     errors, short = [], []
     for ep in episodes:
         rows = ep["rows"]
-        for k in range(1, len(rows)):
+        for k, i in touchdowns(rows):
             before, after = rows[k - 1], rows[k]
-            if not before["swinging"] or after["swinging"]:
+            if not before["swing_foothold_chosen"]:
                 continue
-            i = LEGS.index(before["swing_leg"])
             aim = np.asarray(before["swing_foothold"], dtype=float)
-            if not after["contacts"][i] or not before["swing_foothold_chosen"]:
-                continue
             d = np.asarray(after["feet"][i][:2], dtype=float) - aim
             errors.append(float(np.linalg.norm(d)))
             short.append(-float(np.dot(d, heading(after))))

@@ -143,8 +143,9 @@ pub struct GaitOptions {
     /// `swing_reach` box stays about the home pose's. Needs `swing_stride`. Default `None`
     /// (the home pose's width). Project choice for rough ground: two thirds of the lowered
     /// crawl's falls began in a hind swing, and most of those rolled over the stance side of
-    /// the narrow triangle a hind swing stands on; 1 cm wider, its falls over 800 unseen
-    /// episodes at difficulty 0.4 came down from 67 to 38 (`docs/timed-swing-training.md`).
+    /// the narrow triangle a hind swing stands on; 1 cm wider, its falls over the 800 unseen
+    /// episodes at difficulty 0.4 that 1 cm was not chosen on came down from 63 to 38
+    /// (`docs/timed-swing-training.md`, `docs/wide-crawl`).
     pub swing_widening: Option<f64>,
     /// A reference COM shift that the COM action adds to
     /// ([`super::foothold::reference_com_velocity`]): towards the centroid of the support the
