@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 import train
 
+import littledog
+
 
 def _train(runs: Path, name: str) -> Path:
     train.main(
@@ -334,44 +336,64 @@ def test_landing_error_measures_each_landing_against_its_foothold():
     lands 1 mm past (1, 2) along +y is 1 mm off and −1 mm short; a swing that ends in the
     air and one without a foothold are not counted. Median, 90th percentile (linear, 4.6 mm)
     and median shortfall follow; with no foothold anywhere (``swing_foothold_chosen`` false)
-    all three are ``None``."""
+    all of them are ``None``. Then two landings farther than ``FOOTHOLD_PATCH`` (15 mm): a
+    hind foot 20 mm short on the foothold's own level (the ground 2 cm up there, the foot's
+    lowest point 1 mm above it) and a front foot 20 mm past it on a rock 4 cm higher: half
+    of the four landings are far, at a median 20 mm, half of those short, half on the
+    foothold's level."""
     turned = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]
     nan = np.array([np.nan, np.nan])
+    radius = littledog.Robot().foot_radius
 
-    def swing(aim, land, down=True):
+    def swing(aim, land, down=True, leg="HR", ground=0.0, z=None):
+        i = evaluate.LEGS.index(leg)
         feet = np.zeros((4, 3))
-        feet[3, :2] = land
+        feet[i, :2] = land
+        feet[i, 2] = radius + ground if z is None else z
         chosen = bool(np.isfinite(aim).all())
         during = {
             "swinging": True,
-            "swing_leg": "HR",
+            "swing_leg": leg,
             "swing_foothold": np.nan_to_num(np.array(aim)),
             "swing_foothold_chosen": chosen,
+            "swing_foothold_ground": ground,
         }
         after = {
             "swinging": False,
             "swing_leg": "FR",
             "swing_foothold": np.zeros(2),
             "swing_foothold_chosen": False,
-            "contacts": [True, True, True, down],
+            "contacts": [i != j or down for j in range(4)],
             "feet": feet,
             "orientation": turned,
         }
         return [during, after]
 
-    rows = (
-        swing([1.0, 2.0], [1.003, 1.996])
-        + swing([1.0, 2.0], [1.0, 2.001])
-        + swing([1.0, 2.0], [1.05, 2.0], down=False)
-        + swing(nan, [1.05, 2.0])
-    )
+    near = swing([1.0, 2.0], [1.003, 1.996]) + swing([1.0, 2.0], [1.0, 2.001])
+    rows = near + swing([1.0, 2.0], [1.05, 2.0], down=False) + swing(nan, [1.05, 2.0])
     m = evaluate.landing_error([{"rows": rows}])
     assert m["landing_swings"] == 2
     assert m["landing_error_median_mm"] == pytest.approx(3.0)
     assert m["landing_error_p90_mm"] == pytest.approx(4.6)
     assert m["landing_short_median_mm"] == pytest.approx(1.5)
+    assert m["landing_short_hind_median_mm"] == pytest.approx(1.5)
+    assert m["landing_short_front_median_mm"] is None
+    assert m["landing_far_share"] == 0.0 and m["landing_far_short_share"] is None
     none = evaluate.landing_error([{"rows": swing(nan, [1.0, 2.0])}])
     assert none["landing_swings"] == 0 and none["landing_error_median_mm"] is None
+    assert none["landing_far_share"] is None and none["landing_short_hind_median_mm"] is None
+
+    far_short = swing([1.0, 2.0], [1.0, 1.98], ground=0.02, z=0.021 + radius)
+    far_past = swing([1.0, 2.0], [1.0, 2.02], leg="FL", ground=0.0, z=0.04 + radius)
+    m = evaluate.landing_error([{"rows": near + far_short + far_past}])
+    assert m["landing_swings"] == 4
+    assert m["landing_error_median_mm"] == pytest.approx(12.5)
+    assert m["landing_short_hind_median_mm"] == pytest.approx(4.0)
+    assert m["landing_short_front_median_mm"] == pytest.approx(-20.0)
+    assert m["landing_far_share"] == pytest.approx(0.5)
+    assert m["landing_far_median_mm"] == pytest.approx(20.0)
+    assert m["landing_far_short_share"] == pytest.approx(0.5)
+    assert m["landing_far_level_share"] == pytest.approx(0.5)
 
 
 def test_seed_list_takes_seeds_and_ranges_and_refuses_the_rest():

@@ -15,10 +15,12 @@ activations, contact changes (touch-downs and lift-offs per foot per second), st
 (horizontal travel of the feet while on the ground, per foot per metre of body travel), the
 touch-down slide (how far a foot slides in the 0.2 s after it lands, median and 90th percentile),
 where the swing feet land against the footholds the foothold search chose for them
-(``landing_error_median_mm``, ``landing_error_p90_mm``, and how far short along the heading,
-``landing_short_median_mm``), the mean change of the action from one step to the next, and where the
-crawl's time and distance go: the share of the time spent, and of the forward distance made, in
-four-foot phases, front-foot swings and hind-foot swings (``phase_time_share``,
+(``landing_error_median_mm``, ``landing_error_p90_mm``, how far short along the heading,
+``landing_short_median_mm``, for the front and hind feet too, and the share that land outside the
+square the search found level, ``landing_far_share``, with how many of those land short and how
+many on the foothold's own level), the mean change of the action from one step to the next, and
+where the crawl's time and distance go: the share of the time spent, and of the forward distance
+made, in four-foot phases, front-foot swings and hind-foot swings (``phase_time_share``,
 ``phase_advance_share``), how often a front or a hind swing stands on two feet instead of three
 (``stance_foot_off_share``), how far the COM walks ahead of the feet's mean along the heading
 (``com_lead_median_cm``, ``com_lead_p99_cm``, the first and, before a fall, the last second of each
@@ -64,6 +66,7 @@ from scipy import stats
 from stable_baselines3.common.vec_env import VecNormalize
 
 import littledog
+from littledog._core import FOOTHOLD_LEVEL, FOOTHOLD_PATCH
 from littledog.sb3 import SB3CrawlVecEnv
 
 BODY_LENGTH_M = 0.30
@@ -122,8 +125,9 @@ def load_run(run: Path, overrides: dict | None = None, fixed_action=None):
 def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
     """One deterministic episode: its steps' ``info`` with, added, the clipped ``action``, the
     observed ``body_height`` and ``orientation`` (w, x, y, z), each foot's ``foot_gaps`` (its
-    lowest point above the ground under its centre, m) and, in a swing, the swing foot's
-    ``swing_gap``."""
+    lowest point above the ground under its centre, m), in a swing, the swing foot's
+    ``swing_gap``, and with a chosen foothold the ground's height there,
+    ``swing_foothold_ground`` (m)."""
     obs, info = env.reset(seed=seed)
     terrain = env.unwrapped.terrain_map()
     foot_radius = littledog.Robot().foot_radius
@@ -142,6 +146,8 @@ def run_episode(env, model, norm, seed: int, record: bool, max_steps: int):
         )
         if info["swinging"]:
             info["swing_gap"] = info["foot_gaps"][LEGS.index(info["swing_leg"])]
+        if info["swing_foothold_chosen"]:
+            info["swing_foothold_ground"] = env.unwrapped.ground_height(*info["swing_foothold"])
         rows.append(info)
         if record and k % 4 == 0:
             frames.append(env.render())
@@ -486,9 +492,16 @@ def landing_error(episodes) -> dict:
     chosen by the foothold search): over every swing that ended with its foot on the ground,
     the horizontal distance from the foothold to the landed foot's centre (median and 90th
     percentile, mm) and the median shortfall along the body's heading (mm, positive where the
-    foot landed short of it, behind it); ``None`` for all three, and 0 swings, where no swing
-    had a foothold (no search, or the flat board)."""
-    errors, short = [], []
+    foot landed short of it, behind it), for all feet and for the front and the hind ones; and
+    the landings farther from their foothold than the square the search found level
+    (``FOOTHOLD_PATCH``, the core's): their share of all, their median distance (mm), the
+    share of them that landed short, and the share of them whose foot came down on the
+    foothold's own level (its lowest point within ``FOOTHOLD_LEVEL`` of the ground's height
+    at the foothold, ``swing_foothold_ground``) rather than on a rock in the way or below an
+    edge. ``None`` for all but the count, 0 swings, where no swing had a foothold (no search,
+    or the flat board); the far landings' shares are ``None`` where none landed far."""
+    radius = littledog.Robot().foot_radius
+    errors, short, front, far, far_short, far_level = [], [], [], [], [], []
     for ep in episodes:
         rows = ep["rows"]
         for k, i in touchdowns(rows):
@@ -496,21 +509,49 @@ def landing_error(episodes) -> dict:
             if not before["swing_foothold_chosen"]:
                 continue
             aim = np.asarray(before["swing_foothold"], dtype=float)
-            d = np.asarray(after["feet"][i][:2], dtype=float) - aim
-            errors.append(float(np.linalg.norm(d)))
-            short.append(-float(np.dot(d, heading(after))))
+            foot = np.asarray(after["feet"][i], dtype=float)
+            d = foot[:2] - aim
+            error, behind = float(np.linalg.norm(d)), -float(np.dot(d, heading(after)))
+            errors.append(error)
+            short.append(behind)
+            front.append(LEGS[i].startswith("F"))
+            if error > FOOTHOLD_PATCH:
+                far.append(error)
+                far_short.append(behind > 0.0)
+                drop = foot[2] - radius - before["swing_foothold_ground"]
+                far_level.append(abs(drop) <= FOOTHOLD_LEVEL)
     if not errors:
-        return {
-            "landing_swings": 0,
-            "landing_error_median_mm": None,
-            "landing_error_p90_mm": None,
-            "landing_short_median_mm": None,
-        }
+        keys = (
+            "landing_error_median_mm",
+            "landing_error_p90_mm",
+            "landing_short_median_mm",
+            "landing_short_front_median_mm",
+            "landing_short_hind_median_mm",
+            "landing_far_share",
+            "landing_far_median_mm",
+            "landing_far_short_share",
+            "landing_far_level_share",
+        )
+        return {"landing_swings": 0, **dict.fromkeys(keys)}
+    short, front = np.array(short), np.array(front)
+
+    def median_mm(values):
+        return 1000 * float(np.median(values)) if len(values) else None
+
+    def share(flags):
+        return float(np.mean(flags)) if flags else None
+
     return {
         "landing_swings": len(errors),
-        "landing_error_median_mm": 1000 * float(np.median(errors)),
+        "landing_error_median_mm": median_mm(errors),
         "landing_error_p90_mm": 1000 * float(np.percentile(errors, 90)),
-        "landing_short_median_mm": 1000 * float(np.median(short)),
+        "landing_short_median_mm": median_mm(short),
+        "landing_short_front_median_mm": median_mm(short[front]),
+        "landing_short_hind_median_mm": median_mm(short[~front]),
+        "landing_far_share": len(far) / len(errors),
+        "landing_far_median_mm": median_mm(far),
+        "landing_far_short_share": share(far_short),
+        "landing_far_level_share": share(far_level),
     }
 
 

@@ -35,6 +35,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OBS_DIM", littledog::env::OBS_DIM)?;
     m.add("PERCEPTION_DIM", littledog::env::PERCEPTION_DIM)?;
     m.add("OBS_BOUND", f64::from(littledog::env::OBS_BOUND))?;
+    m.add("FOOTHOLD_PATCH", littledog::env::foothold::FOOTHOLD_PATCH)?;
+    m.add("FOOTHOLD_LEVEL", littledog::env::foothold::FOOTHOLD_LEVEL)?;
     m.add(
         "CONTROLLERS",
         littledog::controller::ControllerKind::ALL.map(|k| k.name()),
