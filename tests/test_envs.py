@@ -991,6 +991,19 @@ def test_the_wide_crawl_is_the_lowered_crawl_wider_and_crosses_the_rocks():
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
+def test_the_long_crawl_is_the_wide_crawl_longer_and_crosses_the_rocks():
+    """``docs/long-crawl/config.yml`` is the wide crawl's configuration with
+    ``swing_lengthening`` 0.01 and a 13.8 cm stride, nothing else changed; zero actions, 20 s
+    on the rocks at difficulty 0.4 on seeds it was not chosen on, it does not fall and makes
+    the program's 7.2 cm/s (over 400 episodes on seeds 26000–26399, 8 falls at 7.42 cm/s)."""
+    long = _env_kwargs("docs/long-crawl/config.yml")
+    wide = _env_kwargs("docs/wide-crawl/config.yml")
+    assert long == {**wide, "swing_lengthening": 0.01, "swing_stride": 0.138}
+    for seed in range(24006, 24009):
+        _, whole, fell = _zero_action_walk(long, seed)
+        assert not fell and whole / 20.0 > 0.072, (seed, whole)
+
+
 def test_swing_widening_lands_the_feet_wider_by_that_much():
     """``swing_widening``: the lowered crawl on the flat ground, 6 s of zero actions, with
     its footholds 1 cm wider on each side lands its swing feet (their simulated positions at
@@ -1015,6 +1028,36 @@ def test_swing_widening_lands_the_feet_wider_by_that_much():
     narrow, wide = landings(), landings(swing_widening=0.01)
     for side in ("left", "right"):
         assert 0.007 < wide[side] - narrow[side] < 0.013, (side, narrow, wide)
+
+
+def test_swing_lengthening_lands_the_front_feet_further_ahead_and_the_hind_feet_further_back():
+    """``swing_lengthening``: the wide crawl on the flat ground, 6 s of zero actions, with its
+    footholds 1 cm longer lands each swing foot (its simulated position at touch-down,
+    ``info["feet"]``, against the mean of the four feet along the heading) 0.7–1.3 cm further
+    forward for a front foot and further back for a hind one than without (the other three
+    feet move as much the other way on average, so the mean stays); its width does not
+    change by more than 2 mm; both walk without a fall."""
+    wide = {**_env_kwargs("docs/wide-crawl/config.yml"), "terrain": "flat"}
+
+    def landings(**kwargs):
+        env = CrawlEnv(**wide, **kwargs)
+        _, info = env.reset(seed=0)
+        out = {"front": [], "hind": [], "width": []}
+        for _ in range(600):
+            was, leg = info["swinging"], info["swing_leg"]
+            _, _, term, _, info = env.step(np.zeros(6))
+            assert not term
+            if was and not info["swinging"]:
+                i = ["FL", "FR", "HL", "HR"].index(leg)
+                feet = np.asarray(info["feet"])
+                out["front" if i < 2 else "hind"].append(feet[i, 0] - feet[:, 0].mean())
+                out["width"].append(abs(feet[i, 1] - feet[:, 1].mean()))
+        return {k: np.mean(v[2:]) for k, v in out.items()}
+
+    short, long = landings(), landings(swing_lengthening=0.01)
+    assert 0.007 < long["front"] - short["front"] < 0.013, (short, long)
+    assert 0.007 < short["hind"] - long["hind"] < 0.013, (short, long)
+    assert abs(long["width"] - short["width"]) < 0.002, (short, long)
 
 
 def test_swing_foothold_is_the_spot_each_swing_foot_lands_on():
@@ -1255,6 +1298,10 @@ def test_step_before_reset_and_after_close():
         ({"swing_widening": -0.01, "swing_stride": 0.1}, "swing_widening"),
         ({"swing_widening": 0.06, "swing_stride": 0.1}, "swing_widening"),
         ({"swing_widening": float("nan"), "swing_stride": 0.1}, "swing_widening"),
+        ({"swing_lengthening": 0.01}, "swing_lengthening"),
+        ({"swing_lengthening": -0.01, "swing_stride": 0.1}, "swing_lengthening"),
+        ({"swing_lengthening": 0.06, "swing_stride": 0.1}, "swing_lengthening"),
+        ({"swing_lengthening": float("inf"), "swing_stride": 0.1}, "swing_lengthening"),
         ({"swing_touchdown_speed": -0.1}, "swing_touchdown_speed"),
         ({"swing_touchdown_speed": float("nan")}, "swing_touchdown_speed"),
         ({"com_velocity_scale": (0.1, 0.1)}, "com_velocity_scale"),

@@ -135,7 +135,9 @@ class CrawlEnv(gym.Env):
     With ``swing_widening`` = w (m, in [0, 0.05]) as well as ``swing_stride``, the reference
     swing's targets lie w outside the nominal footholds on each side (the ``swing_reach`` box
     stays about the nominal ones): a wider stance, whose hind swings stand on a wider
-    triangle.
+    triangle. With ``swing_lengthening`` = l (m, in [0, 0.05]), likewise, the front feet's
+    targets lie l ahead of their nominal footholds and the hind feet's l behind theirs: a
+    longer stance, with more room for the COM along the heading.
     With ``com_centering=True`` the COM actions add to a reference COM shift towards the
     centroid of the support the COM guard watches (at 0.5 /s of the way, at most 3 cm/s), so
     that zero actions move the COM into each coming triangle without waiting for the guard.
@@ -310,6 +312,7 @@ class CrawlEnv(gym.Env):
     | ``swing_stride`` | None | stride (m) of a reference swing the swing actions add to |
     | ``foothold_search`` | None | radius (m) in which the reference swing seeks level ground |
     | ``swing_widening`` | None | the reference swing's targets this much (m) wider each side |
+    | ``swing_lengthening`` | None | … this much (m) further forward (front) and back (hind) |
     | ``com_centering`` | False | a reference COM shift towards the guarded support's centroid |
     | ``swing_duration`` | None | duration (s) of a timed reference swing (with ``swing_stride``) |
     | ``shift_duration`` | 0.1 | the least a four-foot phase lasts (s) |
@@ -439,6 +442,7 @@ class CrawlEnv(gym.Env):
         swing_stride: float | None = _D["swing_stride"],
         foothold_search: float | None = _D["foothold_search"],
         swing_widening: float | None = _D["swing_widening"],
+        swing_lengthening: float | None = _D["swing_lengthening"],
         com_centering: bool = _D["com_centering"],
         swing_duration: float | None = _D["swing_duration"],
         shift_duration: float = _D["shift_duration"],

@@ -157,11 +157,12 @@ fn text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<String> {
 }
 
 /// The gait options whose Python name is the core's without its `gait.` prefix.
-const SAME_NAME_IN_GAIT: [&str; 11] = [
+const SAME_NAME_IN_GAIT: [&str; 12] = [
     "gait.swing_reach",
     "gait.swing_stride",
     "gait.foothold_search",
     "gait.swing_widening",
+    "gait.swing_lengthening",
     "gait.swing_duration",
     "gait.com_height",
     "gait.stance_placing",
@@ -294,6 +295,7 @@ impl EnvArgs {
                     "swing_stride" => o.gait.swing_stride = optional_real(name, &v)?,
                     "foothold_search" => o.gait.foothold_search = optional_real(name, &v)?,
                     "swing_widening" => o.gait.swing_widening = optional_real(name, &v)?,
+                    "swing_lengthening" => o.gait.swing_lengthening = optional_real(name, &v)?,
                     "swing_duration" => o.gait.swing_duration = optional_real(name, &v)?,
                     "shift_duration" => o.gait.shift_s = real(name, &v)?,
                     "com_height" => o.gait.com_height = optional_real(name, &v)?,
@@ -411,6 +413,7 @@ pub fn env_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("swing_stride", o.gait.swing_stride)?;
     d.set_item("foothold_search", o.gait.foothold_search)?;
     d.set_item("swing_widening", o.gait.swing_widening)?;
+    d.set_item("swing_lengthening", o.gait.swing_lengthening)?;
     d.set_item("swing_duration", o.gait.swing_duration)?;
     d.set_item("shift_duration", o.gait.shift_s)?;
     d.set_item("com_height", o.gait.com_height)?;

@@ -17,7 +17,7 @@ use super::com_height::reference_height_velocity;
 use super::foothold::{
     clamp_to_reach, lowest_ground_under, nominal_footholds, path_clearance_height,
     reference_com_velocity, reference_swing_velocity, reference_target, select_foothold,
-    widened_foothold,
+    spread_foothold,
 };
 use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
@@ -687,11 +687,13 @@ impl CrawlEnv {
             let mut v = heading * scaled(&a[3..6], &sc.swing_velocity);
             let leg = self.gait.leg().index();
             if let Some(stride) = self.options.gait.swing_stride {
-                let nominal = match self.options.gait.swing_widening {
-                    // The reference footholds wider (`GaitOptions::swing_widening`).
-                    Some(w) => widened_foothold(&self.nominal_footholds[leg], w),
-                    None => self.nominal_footholds[leg],
-                };
+                // The reference footholds longer and wider (`GaitOptions::swing_lengthening`,
+                // `swing_widening`); without either, the nominal ones bit for bit.
+                let nominal = spread_foothold(
+                    &self.nominal_footholds[leg],
+                    self.options.gait.swing_lengthening.unwrap_or(0.0),
+                    self.options.gait.swing_widening.unwrap_or(0.0),
+                );
                 let lifted = self.gait.elapsed() >= self.options.gait.min_swing_s;
                 let mut target = reference_target(&s.com, &heading, &nominal, stride);
                 let r = self.model.foot_radius;

@@ -29,10 +29,15 @@ pub fn nominal_footholds(model: &Model) -> [Vector2<f64>; NUM_LEGS] {
     std::array::from_fn(|i| (kin.feet[i] - kin.com).xy())
 }
 
-/// `nominal` (a nominal foothold, body frame: x forward, y left) moved `widening` m outwards,
-/// away from the body's midline: to the left for a left foot, to the right for a right one.
-pub fn widened_foothold(nominal: &Vector2<f64>, widening: f64) -> Vector2<f64> {
-    Vector2::new(nominal.x, nominal.y + nominal.y.signum() * widening)
+/// `nominal` (a nominal foothold, body frame: x forward, y left) moved outwards: `lengthening`
+/// m away from the body's middle along x (forward for a front foot, backward for a hind one)
+/// and `widening` m away from its midline along y (to the left for a left foot, to the right
+/// for a right one). With both 0 it is `nominal`, bit for bit.
+pub fn spread_foothold(nominal: &Vector2<f64>, lengthening: f64, widening: f64) -> Vector2<f64> {
+    Vector2::new(
+        nominal.x + nominal.x.signum() * lengthening,
+        nominal.y + nominal.y.signum() * widening,
+    )
 }
 
 /// Keeps the swing target's ground position within `reach` = (forward, sideways) half-sizes
@@ -279,14 +284,38 @@ mod tests {
     #[test]
     fn widening_moves_each_foothold_out_from_the_midline_and_nowhere_else() {
         let n = nominal_footholds(&Model::littledog());
-        let w = widened_foothold(&n[0], 0.01);
+        let w = spread_foothold(&n[0], 0.0, 0.01);
         assert!((w.x - n[0].x).abs() < 1e-15 && (w.y - (n[0].y + 0.01)).abs() < 1e-15);
-        let w = widened_foothold(&n[3], 0.01);
+        let w = spread_foothold(&n[3], 0.0, 0.01);
         assert!((w.x - n[3].x).abs() < 1e-15 && (w.y - (n[3].y - 0.01)).abs() < 1e-15);
         // The left and right footholds stay mirror images; no widening leaves them as they are.
-        let (l, r) = (widened_foothold(&n[2], 0.02), widened_foothold(&n[3], 0.02));
+        let (l, r) = (
+            spread_foothold(&n[2], 0.0, 0.02),
+            spread_foothold(&n[3], 0.0, 0.02),
+        );
         assert!((l.y + r.y).abs() < 1e-12 && l.y - r.y > n[2].y - n[3].y + 0.04 - 1e-12);
-        assert_eq!(widened_foothold(&n[1], 0.0), n[1]);
+        for f in &n {
+            assert_eq!(spread_foothold(f, 0.0, 0.0), *f);
+        }
+    }
+
+    #[test]
+    fn lengthening_moves_the_front_footholds_forward_and_the_hind_ones_back() {
+        let n = nominal_footholds(&Model::littledog());
+        // FL, FR forward by 1 cm; HL, HR back by 1 cm; y untouched.
+        for (f, dx) in n.iter().zip([0.01, 0.01, -0.01, -0.01]) {
+            let l = spread_foothold(f, 0.01, 0.0);
+            assert!((l.x - (f.x + dx)).abs() < 1e-15 && l.y == f.y);
+        }
+        // The front-to-hind distance grows by twice the lengthening, the width by twice the
+        // widening, with both at once.
+        let (fl, hl) = (
+            spread_foothold(&n[0], 0.01, 0.02),
+            spread_foothold(&n[2], 0.01, 0.02),
+        );
+        assert!((fl.x - hl.x - (n[0].x - n[2].x + 0.02)).abs() < 1e-12);
+        let hr = spread_foothold(&n[3], 0.01, 0.02);
+        assert!((hl.y - hr.y - (n[2].y - n[3].y + 0.04)).abs() < 1e-12);
     }
 
     #[test]

@@ -139,7 +139,7 @@ pub struct GaitOptions {
     /// rocks' edges they had landed on.
     pub foothold_search: Option<f64>,
     /// The reference swing's targets this far (m) outside the home pose's footholds on each
-    /// side, away from the body's midline ([`super::foothold::widened_foothold`]); the
+    /// side, away from the body's midline ([`super::foothold::spread_foothold`]); the
     /// `swing_reach` box stays about the home pose's. Needs `swing_stride`. Default `None`
     /// (the home pose's width). Project choice for rough ground: two thirds of the lowered
     /// crawl's falls began in a hind swing, and most of those rolled over the stance side of
@@ -147,6 +147,13 @@ pub struct GaitOptions {
     /// episodes at difficulty 0.4 that 1 cm was not chosen on came down from 63 to 38
     /// (`docs/timed-swing-training.md`, `docs/wide-crawl`).
     pub swing_widening: Option<f64>,
+    /// The reference swing's targets this far (m) ahead of the home pose's front footholds
+    /// and behind its hind ones ([`super::foothold::spread_foothold`]); the `swing_reach` box
+    /// stays about the home pose's. Needs `swing_stride`. Default `None` (the home pose's
+    /// length). Project choice for rough ground: the wide crawl's falls mostly pitched, nose
+    /// down over the front feet or back over a hind corner; a longer stance has more room
+    /// for the COM along the heading (`docs/timed-swing-training.md`, `docs/long-crawl`).
+    pub swing_lengthening: Option<f64>,
     /// A reference COM shift that the COM action adds to
     /// ([`super::foothold::reference_com_velocity`]): towards the centroid of the support the
     /// COM guard watches (the coming triangle in a shift, with `com_guard_next`), so that
@@ -248,6 +255,7 @@ impl Default for GaitOptions {
             swing_stride: None,
             foothold_search: None,
             swing_widening: None,
+            swing_lengthening: None,
             com_centering: false,
             swing_duration: None,
             com_height: None,
@@ -301,6 +309,13 @@ impl GaitOptions {
             ("gait.swing_stride", self.swing_stride, 0.0, 0.2, "m"),
             ("gait.foothold_search", self.foothold_search, 0.0, 0.1, "m"),
             ("gait.swing_widening", self.swing_widening, 0.0, 0.05, "m"),
+            (
+                "gait.swing_lengthening",
+                self.swing_lengthening,
+                0.0,
+                0.05,
+                "m",
+            ),
             ("gait.com_height", self.com_height, 0.05, 0.2, "m"),
             ("gait.com_speed", self.com_speed, 0.0, 0.15, "m/s"),
             ("gait.com_speed_lead", self.com_speed_lead, 0.0, 0.1, "m"),
@@ -366,6 +381,12 @@ impl GaitOptions {
         if self.swing_widening.is_some() && self.swing_stride.is_none() {
             return Err(Error::invalid(
                 "gait.swing_widening",
+                "needs swing_stride (it moves the reference swing's target)",
+            ));
+        }
+        if self.swing_lengthening.is_some() && self.swing_stride.is_none() {
+            return Err(Error::invalid(
+                "gait.swing_lengthening",
                 "needs swing_stride (it moves the reference swing's target)",
             ));
         }
