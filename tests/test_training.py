@@ -567,6 +567,24 @@ def test_committed_policy_walks_without_falling(tmp_path):
     assert m["mean_forward_speed_cm_s"] > 7.2
 
 
+ROUGH_POLICY = Path(__file__).resolve().parents[1] / "policies" / "crawl-rough"
+
+
+def test_committed_rough_policy_crosses_the_rocks_at_the_programs_speed(tmp_path):
+    """The committed rough-terrain policy on the rocks at difficulty 0.4 (up to 4.3 cm), its
+    config's terrain: two whole 20 s episodes on seeds it was not evaluated on, without a fall
+    and at more than the program's 7.2 cm/s (the 20-episode and 800-episode evaluations are in
+    its REPRODUCE.md); perception is on, so the observation holds the terrain heights."""
+    config = evaluate.run_config(ROUGH_POLICY, {})
+    assert config["env_kwargs"]["perception"] and config["env_kwargs"]["terrain"] == "rough"
+    assert config["env_kwargs"]["terrain_difficulty"] == 0.4
+    out = tmp_path / "rough"
+    evaluate.main([str(ROUGH_POLICY), "--seeds", "24009,24010", "--out", str(out), "--no-gif"])
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["episodes"] == 2 and m["falls"] == 0
+    assert m["mean_forward_speed_cm_s"] > 7.2
+
+
 def test_an_interrupted_run_resumes_from_its_last_checkpoint(tmp_path):
     # A run cut off after its 1024-step checkpoint (its final files never written), then the
     # same command with --resume and a larger budget: it continues from the checkpoint's
