@@ -1004,6 +1004,19 @@ def test_the_long_crawl_is_the_wide_crawl_longer_and_crosses_the_rocks():
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
+def _flat_touchdowns(kwargs, steps=600):
+    """(leg index, info) at every step of a zero-action walk from seed 0 (600 steps, 6 s)
+    whose gait update ended a swing; the walk must not fall."""
+    env = CrawlEnv(**kwargs)
+    _, info = env.reset(seed=0)
+    for _ in range(steps):
+        was, leg = info["swinging"], info["swing_leg"]
+        _, _, term, _, info = env.step(np.zeros(6))
+        assert not term
+        if was and not info["swinging"]:
+            yield ["FL", "FR", "HL", "HR"].index(leg), info
+
+
 def test_swing_widening_lands_the_feet_wider_by_that_much():
     """``swing_widening``: the lowered crawl on the flat ground, 6 s of zero actions, with
     its footholds 1 cm wider on each side lands its swing feet (their simulated positions at
@@ -1012,17 +1025,10 @@ def test_swing_widening_lands_the_feet_wider_by_that_much():
     lowered = {**_env_kwargs("docs/lowered-crawl/config.yml"), "terrain": "flat"}
 
     def landings(**kwargs):
-        env = CrawlEnv(**lowered, **kwargs)
-        _, info = env.reset(seed=0)
         out = {"left": [], "right": []}
-        for _ in range(600):
-            was, leg = info["swinging"], info["swing_leg"]
-            _, _, term, _, info = env.step(np.zeros(6))
-            assert not term
-            if was and not info["swinging"]:
-                i = ["FL", "FR", "HL", "HR"].index(leg)
-                side = info["feet"][i][1] - info["com_position"][1]
-                out["left" if i % 2 == 0 else "right"].append(abs(side))
+        for i, info in _flat_touchdowns({**lowered, **kwargs}):
+            side = info["feet"][i][1] - info["com_position"][1]
+            out["left" if i % 2 == 0 else "right"].append(abs(side))
         return {k: np.mean(v[2:]) for k, v in out.items()}
 
     narrow, wide = landings(), landings(swing_widening=0.01)
@@ -1040,18 +1046,11 @@ def test_swing_lengthening_lands_the_front_feet_further_ahead_and_the_hind_feet_
     wide = {**_env_kwargs("docs/wide-crawl/config.yml"), "terrain": "flat"}
 
     def landings(**kwargs):
-        env = CrawlEnv(**wide, **kwargs)
-        _, info = env.reset(seed=0)
         out = {"front": [], "hind": [], "width": []}
-        for _ in range(600):
-            was, leg = info["swinging"], info["swing_leg"]
-            _, _, term, _, info = env.step(np.zeros(6))
-            assert not term
-            if was and not info["swinging"]:
-                i = ["FL", "FR", "HL", "HR"].index(leg)
-                feet = np.asarray(info["feet"])
-                out["front" if i < 2 else "hind"].append(feet[i, 0] - feet[:, 0].mean())
-                out["width"].append(abs(feet[i, 1] - feet[:, 1].mean()))
+        for i, info in _flat_touchdowns({**wide, **kwargs}):
+            feet = np.asarray(info["feet"])
+            out["front" if i < 2 else "hind"].append(feet[i, 0] - feet[:, 0].mean())
+            out["width"].append(abs(feet[i, 1] - feet[:, 1].mean()))
         return {k: np.mean(v[2:]) for k, v in out.items()}
 
     short, long = landings(), landings(swing_lengthening=0.01)
