@@ -573,8 +573,8 @@ ROUGH_POLICY = Path(__file__).resolve().parents[1] / "policies" / "crawl-rough"
 def test_committed_rough_policy_crosses_the_rocks_at_the_programs_speed(tmp_path):
     """The committed rough-terrain policy on the rocks at difficulty 0.4 (up to 4.3 cm), its
     config's terrain: two whole 20 s episodes on seeds it was not evaluated on, without a fall
-    and at more than the program's 7.2 cm/s (the 20-episode and 800-episode evaluations are in
-    its REPRODUCE.md); perception is on, so the observation holds the terrain heights."""
+    and at more than the program's 7.2 cm/s (the 20-episode and 1200-episode evaluations are
+    in its REPRODUCE.md); perception is on, so the observation holds the terrain heights."""
     config = evaluate.run_config(ROUGH_POLICY, {})
     assert config["env_kwargs"]["perception"] and config["env_kwargs"]["terrain"] == "rough"
     assert config["env_kwargs"]["terrain_difficulty"] == 0.4

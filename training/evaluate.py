@@ -520,35 +520,22 @@ def landing_error(episodes) -> dict:
                 far_short.append(behind > 0.0)
                 drop = foot[2] - radius - before["swing_foothold_ground"]
                 far_level.append(abs(drop) <= FOOTHOLD_LEVEL)
-    if not errors:
-        keys = (
-            "landing_error_median_mm",
-            "landing_error_p90_mm",
-            "landing_short_median_mm",
-            "landing_short_front_median_mm",
-            "landing_short_hind_median_mm",
-            "landing_far_share",
-            "landing_far_median_mm",
-            "landing_far_short_share",
-            "landing_far_level_share",
-        )
-        return {"landing_swings": 0, **dict.fromkeys(keys)}
-    short, front = np.array(short), np.array(front)
+    short, front = np.array(short), np.array(front, dtype=bool)
 
     def median_mm(values):
         return 1000 * float(np.median(values)) if len(values) else None
 
     def share(flags):
-        return float(np.mean(flags)) if flags else None
+        return float(np.mean(flags)) if len(flags) else None
 
     return {
         "landing_swings": len(errors),
         "landing_error_median_mm": median_mm(errors),
-        "landing_error_p90_mm": 1000 * float(np.percentile(errors, 90)),
+        "landing_error_p90_mm": 1000 * float(np.percentile(errors, 90)) if errors else None,
         "landing_short_median_mm": median_mm(short),
         "landing_short_front_median_mm": median_mm(short[front]),
         "landing_short_hind_median_mm": median_mm(short[~front]),
-        "landing_far_share": len(far) / len(errors),
+        "landing_far_share": share([e > FOOTHOLD_PATCH for e in errors]),
         "landing_far_median_mm": median_mm(far),
         "landing_far_short_share": share(far_short),
         "landing_far_level_share": share(far_level),

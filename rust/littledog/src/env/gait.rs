@@ -372,23 +372,17 @@ impl GaitOptions {
                 ));
             }
         }
-        if self.foothold_search.is_some() && self.swing_stride.is_none() {
-            return Err(Error::invalid(
-                "gait.foothold_search",
-                "needs swing_stride (it moves the reference swing's target)",
-            ));
-        }
-        if self.swing_widening.is_some() && self.swing_stride.is_none() {
-            return Err(Error::invalid(
-                "gait.swing_widening",
-                "needs swing_stride (it moves the reference swing's target)",
-            ));
-        }
-        if self.swing_lengthening.is_some() && self.swing_stride.is_none() {
-            return Err(Error::invalid(
-                "gait.swing_lengthening",
-                "needs swing_stride (it moves the reference swing's target)",
-            ));
+        for (what, asked) in [
+            ("gait.foothold_search", self.foothold_search.is_some()),
+            ("gait.swing_widening", self.swing_widening.is_some()),
+            ("gait.swing_lengthening", self.swing_lengthening.is_some()),
+        ] {
+            if asked && self.swing_stride.is_none() {
+                return Err(Error::invalid(
+                    what,
+                    "needs swing_stride (it moves the reference swing's target)",
+                ));
+            }
         }
         Ok(())
     }
