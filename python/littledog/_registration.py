@@ -1,24 +1,44 @@
-"""Registers the littledog environments with Gymnasium (idempotent)."""
+"""Registers the littledog environments with Gymnasium (idempotent): what people run, by name.
+
+``ROUGH`` is the rough-terrain variants' configuration: the rocks at difficulty 0.4 (4.3 cm,
+the terrain goal's height), perception, and the reward the rough-terrain policies train on (a
+4× alive bonus and twice the stability weight keep a crawl over rocks the best return; the
+forward reward capped at 10 cm/s). The task-action variant adds the long crawl
+(:data:`littledog.gaits.LONG`) as its reference gait; the joint-action twin has none (the
+reference gait acts on task actions).
+"""
 
 import gymnasium as gym
 
 from littledog.envs import MAX_EPISODE_STEPS
 
-ENV_IDS = ("littledog/Crawl-v0", "littledog/JointCrawl-v0")
+ROUGH = {
+    "terrain": {"kind": "rough", "difficulty": 0.4},
+    "perception": True,
+    "reward": {"forward_speed_cap": 0.1, "stability_reward_weight": 10.0, "healthy_reward": 2.0},
+}
+
+#: id -> (module, single class, vector class, registered arguments)
+SPECS = {
+    "littledog/Crawl-v1": ("envs", "CrawlEnv", "CrawlVectorEnv", {}),
+    "littledog/CrawlRough-v1": ("envs", "CrawlEnv", "CrawlVectorEnv", {**ROUGH, "gait": "long"}),
+    "littledog/JointCrawl-v1": ("envs", "JointCrawlEnv", "JointCrawlVectorEnv", {}),
+    "littledog/JointCrawlRough-v1": ("envs", "JointCrawlEnv", "JointCrawlVectorEnv", ROUGH),
+    "littledog/Crawl-v0": ("envs_v0", "CrawlEnv", "CrawlVectorEnv", {}),
+    "littledog/JointCrawl-v0": ("envs_v0", "JointCrawlEnv", "JointCrawlVectorEnv", {}),
+}
+ENV_IDS = tuple(SPECS)
 
 
 def register_envs() -> None:
-    """Registers ``littledog/Crawl-v0`` and ``littledog/JointCrawl-v0`` once."""
-    specs = {
-        "littledog/Crawl-v0": ("CrawlEnv", "CrawlVectorEnv"),
-        "littledog/JointCrawl-v0": ("JointCrawlEnv", "JointCrawlVectorEnv"),
-    }
-    for env_id, (single, vector) in specs.items():
+    """Registers every id of :data:`SPECS` once."""
+    for env_id, (module, single, vector, kwargs) in SPECS.items():
         if env_id in gym.registry:
             continue
         gym.register(
             id=env_id,
-            entry_point=f"littledog.envs:{single}",
-            vector_entry_point=f"littledog.envs:{vector}",
+            entry_point=f"littledog.{module}:{single}",
+            vector_entry_point=f"littledog.{module}:{vector}",
             max_episode_steps=MAX_EPISODE_STEPS,
+            kwargs=kwargs,
         )

@@ -9,7 +9,7 @@ by the step limit rather than by a fall. Use it like any VecEnv::
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
     from littledog.sb3 import SB3CrawlVecEnv
 
-    venv = VecNormalize(VecMonitor(SB3CrawlVecEnv(num_envs=4, seed=0)))
+    venv = VecNormalize(VecMonitor(SB3CrawlVecEnv("littledog/Crawl-v1", num_envs=4, seed=0)))
     PPO("MlpPolicy", venv).learn(10_000)
 """
 
@@ -18,41 +18,54 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 from gymnasium.vector import AutoresetMode
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
-from littledog.envs import MAX_EPISODE_STEPS, CrawlVectorEnv, JointCrawlVectorEnv
+from littledog._registration import ENV_IDS
+from littledog.config import merge
+from littledog.envs import MAX_EPISODE_STEPS
 
-ENVS = {
-    "littledog/Crawl-v0": CrawlVectorEnv,
-    "littledog/JointCrawl-v0": JointCrawlVectorEnv,
-}
+#: The environment ids the adapter takes (every registered littledog id).
+ENVS = ENV_IDS
+
+
+def vector_env(env_id: str, **kwargs: Any):
+    """The registered vector environment of ``env_id`` with its registered arguments and
+    ``kwargs`` (merged as :func:`littledog.config.merge` does: ``gait.swing.stride`` changes one
+    field of the registered gait)."""
+    if env_id not in ENVS:
+        raise ValueError(f"env_id must be one of {sorted(ENVS)}, got {env_id!r}")
+    spec = gym.spec(env_id)
+    module, _, name = spec.vector_entry_point.partition(":")
+    cls = getattr(__import__(module, fromlist=[name]), name)
+    return cls(**merge(spec.kwargs, kwargs))
 
 
 class SB3CrawlVecEnv(VecEnv):
     """``num_envs`` littledog environments as one SB3 ``VecEnv``.
 
-    Arguments: ``env_id`` (``"littledog/Crawl-v0"`` or ``"littledog/JointCrawl-v0"``),
+    Arguments: ``env_id`` (a registered littledog id, ``"littledog/Crawl-v1"`` by default),
     ``num_envs``, ``seed`` (environment i gets seed + i at the first reset; later resets
     continue each environment's seed sequence), ``max_episode_steps`` (default 2000, 20 s),
     ``threads``, and any argument of :class:`littledog.envs.CrawlEnv` (``controller``,
-    ``control_hz``, reward weights …).
+    ``reward``, ``gait`` …; dotted keys such as ``"gait.swing.stride"`` change one field of the
+    registered configuration).
     """
 
     def __init__(
         self,
-        env_id: str = "littledog/Crawl-v0",
+        env_id: str = "littledog/Crawl-v1",
         num_envs: int = 1,
         seed: int | None = None,
         max_episode_steps: int | None = MAX_EPISODE_STEPS,
         threads: int | None = None,
         **kwargs: Any,
     ):
-        if env_id not in ENVS:
-            raise ValueError(f"env_id must be one of {sorted(ENVS)}, got {env_id!r}")
         self.env_id = env_id
-        self._venv = ENVS[env_id](
+        self._venv = vector_env(
+            env_id,
             num_envs=num_envs,
             max_episode_steps=max_episode_steps,
             autoreset_mode=AutoresetMode.SAME_STEP,
