@@ -67,6 +67,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 import littledog
 from littledog._core import FOOTHOLD_LEVEL, FOOTHOLD_PATCH
+from littledog.config import env_arguments
 from littledog.sb3 import SB3CrawlVecEnv
 
 BODY_LENGTH_M = 0.30
@@ -78,9 +79,10 @@ GOAL_FALLS = 1
 
 
 def run_config(run: Path, overrides: dict | None = None) -> dict:
-    """The run's ``config.yml`` with ``overrides`` applied to its environment arguments."""
+    """The run's ``config.yml`` with its environment's full arguments: the registered ones,
+    the run's changes and ``overrides`` (dotted keys change one field, ``gait.swing.stride``)."""
     config = yaml.safe_load((run / "config.yml").read_text())
-    config["env_kwargs"] = {**config["env_kwargs"], **(overrides or {})}
+    config["env_kwargs"] = env_arguments(config["env_id"], config["env_kwargs"], overrides)
     return config
 
 
@@ -115,7 +117,9 @@ def load_run(run: Path, overrides: dict | None = None, fixed_action=None):
         policy = RLlibPolicy(run)
         return config, policy, policy
     model = train.ALGOS[config["algo"]].load(run / "model.zip", device="cpu")
-    dummy = SB3CrawlVecEnv(config["env_id"], num_envs=1, **config["env_kwargs"])
+    render = ("render_mode", "width", "height")  # the single env's, not the batch's
+    kwargs = {k: v for k, v in config["env_kwargs"].items() if k not in render}
+    dummy = SB3CrawlVecEnv(config["env_id"], num_envs=1, **kwargs)
     norm = VecNormalize.load(str(run / "vecnormalize.pkl"), dummy)
     norm.training = False
     norm.norm_reward = False
@@ -179,13 +183,12 @@ def run_episodes(
     ``--workers`` > 1: every episode depends only on its seed, so the split changes nothing)."""
     torch.set_num_threads(1)
     config, model, norm = load_run(run, overrides, fixed_action)
+    frame = {"width": 320, "height": 240}  # the GIF's, unless the run's arguments say
     env = gym.make(
         config["env_id"],
         render_mode="rgb_array",
-        width=320,
-        height=240,
         max_episode_steps=max_steps,
-        **config["env_kwargs"],
+        **{**frame, **config["env_kwargs"]},
     )
     return [
         run_episode(env, model, norm, s, record=record_first and i == 0, max_steps=max_steps)

@@ -4,7 +4,7 @@ of an evaluation (:func:`fall_anatomy`, in ``training/evaluate.py``'s ``metrics.
 
 ``training/episode_trace.py`` prints one episode's rows and onset; ``evaluate.py`` counts the
 onsets and kinds of all its falls, so that a crawl's falls can be read by kind without
-tracing each (``docs/timed-swing-training.md`` has the lowered crawl's).
+tracing each (``docs/presets.md`` names the record of the lowered crawl's).
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import numpy as np
 LEGS = ("FL", "FR", "HL", "HR")
 
 #: How :func:`fall_onset` reads a fall (project choices, from the traced falls of
-#: ``docs/timed-swing-training.md``): the tilt (larger of |roll| and |pitch|, degrees) past
+#: ``docs/presets.md``): the tilt (larger of |roll| and |pitch|, degrees) past
 #: which the body has begun to fall, the time before that onset it looks back over (s), the
 #: gap (cm) above which a swing foot in contact is on a rock's side (a stumble), and the gap
 #: (cm) above which a stance foot stands above the ground under it (off it, or on an edge).

@@ -4,7 +4,7 @@ cluster.
 Usage::
 
     # a local Ray instance on this machine
-    python training/rllib_train.py --env littledog/Crawl-v0 --controller hybrid \\
+    python training/rllib_train.py --env littledog/Crawl-v1 --controller hybrid \\
         --num-env-runners 2 --iterations 100 --out runs/rllib-hybrid
     # an existing cluster (`ray start --head` on one node, `ray start --address=HEAD:PORT` on
     # the others); --runner-resource pins the env runners to nodes that offer that resource
@@ -35,6 +35,8 @@ from pathlib import Path
 from typing import Any
 
 import yaml
+
+from littledog.config import env_arguments, merge
 
 HERE = Path(__file__).resolve().parent
 #: Keys of an entry of rllib_ppo.yml that are not PPOConfig.training() arguments.
@@ -154,9 +156,9 @@ def train(args: argparse.Namespace) -> Path:
     hp_path = args.hyperparams or HERE / "hyperparams" / "rllib_ppo.yml"
     hp = load_hyperparams(Path(hp_path), args.env)
     hp.update(dict(args.set or []))
-    kwargs = sb3_train.env_kwargs(args.env, args.controller)
-    kwargs.update(dict(args.env_kwarg or []))
-    kwargs["max_episode_steps"] = args.max_episode_steps
+    kwargs = merge(sb3_train.env_kwargs(args.env, args.controller), dict(args.env_kwarg or []))
+    # The run's changes on top of the registered arguments (make_vec would replace a group).
+    kwargs = {**env_arguments(args.env, kwargs), "max_episode_steps": args.max_episode_steps}
     # Each runner's Rust batch steps on as many threads as the runner has CPUs (not all of the
     # node's, which the runners beside it share).
     kwargs["threads"] = args.cpus_per_env_runner
@@ -167,9 +169,9 @@ def train(args: argparse.Namespace) -> Path:
         "algo": "rllib_ppo",
         "seed": args.seed,
         "max_episode_steps": args.max_episode_steps,
-        "env_kwargs": {
-            k: v for k, v in kwargs.items() if k not in ("max_episode_steps", "threads")
-        },
+        "env_kwargs": merge(
+            sb3_train.env_kwargs(args.env, args.controller), dict(args.env_kwarg or [])
+        ),
         "cpus_per_env_runner": args.cpus_per_env_runner,
         "hyperparams": hp,
         "num_env_runners": args.num_env_runners,

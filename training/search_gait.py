@@ -42,7 +42,7 @@ import littledog
 #: and their ranges, each about the timed reference crawl's value. Project choice: wide enough
 #: to reach the gait's known failures on each side (a lift-off margin above about 1.5 cm stops
 #: the crawl at the gate; swings of 0.3 s and strides of 14 cm fall in most episodes at
-#: difficulty 0.4, `docs/timed-swing-training.md`), the forward reach up to 9 cm (the leg's
+#: difficulty 0.4, `docs/presets.md`), the forward reach up to 9 cm (the leg's
 #: 17.7 cm reaches about 13 cm forward of the hip at the body's 11 cm), and the touch-down
 #: load from a graze to a third of what a foot bears in a three-foot stance (27 N / 3).
 SPACE: dict[str, tuple[float, float]] = {

@@ -17,6 +17,8 @@ import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
+from littledog.config import env_arguments
+
 #: Seeds of the check episodes: SEED_BASE, SEED_BASE + 1, ...
 SEED_BASE = 5000
 #: The columns of speed_eval.csv.
@@ -89,7 +91,7 @@ class SpeedEvalCallback(BaseCallback):
         import evaluate
 
         if self._env is None:
-            self._env = gym.make(self.env_id, **self.env_kwargs)
+            self._env = gym.make(self.env_id, **env_arguments(self.env_id, self.env_kwargs))
         norm = self.model.get_vec_normalize_env()
         started = time.perf_counter()
         episodes = [

@@ -36,6 +36,7 @@ from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback,
 from stable_baselines3.common.save_util import load_from_zip_file
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
+from littledog.config import merge
 from littledog.sb3 import SB3CrawlVecEnv
 
 ALGOS = {"ppo": PPO, "sac": SAC}
@@ -59,10 +60,12 @@ def _evaluate(expr: str) -> Any:
 
 
 def env_kwargs(env_id: str, controller: str | None) -> dict[str, Any]:
-    if env_id == "littledog/Crawl-v0":
+    """``--controller``'s environment argument: the task-action envs take one (hybrid by
+    default), the joint-action ones none."""
+    if "/JointCrawl" not in env_id:
         return {"controller": controller or "hybrid"}
     if controller not in (None, "joint"):
-        raise SystemExit("--controller applies to littledog/Crawl-v0 only")
+        raise SystemExit("--controller applies to the littledog/Crawl environments only")
     return {}
 
 
@@ -87,7 +90,7 @@ def train(args: argparse.Namespace) -> Path:
     for k, v in (args.set or {}).items():
         algo_kwargs[k] = v
     kwargs = env_kwargs(args.env, args.controller)
-    kwargs.update(dict(args.env_kwarg or []))
+    kwargs = merge(kwargs, dict(args.env_kwarg or []))
 
     run = Path(args.runs_dir) / args.name
     run.mkdir(parents=True, exist_ok=True)
@@ -311,14 +314,15 @@ def key_value(text: str) -> tuple[str, Any]:
 def add_env_arguments(p: argparse.ArgumentParser) -> None:
     """``--env``, ``--controller`` and ``--env-kwarg``: the environment of a training run, here
     and in rllib_train.py (``env_kwargs`` turns them into the environment's arguments)."""
-    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(env_ids()))
-    p.add_argument("--controller", default=None, help="Crawl-v0 controller (default hybrid)")
+    p.add_argument("--env", default="littledog/Crawl-v1", choices=sorted(env_ids()))
+    p.add_argument("--controller", default=None, help="a Crawl env's controller (default hybrid)")
     p.add_argument(
         "--env-kwarg",
         type=key_value,
         action="append",
         default=None,
-        help="an environment argument, KEY=VALUE (e.g. healthy_reward=1.0)",
+        help="an environment argument, KEY=VALUE, on the registered configuration (e.g. "
+        "reward.healthy_reward=1.0, gait=timed)",
     )
 
 

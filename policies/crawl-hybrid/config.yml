@@ -1,4 +1,4 @@
-env_id: littledog/Crawl-v0
+env_id: littledog/Crawl-v1
 algo: ppo
 seed: 8
 timesteps: 800000
@@ -6,7 +6,8 @@ n_envs: 4
 max_episode_steps: 2000
 env_kwargs:
   controller: hybrid
-  forward_speed_cap: 0.1
+  reward:
+    forward_speed_cap: 0.1
 normalize:
   norm_obs: true
   norm_reward: true
@@ -28,3 +29,5 @@ command: python training/train.py --env littledog/Crawl-v0 --controller hybrid -
   800000 --seed 8 --name ft13e --runs-dir /tmp/runs13 --env-kwarg forward_speed_cap=0.1
   --set learning_rate=0.0001 --init-from /tmp/runs13/ft13d --log-std -2.0 --eval-freq
   1000000000 --checkpoint-freq 100000 --no-progress
+command_note: the run was made on littledog/Crawl-v0 with the same configuration (v1
+  steps exactly as v0 did)

@@ -1,16 +1,10 @@
-env_id: littledog/JointCrawl-v0
+env_id: littledog/JointCrawlRough-v1
 algo: ppo
 seed: 83
 timesteps: 1200000
 n_envs: 8
 max_episode_steps: 2000
-env_kwargs:
-  terrain: rough
-  terrain_difficulty: 0.4
-  perception: true
-  forward_speed_cap: 0.1
-  stability_reward_weight: 10.0
-  healthy_reward: 2.0
+env_kwargs: {}
 normalize:
   norm_obs: true
   norm_reward: true
@@ -35,3 +29,5 @@ command: python training/train.py --env littledog/JointCrawl-v0 --timesteps 1200
   --env-kwarg perception=true --env-kwarg forward_speed_cap=0.1 --env-kwarg stability_reward_weight=10.0
   --env-kwarg healthy_reward=2.0 --set gamma=0.998 --eval-freq 1000000000 --checkpoint-freq
   400000 --speed-eval-freq 0 --no-progress --seed 83 --name jointcrawl-rough-j83
+command_note: the run was made on littledog/JointCrawl-v0 with the same configuration
+  (v1 steps exactly as v0 did)

@@ -53,7 +53,7 @@ def single_rate(env, steps: int, actions: np.ndarray) -> float:
 #: Physics settings for the overhead measured with a short physics step: one 10 ms step at one
 #: solver iteration (about 0.15 ms of rapier instead of 3 ms), so the Python work runs again
 #: within a fraction of a millisecond (see ``cold_cache_probe_us``).
-SHORT_PHYSICS = {"physics_dt": 0.01, "solver_iterations": 1}
+SHORT_PHYSICS = {"physics": {"physics_dt": 0.01, "solver_iterations": 1}}
 
 
 def python_overhead_us(steps: int, actions: np.ndarray, **kwargs) -> dict:
@@ -68,7 +68,7 @@ def python_overhead_us(steps: int, actions: np.ndarray, **kwargs) -> dict:
     running episode (``steps`` steps each), so a change in the machine's load hits all three
     alike; the action is picked before the clock starts. ``kwargs`` go to ``gymnasium.make``
     (see ``SHORT_PHYSICS``)."""
-    env = gym.make("littledog/Crawl-v0", **kwargs)
+    env = gym.make("littledog/Crawl-v1", **kwargs)
     core = env.unwrapped._env
     profiled = _core.PROFILE
     layers = [
@@ -132,7 +132,7 @@ def cold_cache_probe_us(steps: int, actions: np.ndarray) -> dict[str, float]:
     right after a core step, right after a 3 ms Python busy-wait (no rapier), and in a tight
     loop. The evidence that Python work milliseconds after its last run is slower on this
     machine whatever ran in between, not because rapier's data evicted the interpreter's."""
-    core = gym.make("littledog/Crawl-v0").unwrapped._env
+    core = gym.make("littledog/Crawl-v1").unwrapped._env
     core.reset(0)
     pc = time.perf_counter
 
@@ -163,7 +163,7 @@ def cold_cache_probe_us(steps: int, actions: np.ndarray) -> dict[str, float]:
 
 
 def core_rate(steps: int, actions: np.ndarray) -> float:
-    env = gym.make("littledog/Crawl-v0").unwrapped._env
+    env = gym.make("littledog/Crawl-v1").unwrapped._env
     env.reset(0)
     t = time.perf_counter()
     for k in range(steps):
@@ -216,14 +216,14 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{label}: " + ", ".join(f"{k} {v:.1f} µs" for k, v in o.items()))
         return 0
     core = _median_rate(lambda: core_rate(args.steps, actions), args.repeats)
-    env = gym.make("littledog/Crawl-v0")
+    env = gym.make("littledog/Crawl-v1")
     single = _median_rate(lambda: single_rate(env, args.steps, actions), args.repeats)
     overhead = python_overhead_us(args.steps, actions)
     overhead_short = python_overhead_us(args.steps, actions, **SHORT_PHYSICS)
     probe = cold_cache_probe_us(min(args.steps, 500), actions)
     n = args.num_envs
-    v1 = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=1)
-    vn = gym.make_vec("littledog/Crawl-v0", num_envs=n, threads=min(n, cpus))
+    v1 = gym.make_vec("littledog/Crawl-v1", num_envs=n, threads=1)
+    vn = gym.make_vec("littledog/Crawl-v1", num_envs=n, threads=min(n, cpus))
     # Interleaved rounds (1 thread, then all threads), so load changes hit both alike.
     rounds = [
         (vector_rate(v1, args.steps, n, actions), vector_rate(vn, args.steps, n, actions))
@@ -238,7 +238,7 @@ def main(argv: list[str] | None = None) -> int:
         sb3 = float("nan")
     print(f"machine: {cpus} CPUs; medians of {args.repeats} runs of {args.steps} steps")
     print(f"core CrawlEnv.step          {core:9.0f} steps/s  {core * dt:7.2f} sim s/s")
-    print(f"gymnasium.make Crawl-v0     {single:9.0f} steps/s")
+    print(f"gymnasium.make Crawl-v1     {single:9.0f} steps/s")
     what = "wall time minus the Rust step" if _core.PROFILE else "above the binding's step"
     print(f"Python overhead per step (µs; {what}), through each layer:")
     if not _core.PROFILE:

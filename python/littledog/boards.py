@@ -31,7 +31,7 @@ def draw(out: Path, difficulty: float, seed: int) -> Path:
     )
     for row, name in zip(axes, boards, strict=True):
         env = CrawlEnv(
-            terrain=name, terrain_difficulty=difficulty, render_mode="rgb_array", width=360
+            terrain={"kind": name, "difficulty": difficulty}, render_mode="rgb_array", width=360
         )
         env.reset(seed=seed)
         row[0].imshow(env.render())

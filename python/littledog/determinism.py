@@ -26,7 +26,7 @@ def _update(h, *arrays) -> None:
         h.update(np.ascontiguousarray(a).tobytes())
 
 
-def single(steps: int, seed: int, env_id: str = "littledog/Crawl-v0") -> str:
+def single(steps: int, seed: int, env_id: str = "littledog/Crawl-v1") -> str:
     env = gym.make(env_id)
     rng = np.random.default_rng(seed)
     h = hashlib.sha256()
@@ -42,7 +42,7 @@ def single(steps: int, seed: int, env_id: str = "littledog/Crawl-v0") -> str:
 
 
 def vector(steps: int, seed: int, num_envs: int = 4) -> str:
-    venv = gym.make_vec("littledog/Crawl-v0", num_envs=num_envs)
+    venv = gym.make_vec("littledog/Crawl-v1", num_envs=num_envs)
     rng = np.random.default_rng(seed)
     h = hashlib.sha256()
     obs, _ = venv.reset(seed=seed)

@@ -35,8 +35,8 @@ class _Single:
     """``gymnasium.make("littledog/Crawl-v0")`` stepped like a vector env of one (resetting
     when an episode ends), so the soak covers the single env's observation and info."""
 
-    def __init__(self, **physics):
-        self.env = gym.make("littledog/Crawl-v0", **physics)
+    def __init__(self, physics: dict):
+        self.env = gym.make("littledog/Crawl-v1", physics=physics)
 
     def reset(self, seed: int):
         return self.env.reset(seed=seed)
@@ -71,9 +71,9 @@ def main(argv: list[str] | None = None) -> int:
     }
     if args.single:
         args.num_envs = 1
-        venv = _Single(**physics)
+        venv = _Single(physics)
     else:
-        venv = CrawlVectorEnv(num_envs=args.num_envs, **physics)
+        venv = CrawlVectorEnv(num_envs=args.num_envs, physics=physics)
     venv.reset(seed=args.seed)
     rng = np.random.default_rng(args.seed)
     batched = args.steps // args.num_envs

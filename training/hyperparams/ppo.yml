@@ -1,7 +1,7 @@
 # PPO hyperparameters in rl-baselines3-zoo's format: one entry per environment id.
 # Project choices (no published LittleDog set exists): a small MLP, 2048-step rollouts across
 # the batch, and VecNormalize on observations and rewards.
-littledog/Crawl-v0:
+littledog/Crawl-v1: &crawl
   n_envs: 4
   n_timesteps: !!float 2e6
   policy: 'MlpPolicy'
@@ -16,7 +16,7 @@ littledog/Crawl-v0:
   clip_range: 0.2
   policy_kwargs: "dict(net_arch=dict(pi=[128, 128], vf=[128, 128]), log_std_init=-1.0)"
 
-littledog/JointCrawl-v0:
+littledog/JointCrawl-v1: &jointcrawl
   n_envs: 4
   n_timesteps: !!float 2e6
   policy: 'MlpPolicy'
@@ -30,3 +30,22 @@ littledog/JointCrawl-v0:
   ent_coef: 0.0
   clip_range: 0.2
   policy_kwargs: "dict(net_arch=dict(pi=[128, 128], vf=[128, 128]), log_std_init=-1.0)"
+
+# The rough-terrain variants: policies/crawl-rough's and policies/jointcrawl-rough's recipe
+# (8 environments, 1.2 M steps, a longer horizon, gamma 0.998: a fall seconds ahead on the
+# rocks still counts).
+littledog/CrawlRough-v1:
+  <<: *crawl
+  n_envs: 8
+  n_timesteps: !!float 1.2e6
+  gamma: 0.998
+
+littledog/JointCrawlRough-v1:
+  <<: *jointcrawl
+  n_envs: 8
+  n_timesteps: !!float 1.2e6
+  gamma: 0.998
+
+# Version 0 (the flat keywords) trains as version 1.
+littledog/Crawl-v0: *crawl
+littledog/JointCrawl-v0: *jointcrawl

@@ -5,7 +5,7 @@
 # environments per env runner (one Rust batch each). RLlib normalises no observations by
 # default; `obs_filter: MeanStdFilter` adds its running mean/std filter (VecNormalize's
 # counterpart), whose state is saved in the checkpoint.
-littledog/Crawl-v0:
+littledog/Crawl-v1: &crawl
   envs_per_env_runner: 4
   rollout_fragment_length: 512
   gamma: 0.995
@@ -20,7 +20,7 @@ littledog/Crawl-v0:
   fcnet_activation: tanh
   obs_filter: MeanStdFilter
 
-littledog/JointCrawl-v0:
+littledog/JointCrawl-v1: &jointcrawl
   envs_per_env_runner: 4
   rollout_fragment_length: 512
   gamma: 0.995
@@ -34,3 +34,10 @@ littledog/JointCrawl-v0:
   fcnet_hiddens: [128, 128]
   fcnet_activation: tanh
   obs_filter: MeanStdFilter
+
+littledog/CrawlRough-v1: *crawl
+littledog/JointCrawlRough-v1: *jointcrawl
+
+# Version 0 (the flat keywords) trains as version 1.
+littledog/Crawl-v0: *crawl
+littledog/JointCrawl-v0: *jointcrawl

@@ -1,5 +1,5 @@
 # SAC hyperparameters in rl-baselines3-zoo's format (project choices).
-littledog/Crawl-v0:
+littledog/Crawl-v1: &crawl
   n_envs: 2
   n_timesteps: !!float 1e6
   policy: 'MlpPolicy'
@@ -13,7 +13,7 @@ littledog/Crawl-v0:
   gamma: 0.995
   policy_kwargs: "dict(net_arch=[256, 256])"
 
-littledog/JointCrawl-v0:
+littledog/JointCrawl-v1: &jointcrawl
   n_envs: 2
   n_timesteps: !!float 1e6
   policy: 'MlpPolicy'
@@ -26,3 +26,10 @@ littledog/JointCrawl-v0:
   gradient_steps: 1
   gamma: 0.995
   policy_kwargs: "dict(net_arch=[256, 256])"
+
+littledog/CrawlRough-v1: *crawl
+littledog/JointCrawlRough-v1: *jointcrawl
+
+# Version 0 (the flat keywords) trains as version 1.
+littledog/Crawl-v0: *crawl
+littledog/JointCrawl-v0: *jointcrawl
