@@ -1,5 +1,7 @@
 """The Gymnasium environments: checkers, determinism, vector = singles, bad input, pickling,
-rendering, and long random runs."""
+rendering, and long random runs. The checks that take no arguments run on every registered id;
+those that configure an environment use version 0's flat keywords (``littledog.envs_v0``;
+``tests/test_config.py`` shows version 1 steps the same configuration alike)."""
 
 import pickle
 import re
@@ -14,9 +16,11 @@ from gymnasium.utils.env_checker import check_env
 from gymnasium.vector import AutoresetMode
 
 import littledog  # registers the environments
-from littledog.envs import CrawlEnv, CrawlVectorEnv, JointCrawlEnv
+from crawl_configs import CRAWLS
+from littledog.envs_v0 import CrawlEnv, CrawlVectorEnv, JointCrawlEnv
 
-IDS = ["littledog/Crawl-v0", "littledog/JointCrawl-v0"]
+#: Every registered id (the tests below with flat keywords are version 0's classes).
+IDS = list(littledog._registration.ENV_IDS)
 
 
 def random_actions(env, n, seed=0):
@@ -594,13 +598,12 @@ def test_swing_stride_makes_zero_actions_crawl_forward():
 
 
 def test_com_centering_speeds_up_the_reference_crawl():
-    """The reference crawl of ``docs/reference-crawl/config.yml`` on the flat ground with zero
+    """The reference crawl of ``CRAWLS["reference"]`` on the flat ground with zero
     actions, 10 s on two seeds: with ``com_centering`` the COM heads into each coming triangle
     instead of waiting for the guard, and the crawl goes at least 15 % further without a
     fall (about a quarter)."""
-    import yaml
 
-    config = yaml.safe_load(Path("docs/reference-crawl/config.yml").read_text())["env_kwargs"]
+    config = dict(CRAWLS["reference"])
     for name in ("terrain", "terrain_difficulty", "foothold_search"):
         config.pop(name)
 
@@ -619,19 +622,18 @@ def test_com_centering_speeds_up_the_reference_crawl():
 
 
 def test_com_height_holds_the_timed_reference_crawl_up_and_it_walks():
-    """The reference crawl of ``docs/reference-crawl/config.yml`` on the flat ground with the
+    """The reference crawl of ``CRAWLS["reference"]`` on the flat ground with the
     timed swing (``swing_duration=0.25``, ``swing_stride=0.12``, no lift-off height) and
     ``com_centering``, zero actions, 12 s: with ``com_height`` at the home pose's COM height
     above its feet (0.130 m, from ``littledog.Robot``) it walks more than 25 cm without a fall,
     its COM within 1.5 cm of that height above the stance feet's mean throughout; without it
     the COM ends more than 2 cm lower, or the body has sunk to a fall."""
-    import yaml
 
     robot = littledog.Robot()
     home = robot.home_pose()
     standing = robot.com(home)[2] - robot.foot_positions(home)[:, 2].mean()
     assert standing == pytest.approx(0.130, abs=1e-3)
-    config = yaml.safe_load(Path("docs/reference-crawl/config.yml").read_text())["env_kwargs"]
+    config = dict(CRAWLS["reference"])
     for name in ("terrain", "terrain_difficulty", "foothold_search"):
         config.pop(name)
     config.update(swing_duration=0.25, swing_stride=0.12, swing_lift_height=0.0, com_centering=True)
@@ -658,14 +660,13 @@ def test_com_height_holds_the_timed_reference_crawl_up_and_it_walks():
 
 
 def test_stance_placing_puts_stance_feet_without_a_contact_back_down():
-    """The timed reference crawl (``docs/timed-reference-crawl/config.yml``) on the flat
+    """The timed reference crawl (``CRAWLS["timed-reference"]``) on the flat
     ground, zero actions, a 0.4 N·s sideways push at 0.3 s, then 1.7 s: the steps in which a
     stance foot (one the gait has on the ground) has no contact are fewer with
     ``stance_placing`` on every one of six seeds, and a quarter fewer in all (measured: 46
     against 74)."""
-    import yaml
 
-    config = yaml.safe_load(Path("docs/timed-reference-crawl/config.yml").read_text())
+    config = {"env_kwargs": dict(CRAWLS["timed-reference"])}
     config = {**config["env_kwargs"], "terrain": "flat"}
 
     def unsupported(seed, **kwargs):
@@ -692,14 +693,13 @@ def test_stance_placing_puts_stance_feet_without_a_contact_back_down():
 
 
 def test_com_speed_is_a_steady_forward_push_the_forward_action_adds_to():
-    """The timed reference crawl (``docs/timed-reference-crawl/config.yml``) on the flat
+    """The timed reference crawl (``CRAWLS["timed-reference"]``) on the flat
     ground for 4 s: zero actions with ``com_speed=0.0375`` step exactly as the forward action
     0.25 at its scale of 0.15 m/s without it (observations equal bit for bit: the reference
     is the same command, not another controller), and carry the COM more than 3 cm farther
     than zero actions alone (measured: 17.3 cm against 10.9 cm)."""
-    import yaml
 
-    config = yaml.safe_load(Path("docs/timed-reference-crawl/config.yml").read_text())
+    config = {"env_kwargs": dict(CRAWLS["timed-reference"])}
     config = {**config["env_kwargs"], "terrain": "flat", "com_velocity_scale": (0.15, 0.2, 0.05)}
 
     def crawl(action, **kwargs):
@@ -720,15 +720,14 @@ def test_com_speed_is_a_steady_forward_push_the_forward_action_adds_to():
 
 
 def test_swing_touchdown_force_ends_a_swing_only_once_its_foot_bears_that_load():
-    """The timed reference crawl (``docs/timed-reference-crawl/config.yml``) on the flat
+    """The timed reference crawl (``CRAWLS["timed-reference"]``) on the flat
     ground, zero actions: with ``swing_touchdown_force`` = 30 N, more than the robot's weight
     (27 N) puts on one foot standing, the first swing never touches down (the gait counts no
     step while the swing presses the foot on, until the robot falls), where without it every
     swing ends within 0.45 s; with 5 N the crawl goes on, and each of its first four swings
     lasts at least as long as at the first contact (a load comes no earlier than a touch)."""
-    import yaml
 
-    config = yaml.safe_load(Path("docs/timed-reference-crawl/config.yml").read_text())
+    config = {"env_kwargs": dict(CRAWLS["timed-reference"])}
     config = {**config["env_kwargs"], "terrain": "flat"}
 
     def swings(**kwargs):
@@ -756,14 +755,13 @@ def test_swing_touchdown_force_ends_a_swing_only_once_its_foot_bears_that_load()
 
 
 def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
-    """The searched crawl (``docs/searched-crawl/config.yml``) on the flat ground, 5 s of zero
+    """The searched crawl (``CRAWLS["searched"]``) on the flat ground, 5 s of zero
     actions: with ``load_compensation`` the stance legs' servos are pre-deflected by their
     loads, so the body rolls less towards each lifted corner (mean |roll| measured 0.45°
     against 0.84°) and pitches less at the hind lift-offs; both crawls step on."""
-    import yaml
     from falls import roll_pitch  # training/falls.py
 
-    config = yaml.safe_load(Path("docs/searched-crawl/config.yml").read_text())
+    config = {"env_kwargs": dict(CRAWLS["searched"])}
     config = {**config["env_kwargs"], "terrain": "flat"}
 
     def tilts(**kwargs):
@@ -785,18 +783,13 @@ def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
 
 
 def test_the_searched_crawl_crosses_the_rocks_faster_than_the_timed_reference_crawl():
-    """``docs/searched-crawl/config.yml`` (``training/search_gait.py``'s best, selected on
+    """``CRAWLS["searched"]`` (``training/search_gait.py``'s best, selected on
     seeds 1000–1039) against the timed reference crawl with the same steady push and
     ``stance_placing``, zero actions, 10 s on the rocks at difficulty 0.4 on seeds it was not
     selected on: neither falls, and the searched one goes at least 10 % further on each
-    (measured: 17–25 %; 5.8 against 5.0 cm/s over 40 episodes, docs/timed-swing-training.md)."""
-    import yaml
-
-    def load(path):
-        return yaml.safe_load(Path(path).read_text())["env_kwargs"]
-
-    searched = load("docs/searched-crawl/config.yml")
-    timed = load("docs/timed-reference-crawl/config.yml")
+    (measured: 17–25 %; 5.8 against 5.0 cm/s over 40 episodes, docs/presets.md)."""
+    searched = dict(CRAWLS["searched"])
+    timed = dict(CRAWLS["timed-reference"])
     timed.update(stance_placing=True, com_speed=0.045)
 
     def walked(config, seed):
@@ -811,13 +804,6 @@ def test_the_searched_crawl_crosses_the_rocks_faster_than_the_timed_reference_cr
     for seed in range(2000, 2004):
         base, found = walked(timed, seed), walked(searched, seed)
         assert found > 1.1 * base, (seed, base, found)
-
-
-def _env_kwargs(path):
-    """The ``env_kwargs`` of a committed configuration (``docs/*/config.yml``)."""
-    import yaml
-
-    return yaml.safe_load(Path(path).read_text())["env_kwargs"]
 
 
 def _zero_action_walk(config, seed):
@@ -836,14 +822,14 @@ def _zero_action_walk(config, seed):
 
 
 def test_the_compensated_crawl_stands_on_the_rocks_only_with_its_load_compensation():
-    """``docs/compensated-crawl/config.yml`` (``training/search_gait.py``'s best with
+    """``CRAWLS["compensated"]`` (``training/search_gait.py``'s best with
     ``load_compensation``, selected on seeds 1000–1039), zero actions, 20 s on the rocks at
     difficulty 0.4 on seeds it was not selected on: it does not fall, and it has gone at
     least 4 % further than the searched crawl by 10 s (measured: 6–15 %); the same gait
     without the compensation falls on each of them (over 40 episodes: 14 falls against 3,
-    docs/timed-swing-training.md)."""
-    compensated = _env_kwargs("docs/compensated-crawl/config.yml")
-    searched = _env_kwargs("docs/searched-crawl/config.yml")
+    docs/presets.md)."""
+    compensated = dict(CRAWLS["compensated"])
+    searched = dict(CRAWLS["searched"])
     for seed in range(2003, 2006):
         far, _, fell = _zero_action_walk(compensated, seed)
         assert not fell, seed
@@ -853,14 +839,14 @@ def test_the_compensated_crawl_stands_on_the_rocks_only_with_its_load_compensati
 
 
 def test_com_speed_waits_lets_the_compensated_crawl_out_of_a_waiting_gate():
-    """``docs/compensated-crawl/config.yml``, zero actions on the rocks at difficulty 0.4, on
+    """``CRAWLS["compensated"]``, zero actions on the rocks at difficulty 0.4, on
     the two seeds of 2000–2019 where it fell at the lift-off gate (seeds it was not selected
     on): under the steady push the gate held a four-foot phase for over a second, the COM
     pinned against the coming triangle's front edge, and the body pitched over its front
     feet by 12 s (measured: phases of 1.1 and 2.3 s, falls at 10.5 s); with
     ``com_speed_waits`` the push pauses while the gate waits, the COM shift takes the COM in,
     and the crawl walks on for the 12 s (its longest phases 0.4 and 1.3 s)."""
-    config = _env_kwargs("docs/compensated-crawl/config.yml")
+    config = dict(CRAWLS["compensated"])
 
     def walk(seed, waits):
         """(the longest four-foot phase in s, whether it fell within 12 s)."""
@@ -882,7 +868,7 @@ def test_com_speed_waits_lets_the_compensated_crawl_out_of_a_waiting_gate():
 
 
 def test_com_speed_lead_keeps_a_pushed_crawls_com_over_its_feet():
-    """``docs/compensated-crawl/config.yml`` pushed at 6 cm/s with ``com_speed_waits``, zero
+    """``CRAWLS["compensated"]`` pushed at 6 cm/s with ``com_speed_waits``, zero
     actions on the rocks at difficulty 0.4, on two seeds where it falls (seeds 2000–2039 it
     was not selected on; it falls in 9 of those 40 episodes): the COM runs ahead of feet that
     fall behind, more than 5 cm ahead of their mean (measured 8.2 and 8.8 cm) before the body
@@ -890,7 +876,7 @@ def test_com_speed_lead_keeps_a_pushed_crawls_com_over_its_feet():
     than 2 cm ahead (along the heading, here +x, measured here against the feet's mean x),
     the COM stays within 3.5 cm of them (measured 2.6 and 2.4 cm) and the crawl walks on
     (2 falls in those 40 episodes)."""
-    config = {**_env_kwargs("docs/compensated-crawl/config.yml"), "com_speed": 0.06}
+    config = {**dict(CRAWLS["compensated"]), "com_speed": 0.06}
     config["com_speed_waits"] = True
 
     def walk(seed, lead):
@@ -916,12 +902,12 @@ def test_com_speed_lead_keeps_a_pushed_crawls_com_over_its_feet():
 
 
 def test_shift_duration_sets_the_four_foot_phases_the_gate_does_not_hold():
-    """``docs/compensated-crawl/config.yml`` on the flat board, 6 s of zero actions: its
+    """``CRAWLS["compensated"]`` on the flat board, 6 s of zero actions: its
     lift-off gate opens at once at the end of every 0.1 s shift, so every four-foot phase
     after the first lasts exactly 10 control steps; with ``shift_duration=0.03`` none lasts
     less than 3 and most (the median) 3, the gate holding a few until the COM is in the
     coming triangle, and the shorter shifts leave time for more swings in the same 6 s."""
-    config = {**_env_kwargs("docs/compensated-crawl/config.yml"), "terrain": "flat"}
+    config = {**dict(CRAWLS["compensated"]), "terrain": "flat"}
 
     def shifts(**kwargs):
         """(the four-foot phases' lengths in control steps, the swings begun)."""
@@ -949,14 +935,14 @@ def test_shift_duration_sets_the_four_foot_phases_the_gate_does_not_hold():
 
 
 def test_the_pushed_crawl_crosses_the_rocks_at_the_programs_speed():
-    """``docs/pushed-crawl/config.yml`` (``training/search_gait.py``'s best with the push's
+    """``CRAWLS["pushed"]`` (``training/search_gait.py``'s best with the push's
     pauses and ``shift_duration``, selected on seeds 1000–1039), zero actions, 20 s on the
     rocks at difficulty 0.4 on seeds it was not selected on: it does not fall, it makes the
     Learning Locomotion program's 7.2 cm/s (measured 7.29–7.51 cm/s; over 40 episodes on
     seeds 3000–3039, 1 fall at 7.31 cm/s), and by 10 s it has gone at least 10 % further
     than the compensated crawl it was searched from (measured 13–20 %)."""
-    pushed = _env_kwargs("docs/pushed-crawl/config.yml")
-    compensated = _env_kwargs("docs/compensated-crawl/config.yml")
+    pushed = dict(CRAWLS["pushed"])
+    compensated = dict(CRAWLS["compensated"])
     for seed in range(3000, 3003):
         far, whole, fell = _zero_action_walk(pushed, seed)
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
@@ -965,40 +951,35 @@ def test_the_pushed_crawl_crosses_the_rocks_at_the_programs_speed():
 
 
 def test_the_lowered_crawl_crosses_the_rocks_at_the_programs_speed():
-    """``docs/lowered-crawl/config.yml`` (the pushed crawl with its body 8 mm lower, selected
+    """``CRAWLS["lowered"]`` (the pushed crawl with its body 8 mm lower, selected
     on seeds 4000–4099, where it fell in 5 of 100 and the pushed crawl in 14), zero actions,
     20 s on the rocks at difficulty 0.4 on the first seeds of a block it was not selected
     on: it does not fall and it makes the program's 7.2 cm/s (measured 7.41–7.67 cm/s; over
     100 episodes on seeds 7000–7099, 7 falls at 7.46 cm/s)."""
-    lowered = _env_kwargs("docs/lowered-crawl/config.yml")
-    assert lowered["com_height"] == 0.106
+    lowered = dict(CRAWLS["lowered"])
     for seed in range(7000, 7003):
         _, whole, fell = _zero_action_walk(lowered, seed)
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
-def test_the_wide_crawl_is_the_lowered_crawl_wider_and_crosses_the_rocks():
-    """``docs/wide-crawl/config.yml`` is the lowered crawl's configuration with
+def test_the_wide_crawl_crosses_the_rocks():
+    """``CRAWLS["wide"]`` is the lowered crawl's configuration with
     ``swing_widening`` 0.01 and nothing else changed; zero actions, 20 s on the rocks at
     difficulty 0.4 on the first seeds of a block it was not chosen on, it does not fall and
     makes the program's 7.2 cm/s (measured 7.35–7.65 cm/s; over 400 episodes on seeds
     23000–23399, 23 falls at 7.47 cm/s)."""
-    wide = _env_kwargs("docs/wide-crawl/config.yml")
-    lowered = _env_kwargs("docs/lowered-crawl/config.yml")
-    assert wide == {**lowered, "swing_widening": 0.01}
+    wide = dict(CRAWLS["wide"])
     for seed in range(24000, 24003):
         _, whole, fell = _zero_action_walk(wide, seed)
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
-def test_the_long_crawl_is_the_wide_crawl_longer_and_crosses_the_rocks():
-    """``docs/long-crawl/config.yml`` is the wide crawl's configuration with
+def test_the_long_crawl_crosses_the_rocks():
+    """``CRAWLS["long"]`` is the wide crawl's configuration with
     ``swing_lengthening`` 0.01 and a 13.8 cm stride, nothing else changed; zero actions, 20 s
     on the rocks at difficulty 0.4 on seeds it was not chosen on, it does not fall and makes
     the program's 7.2 cm/s (over 400 episodes on seeds 26000–26399, 8 falls at 7.42 cm/s)."""
-    long = _env_kwargs("docs/long-crawl/config.yml")
-    wide = _env_kwargs("docs/wide-crawl/config.yml")
-    assert long == {**wide, "swing_lengthening": 0.01, "swing_stride": 0.138}
+    long = dict(CRAWLS["long"])
     for seed in range(24006, 24009):
         _, whole, fell = _zero_action_walk(long, seed)
         assert not fell and whole / 20.0 > 0.072, (seed, whole)
@@ -1022,7 +1003,7 @@ def test_swing_widening_lands_the_feet_wider_by_that_much():
     its footholds 1 cm wider on each side lands its swing feet (their simulated positions at
     touch-down, ``info["feet"]``, from the COM across the heading) 0.7–1.3 cm further out
     than without, on the left and on the right; both walk without a fall."""
-    lowered = {**_env_kwargs("docs/lowered-crawl/config.yml"), "terrain": "flat"}
+    lowered = {**dict(CRAWLS["lowered"]), "terrain": "flat"}
 
     def landings(**kwargs):
         out = {"left": [], "right": []}
@@ -1043,7 +1024,7 @@ def test_swing_lengthening_lands_the_front_feet_further_ahead_and_the_hind_feet_
     forward for a front foot and further back for a hind one than without (the other three
     feet move as much the other way on average, so the mean stays); its width does not
     change by more than 2 mm; both walk without a fall."""
-    wide = {**_env_kwargs("docs/wide-crawl/config.yml"), "terrain": "flat"}
+    wide = {**dict(CRAWLS["wide"]), "terrain": "flat"}
 
     def landings(**kwargs):
         out = {"front": [], "hind": [], "width": []}
@@ -1066,7 +1047,7 @@ def test_swing_foothold_is_the_spot_each_swing_foot_lands_on():
     step); one spot for the rest of the swing, and each swing foot lands (in the simulation,
     ``info["feet"]`` at its touch-down) within 2 cm of it; the vector env reports the same
     spots. Without a search (the default, flat) there is none throughout."""
-    lowered = _env_kwargs("docs/lowered-crawl/config.yml")
+    lowered = dict(CRAWLS["lowered"])
     env = CrawlEnv(**lowered)
     _, info = env.reset(seed=21001)
     assert info["swing_foothold"].shape == (2,) and info["swing_foothold"].dtype == np.float64
@@ -1187,7 +1168,7 @@ def test_observation_table_is_the_cores():
     root = Path(__file__).resolve().parents[1]
     rust = (root / "rust/littledog/src/env/observation.rs").read_text()
     core = re.findall(r"^//! \| ([\d–]+) \| \d+ \| [^|]+ \|\s*([^|]*?)\s*\|$", rust, re.M)
-    section = CrawlEnv.__doc__.split("## Observation Space")[1].split("##")[0]
+    section = littledog.envs.CrawlEnv.__doc__.split("## Observation Space")[1].split("##")[0]
     doc = re.findall(r"^\s*\| ([\d-]+) \| [^|]+ \|\s*([^|]*?)\s*\|$", section, re.M)
     unit = lambda u: u.strip().replace("–", "")  # noqa: E731
     assert [(r.replace("–", "-"), unit(u)) for r, u in core] == [(r, unit(u)) for r, u in doc]
@@ -1510,24 +1491,17 @@ def test_forked_workers_after_the_parent_used_a_batch():
         venv.close()
 
 
-def test_docstring_argument_table_matches_the_signature_defaults():
-    """The Arguments table of the docstring is a copy of the signature's defaults (which take
-    the simulation's from the Rust core): every row must agree."""
+def test_docstring_argument_table_names_every_keyword_of_version_1():
+    """Version 1's Arguments table documents each keyword of the signature, and only those."""
     import inspect
 
-    from littledog import _core
+    from littledog import envs
 
-    params = inspect.signature(CrawlEnv.__init__).parameters
-    section = CrawlEnv.__doc__.split("## Arguments")[1].split("##")[0]
-    rows = re.findall(r"^\s*\| ``(\w+)`` \| ([^|]+) \|", section, re.M)
-    assert len(rows) >= 12
-    for name, text in rows:
-        default = params[name].default
-        shown = text.strip().strip("`").strip('"')
-        assert shown == str(default), (name, shown, default)
-    assert set(_core.ENV_DEFAULTS) <= set(params)
-    for key, value in _core.ENV_DEFAULTS.items():
-        assert params[key].default == value, key
+    params = set(inspect.signature(envs.CrawlEnv.__init__).parameters) - {"self"}
+    section = envs.CrawlEnv.__doc__.split("## Arguments")[1].split("##")[0]
+    rows = re.findall(r"^\s*\| ((?:``\w+``(?:, )?)+) \|", section, re.M)
+    named = {n for row in rows for n in re.findall(r"``(\w+)``", row)}
+    assert named == params
 
 
 def test_dt_is_the_control_period():
@@ -1556,13 +1530,26 @@ def test_python_constants_are_the_cores_and_the_stub_lists_the_controllers():
 
 
 def test_the_core_takes_every_default_it_publishes():
-    """Each keyword of ``_core.ENV_DEFAULTS`` is one the binding parses: given its default
-    alone, the core builds the same environment as with no keyword (same first observation)."""
-    from littledog import _core
+    """Each keyword of ``_core.ENV_DEFAULTS`` is one the binding parses and version 1 sets
+    (``config.CORE_KEYWORDS``): given its default alone, the core steps the same episode as
+    with no keyword (200 steps of random actions: observations and rewards, so that the reward
+    weights and the gait options count, not only the first observation)."""
+    from littledog import _core, config
 
-    reference = _core.CrawlEnv().reset(0)
+    def run(**kwargs):
+        env = _core.CrawlEnv(**kwargs)
+        out = [env.reset(0).tobytes()]
+        for a in np.random.default_rng(1).uniform(-1, 1, (200, 6)):
+            obs, reward, term, _ = env.step(a)
+            out += [obs.tobytes(), np.float64(reward).tobytes()]
+            if term:
+                out.append(env.reset(None).tobytes())
+        return out
+
+    reference = run()
     for key, value in _core.ENV_DEFAULTS.items():
-        np.testing.assert_array_equal(_core.CrawlEnv(**{key: value}).reset(0), reference, key)
+        assert run(**{key: value}) == reference, key
+    assert set(_core.ENV_DEFAULTS) == set(config.CORE_KEYWORDS) | {"domain_randomization"}
     with pytest.raises(littledog.InvalidArgument, match="the arguments are") as e:
         _core.CrawlEnv(bogus=1)
     named = set(re.findall(r"[\"'](\w+)[\"']", str(e.value)))

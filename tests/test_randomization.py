@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 import littledog
-from littledog.envs import RANDOMIZATION_DEFAULTS, CrawlEnv, CrawlVectorEnv
+from littledog.envs import RANDOMIZATION_DEFAULTS
+from littledog.envs_v0 import CrawlEnv, CrawlVectorEnv
 
 #: Every part off: a dict that turns each one off.
 NONE = {

@@ -12,7 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import littledog
-from littledog.envs import CrawlEnv, CrawlVectorEnv
+from littledog.envs_v0 import CrawlEnv, CrawlVectorEnv
 
 SETTINGS = settings(
     max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]

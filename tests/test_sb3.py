@@ -6,7 +6,7 @@ import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-from littledog.envs import CrawlEnv
+from littledog.envs_v0 import CrawlEnv
 from littledog.sb3 import SB3CrawlVecEnv
 
 

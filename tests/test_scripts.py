@@ -21,7 +21,7 @@ def test_python_bench_runs():
         "1",
     ]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    assert "gymnasium.make Crawl-v0" in out and "Python overhead" in out
+    assert "gymnasium.make Crawl-v1" in out and "Python overhead" in out
 
 
 def test_python_bench_overhead_only_prints_each_layer():

@@ -12,7 +12,9 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import littledog
-from littledog.envs import OBS_DIM, PERCEPTION_DIM, TERRAINS, CrawlEnv, CrawlVectorEnv
+from crawl_configs import CRAWLS
+from littledog.envs import OBS_DIM, PERCEPTION_DIM, TERRAINS
+from littledog.envs_v0 import CrawlEnv, CrawlVectorEnv
 
 IDS = ["littledog/Crawl-v0", "littledog/JointCrawl-v0"]
 BOARDS = [t for t in TERRAINS if t != "flat"]
@@ -232,10 +234,11 @@ def test_evaluate_reports_the_gait_on_a_board_and_draws_its_height_map(tmp_path)
     out = tmp_path / "eval"
     evaluate.main(
         [str(POLICY), "--episodes", "1", "--max-seconds", "2", "--no-gif", "--out", str(out)]
-        + ["--env-kwarg", "terrain=steps", "--env-kwarg", "terrain_difficulty=0.2"]
+        + ["--env-kwarg", "terrain.kind=steps", "--env-kwarg", "terrain.difficulty=0.2"]
     )
     m = json.loads((out / "metrics.json").read_text())
-    assert m["env_overrides"] == {"terrain": "steps", "terrain_difficulty": 0.2}
+    assert m["env_overrides"] == {"terrain.kind": "steps", "terrain.difficulty": 0.2}
+    assert m["env_kwargs"]["terrain"] == {"kind": "steps", "difficulty": 0.2}
     # A crawl: each foot touches down and lifts off about twice a stride, not every step.
     assert 0 < m["contact_changes_hz"] < 20
     assert m["stance_slide_per_m"] >= 0
@@ -253,13 +256,12 @@ def test_the_board_pictures_are_drawn(tmp_path):
 
 
 def _touchdown_spreads(seed: int, steps: int, **overrides):
-    """(fell, spreads): the zero-action reference crawl of ``docs/reference-crawl/config.yml``
+    """(fell, spreads): the zero-action reference crawl of ``CRAWLS["reference"]``
     on its board, and for each touch-down on the rocks (x > 0.3) the spread (max - min) of the
     ground's heights over ±1.5 cm about the foot, read here from ``ground_height`` on a 2.5 mm
     grid."""
-    import yaml
 
-    config = yaml.safe_load(Path("docs/reference-crawl/config.yml").read_text())
+    config = {"env_kwargs": dict(CRAWLS["reference"])}
     env = CrawlEnv(**{**config["env_kwargs"], **overrides})
     _, info = env.reset(seed=seed)
     grid = np.linspace(-0.015, 0.015, 13)

@@ -195,7 +195,9 @@ def test_trace_follows_an_episode_to_its_fall():
     import episode_trace  # training/episode_trace.py
 
     policy = Path(__file__).resolve().parents[1] / "policies" / "crawl-hybrid"
-    rows, fell = episode_trace.trace(policy, 1000, {"terrain": "rough", "terrain_difficulty": 0.4})
+    rows, fell = episode_trace.trace(
+        policy, 1000, {"terrain": {"kind": "rough", "difficulty": 0.4}}
+    )
     assert fell and len(rows) < 2000
     assert rows[-1]["fall_cause"] in ("contact", "tilt", "height")
     assert all(r["fall_cause"] == "" for r in rows[:-1])
@@ -413,7 +415,7 @@ def test_evaluate_tallies_the_falls_of_the_seeds_it_is_given(tmp_path):
     out = tmp_path / "rocks"
     evaluate.main(
         [str(POLICY), "--seeds", "1000,1003-1004", "--out", str(out), "--no-gif"]
-        + ["--env-kwarg", "terrain=rough", "--env-kwarg", "terrain_difficulty=0.4"]
+        + ["--env-kwarg", "terrain.kind=rough", "--env-kwarg", "terrain.difficulty=0.4"]
     )
     m = json.loads((out / "metrics.json").read_text())
     assert m["seeds"] == [1000, 1003, 1004] and m["episodes"] == 3
@@ -454,7 +456,7 @@ def test_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
     assert evaluate.com_lead_spread([{**episode, "rows": start}])["com_lead_p99_cm"] == 0.0
 
 
-def test_trace_plays_a_config_under_a_constant_action(tmp_path):
+def test_trace_plays_a_config_under_a_constant_action(tmp_path, timed_reference):
     """``episode_trace.py --constant-action`` plays a run's configuration without its policy,
     as ``evaluate.py`` does: the timed reference crawl on the flat board stands through its
     20 s with zero actions and with a forward push of 0.2, and the push moves the stance
@@ -463,9 +465,9 @@ def test_trace_plays_a_config_under_a_constant_action(tmp_path):
     import episode_trace  # training/episode_trace.py
 
     flat = {"terrain": "flat"}
-    zero, fell_zero = episode_trace.trace(TIMED_REFERENCE, 0, flat, [0.0] * 6)
+    zero, fell_zero = episode_trace.trace(timed_reference, 0, flat, [0.0] * 6)
     out = tmp_path / "pushed.csv"
-    args = [str(TIMED_REFERENCE), "--seed", "0", "--env-kwarg", "terrain=flat", "--csv", str(out)]
+    args = [str(timed_reference), "--seed", "0", "--env-kwarg", "terrain=flat", "--csv", str(out)]
     assert episode_trace.main([*args, "--constant-action", "0.2,0,0,0,0,0"]) == 0
     with out.open() as f:
         pushed = list(csv.DictReader(f))
@@ -515,10 +517,23 @@ def test_evaluation_split_among_workers_gives_the_same_figures(runs, tmp_path):
     assert figures[0] == figures[1]
 
 
-TIMED_REFERENCE = Path(__file__).resolve().parents[1] / "docs" / "timed-reference-crawl"
+@pytest.fixture(scope="module")
+def timed_reference(tmp_path_factory):
+    """A run folder of the timed reference crawl's version 0 configuration (what
+    ``docs/timed-reference-crawl/`` held; ``evaluate.py``, ``episode_trace.py`` and
+    ``search_gait.py`` take it with ``--zero-actions``, ``--constant-action`` or alone)."""
+    import yaml
+
+    from crawl_configs import CRAWLS
+
+    run = tmp_path_factory.mktemp("timed-reference-crawl")
+    config = {"env_id": "littledog/Crawl-v0", "algo": "ppo"}
+    config["env_kwargs"] = CRAWLS["timed-reference"]
+    (run / "config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
+    return run
 
 
-def test_a_constant_forward_push_carries_the_reference_crawl_farther(tmp_path):
+def test_a_constant_forward_push_carries_the_reference_crawl_farther(tmp_path, timed_reference):
     """``--constant-action`` sends one action every step: on the timed reference crawl a
     forward COM push of 0.2 (3 cm/s more COM command at the config's scale, 15 cm in 5 s if
     the steps kept up) goes more than 4 cm farther than zero actions in the same 5 s (it
@@ -528,7 +543,7 @@ def test_a_constant_forward_push_carries_the_reference_crawl_farther(tmp_path):
     for fixed in (["--zero-actions"], ["--constant-action", "0.2,0,0,0,0,0"]):
         out = tmp_path / fixed[0].strip("-")
         evaluate.main(
-            [str(TIMED_REFERENCE), *fixed, "--episodes", "2", "--seed", "0", "--out", str(out)]
+            [str(timed_reference), *fixed, "--episodes", "2", "--seed", "0", "--out", str(out)]
             + ["--max-seconds", "5", "--no-gif"]
         )
         m = json.loads((out / "metrics.json").read_text())
@@ -537,7 +552,7 @@ def test_a_constant_forward_push_carries_the_reference_crawl_farther(tmp_path):
     assert distances[1] > distances[0] + 0.04, distances
     assert m["constant_action"] == [0.2, 0.0, 0.0, 0.0, 0.0, 0.0]
     with pytest.raises(SystemExit) as e:
-        evaluate.main([str(TIMED_REFERENCE), "--constant-action", "0.2,0", "--out", str(tmp_path)])
+        evaluate.main([str(timed_reference), "--constant-action", "0.2,0", "--out", str(tmp_path)])
     assert e.value.code == 2
 
 
@@ -576,8 +591,9 @@ def test_committed_rough_policy_crosses_the_rocks_at_the_programs_speed(tmp_path
     and at more than the program's 7.2 cm/s (the 20-episode and 1200-episode evaluations are
     in its REPRODUCE.md); perception is on, so the observation holds the terrain heights."""
     config = evaluate.run_config(ROUGH_POLICY, {})
-    assert config["env_kwargs"]["perception"] and config["env_kwargs"]["terrain"] == "rough"
-    assert config["env_kwargs"]["terrain_difficulty"] == 0.4
+    assert config["env_id"] == "littledog/CrawlRough-v1"
+    assert config["env_kwargs"]["perception"]
+    assert config["env_kwargs"]["terrain"] == {"kind": "rough", "difficulty": 0.4}
     out = tmp_path / "rough"
     evaluate.main([str(ROUGH_POLICY), "--seeds", "24009,24010", "--out", str(out), "--no-gif"])
     m = json.loads((out / "metrics.json").read_text())
@@ -697,7 +713,7 @@ def test_a_perception_policy_starts_as_the_blind_policy_it_widens(tmp_path):
         np.testing.assert_allclose(v_new.numpy(), v_old.numpy(), atol=1e-5)
     # The training script takes the same path.
     train.main(
-        ["--env-kwarg", "terrain=rough", "--env-kwarg", "perception=true"]
+        ["--env-kwarg", "terrain.kind=rough", "--env-kwarg", "perception=true"]
         + ["--init-from", str(POLICY), "--timesteps", "8", "--n-envs", "1"]
         + ["--set", "n_steps=8", "--set", "batch_size=8", "--set", "n_epochs=1"]
         + ["--name", "widened", "--runs-dir", str(tmp_path), "--eval-freq", "1000000000"]
@@ -770,7 +786,7 @@ def test_sb3_env_method_sets_each_environments_difficulty():
         venv.env_method("reset")
 
 
-def test_gait_search_starts_from_the_config_and_its_best_replays(tmp_path):
+def test_gait_search_starts_from_the_config_and_its_best_replays(tmp_path, timed_reference):
     """``search_gait.py`` plays the configuration as it is first, then options drawn within
     the space's ranges, scores each trial by its speed less the fall cost per fall, writes
     the best trial's configuration so that ``evaluate.py`` plays the same episodes again, and
@@ -779,7 +795,7 @@ def test_gait_search_starts_from_the_config_and_its_best_replays(tmp_path):
     import search_gait  # training/search_gait.py
 
     space = ["--space", "swing_stride=0.08:0.14", "--space", "swing_reach[0]=0.05:0.08"]
-    common = [str(TIMED_REFERENCE), "--trials", "4", "--episodes", "2", "--max-seconds", "3"]
+    common = [str(timed_reference), "--trials", "4", "--episodes", "2", "--max-seconds", "3"]
     common += ["--env-kwarg", "terrain=flat", *space]
     tables = []
     for name in ("a", "b"):
