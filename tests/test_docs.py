@@ -1,5 +1,6 @@
-"""The README's layout table matches the tree: every module it names exists, and every source
-file of the Rust crates and the Python package is named in its row."""
+"""The docs match the tree: the layout table (``docs/layout.md``) names every source file of the
+Rust crates and the Python package and only existing ones; the README is one page and its
+links and commands point at files that exist."""
 
 import re
 from pathlib import Path
@@ -8,7 +9,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _layout_rows() -> dict[str, set[str]]:
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "layout.md").read_text()
     section = text.split("## Layout", 1)[1].split("\n## ", 1)[0]
     rows = {}
     for line in section.splitlines():
@@ -38,3 +39,24 @@ def test_readme_layout_names_every_source_file_and_only_existing_ones():
         tree = _names(folder, suffix)
         assert tree - named == set(), f"{row}: files the layout table does not name"
         assert named - tree - {"src", "littledog"} == set(), f"{row}: names not in the tree"
+
+
+def test_readme_is_one_page_whose_links_exist():
+    text = (ROOT / "README.md").read_text()
+    assert len(text.splitlines()) <= 250
+    links = re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", text)
+    paths = [p for p in links if not p.startswith("http")]
+    assert paths, "the README links its docs"
+    for p in paths:
+        assert (ROOT / p).exists(), p
+    for script in re.findall(r"training/[a-z_]+\.py", text):
+        assert (ROOT / script).is_file(), script
+
+
+def test_no_api_doc_cites_the_notebook():
+    """The notebook is history: source files cite the design docs, not it."""
+    for folder in ("rust", "python", "training"):
+        for path in (ROOT / folder).rglob("*"):
+            if path.suffix in (".rs", ".py") and "target" not in path.parts:
+                text = path.read_text()
+                assert "timed-swing-training" not in text and "notebook/" not in text, path

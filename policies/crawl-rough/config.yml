@@ -1,4 +1,4 @@
-env_id: littledog/Crawl-v0
+env_id: littledog/CrawlRough-v1
 algo: ppo
 seed: 83
 timesteps: 1200000
@@ -6,44 +6,15 @@ n_envs: 8
 max_episode_steps: 2000
 env_kwargs:
   controller: hybrid
-  terrain: rough
-  terrain_difficulty: 0.4
-  swing_lift_height: 0.05
-  swing_lift_margin: 0.003922881176241727
-  swing_lift_wait: null
-  com_guard_margin: 0.0050039832066793325
-  com_guard_next_triangle: true
-  com_velocity_scale:
-  - 0.03
-  - 0.0
-  - 0.0
-  swing_touchdown_speed: 0.2
-  capture_point: true
-  swing_reach:
-  - 0.0878690608296412
-  - 0.04
-  swing_stride: 0.138
-  swing_widening: 0.01
-  swing_lengthening: 0.01
-  foothold_search: 0.03
-  com_centering: true
-  swing_duration: 0.3955355805381345
-  com_height: 0.106
-  stance_placing: true
-  com_speed: 0.06980614817748501
-  swing_touchdown_force: 6.005274016745863
-  load_compensation: true
-  com_speed_waits: true
-  shift_duration: 0.044710061182928654
-  com_speed_lead: 0.023656769614489502
-  swing_velocity_scale:
-  - 0.0
-  - 0.0
-  - 0.0
-  perception: true
-  forward_speed_cap: 0.1
-  stability_reward_weight: 10.0
-  healthy_reward: 2.0
+  action_scale:
+    com_velocity:
+    - 0.03
+    - 0.0
+    - 0.0
+    swing_velocity:
+    - 0.0
+    - 0.0
+    - 0.0
 normalize:
   norm_obs: true
   norm_reward: true
@@ -79,3 +50,5 @@ command: python training/train.py --env littledog/Crawl-v0 --controller hybrid -
   --env-kwarg perception=true --env-kwarg forward_speed_cap=0.1 --env-kwarg stability_reward_weight=10.0
   --env-kwarg healthy_reward=2.0 --set gamma=0.998 --log-std -2.5 --eval-freq 1000000000
   --checkpoint-freq 400000 --speed-eval-freq 0 --no-progress --seed 83 --name crawl-long-r83
+command_note: the run was made on littledog/Crawl-v0 with the long crawl's unrounded
+  values (gaits.LONG rounds them; REPRODUCE.md)

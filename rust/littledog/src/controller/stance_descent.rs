@@ -9,7 +9,7 @@
 //! world. Added after the task hierarchy rather than as one of its tasks because the
 //! hierarchy's COM Jacobian J_XMG (eq. 14) reads a stance leg's extension as the body rising
 //! on that foot and its projection cancelled most of a descent put in the reference
-//! (`docs/timed-swing-training.md`). A foot without a contact bears no weight, so its leg's
+//! (`docs/presets.md`). A foot without a contact bears no weight, so its leg's
 //! extra rates move that foot and nothing else until it lands.
 
 use nalgebra::Vector3;

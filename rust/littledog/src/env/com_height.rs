@@ -13,7 +13,7 @@
 //! The height to hold is the caller's: on the rocks at difficulty 0.4 the untimed reference
 //! crawl with `com_centering` fell in 13 of 20 minute-long episodes holding the home pose's
 //! 0.13 m, in 1 holding 0.11 m and in none without the hold (its body sinks slowly, and a
-//! lower body stands better on rocks); `docs/timed-reference-crawl/config.yml` holds 0.11 m.
+//! lower body stands better on rocks); `littledog.gaits.TIMED` holds 0.11 m.
 
 use nalgebra::Vector3;
 

@@ -172,7 +172,7 @@ pub const FOOTHOLD_STEP: f64 = 0.005;
 
 /// How far (m) the foot's lowest point stays above the highest ground between it and its
 /// target before the reference swing moves it there. Project choice: the learned crawls'
-/// swing foot drags at 1.5 cm of mean clearance (`crawl-rough-wip`'s REPRODUCE.md).
+/// swing foot drags at 1.5 cm of mean clearance (the first rough-terrain checkpoint, `docs/presets.md`).
 pub const SWING_CLEARANCE: f64 = 0.015;
 
 /// Upward speed of the reference swing while the foot is below its path's clearance, m/s (the

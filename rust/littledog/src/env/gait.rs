@@ -51,7 +51,7 @@ pub struct GaitOptions {
     /// swings a cycle is 1.2 s and 9 cm steps make 7.5 cm/s. The COM still moves during
     /// swings. The compensated crawl's gate opens at once at the end of every 0.1 s shift,
     /// so 0.4 s of its 1.9 s cycle is the shifts' floor; with 0.02 s shifts and the push's
-    /// pauses it crosses the rocks faster (`docs/timed-swing-training.md`).
+    /// pauses it crosses the rocks faster (`docs/presets.md`).
     pub shift_s: f64,
     /// Earliest touch-down. Default 0.1 s.
     pub min_swing_s: f64,
@@ -110,7 +110,7 @@ pub struct GaitOptions {
     /// ([`crate::capture_point`], ξ = COM + v/ω₀ with the COM's measured velocity) instead of
     /// the COM: a COM moving towards an edge counts as that much nearer to it. Default false
     /// (the COM itself, as before). Project choice for rough ground: the static crawl
-    /// (`policies/crawl-static-wip`) lifted feet with the COM 1.2 cm inside the coming
+    /// (the static crawl's policy, `docs/presets.md`) lifted feet with the COM 1.2 cm inside the coming
     /// triangle and moving towards its edge at 15 cm/s, ξ 0.5 cm outside, and tipped over the
     /// edge with no foot slipping.
     pub capture_point: bool,
@@ -119,7 +119,7 @@ pub struct GaitOptions {
     /// and turned by the body's yaw) that the swing target is kept in. Default `None` (off:
     /// the swing goes where the policy sends it). Project choice for rough ground: the
     /// learned crawls land feet up to 12 cm ahead of and 7 cm outside their nominal
-    /// footholds, asymmetrically, and `policies/crawl-static-wip` tipped over a sliver of a
+    /// footholds, asymmetrically, and the static crawl's policy tipped over a sliver of a
     /// support polygon whose four feet lay nearly on one diagonal.
     pub swing_reach: Option<[f64; 2]>,
     /// A reference swing ([`super::foothold::reference_swing_velocity`]) that the policy's
@@ -145,14 +145,14 @@ pub struct GaitOptions {
     /// crawl's falls began in a hind swing, and most of those rolled over the stance side of
     /// the narrow triangle a hind swing stands on; 1 cm wider, its falls over the 800 unseen
     /// episodes at difficulty 0.4 that 1 cm was not chosen on came down from 63 to 38
-    /// (`docs/timed-swing-training.md`, `docs/wide-crawl`).
+    /// (`docs/presets.md`).
     pub swing_widening: Option<f64>,
     /// The reference swing's targets this far (m) ahead of the home pose's front footholds
     /// and behind its hind ones ([`super::foothold::spread_foothold`]); the `swing_reach` box
     /// stays about the home pose's. Needs `swing_stride`. Default `None` (the home pose's
     /// length). Project choice for rough ground: the wide crawl's falls mostly pitched, nose
     /// down over the front feet or back over a hind corner; a longer stance has more room
-    /// for the COM along the heading (`docs/timed-swing-training.md`, `docs/long-crawl`).
+    /// for the COM along the heading (`docs/presets.md`).
     pub swing_lengthening: Option<f64>,
     /// A reference COM shift that the COM action adds to
     /// ([`super::foothold::reference_com_velocity`]): towards the centroid of the support the
@@ -178,7 +178,7 @@ pub struct GaitOptions {
     /// Project choice for the reference crawl on the timed swing: with zero actions its body
     /// sank by 4 cm over the rocks in 6 s, and a knee hit one. A lower body stands better on
     /// rocks: the untimed reference crawl, which sinks slowly, falls more with the home pose's
-    /// height held (`docs/timed-swing-training.md`).
+    /// height held (`docs/presets.md`).
     pub com_height: Option<f64>,
     /// Stance feet put back on the ground: every stance foot without a contact moves down at
     /// the gate's placing speed ([`GaitOptions::placing_speed`]), added to the controller's
@@ -188,7 +188,7 @@ pub struct GaitOptions {
     /// for the timed reference crawl under a forward COM command, where a stance foot the
     /// body's roll lifted stayed up and the body tipped over the two feet left: at difficulty
     /// 0.4 it fell in 1 of 40 episodes instead of 12 with a 0.2 push, and it made slow crawls
-    /// fall more (`docs/timed-swing-training.md`).
+    /// fall more (`docs/presets.md`).
     pub stance_placing: bool,
     /// A reference forward COM speed (m/s, along the body's heading) that the forward COM
     /// action adds to, under the COM guard like the action itself: with zero actions the COM
@@ -196,8 +196,8 @@ pub struct GaitOptions {
     /// the forward action's default scale. Project choice for the timed reference crawl at
     /// difficulty 0.4 with `stance_placing`: a steady push of 4.5 cm/s (`com_speed=0.045`)
     /// fell in none of 20 episodes at 5.0 cm/s, where the policy that learned its push from zero
-    /// (`policies/crawl-timed-wip`) fell in 2 at 3.9 cm/s; with the push as a reference a
-    /// policy's forward action is a residual on it (`docs/timed-swing-training.md`).
+    /// (a policy on the timed crawl, `docs/presets.md`) fell in 2 at 3.9 cm/s; with the push as a reference a
+    /// policy's forward action is a residual on it (`docs/presets.md`).
     pub com_speed: Option<f64>,
     /// With `com_speed`, the reference push waits while the lift-off gate holds a shift
     /// beyond `shift_s` ([`GaitScheduler::gate_waiting`]): the COM shift (`com_centering`)
@@ -206,7 +206,7 @@ pub struct GaitOptions {
     /// the gate waiting for seconds, the push holding the COM against the coming triangle's
     /// front edge 3 mm inside it (the gate asks for 3.9 mm) while the stance feet slid back,
     /// until the body pitched over the front feet; with it the crawl fell in 1 of 40
-    /// episodes instead of 3 at the same speed (`docs/timed-swing-training.md`).
+    /// episodes instead of 3 at the same speed (`docs/presets.md`).
     pub com_speed_waits: bool,
     /// With `com_speed`, the reference push pauses while the COM is more than this (m) ahead
     /// of the mean of the four feet along the heading ([`super::push::com_lead`]), so that a
@@ -215,7 +215,7 @@ pub struct GaitOptions {
     /// walks with the COM a median 1.2 cm ahead of the feet (3.2 cm at the 99th percentile;
     /// 0.6 and 2.5 cm at its own push), and its falls came with it 8–9 cm ahead; at 2 cm,
     /// with `com_speed_waits`, the compensated crawl pushed at 6 cm/s fell in 2 of 40
-    /// episodes instead of 9 (`docs/timed-swing-training.md`).
+    /// episodes instead of 9 (`docs/presets.md`).
     pub com_speed_lead: Option<f64>,
     /// Touch-down by load: the swing foot counts as down only once the vertical ground force
     /// on it exceeds this (N), not at the first contact (more than
@@ -225,7 +225,7 @@ pub struct GaitOptions {
     /// long strides (LittleDog's feet carry force sensors): at 14 cm strides at difficulty 0.4
     /// a hind swing ended at a graze on a rock, with the foot then 4–8 mm above the ground and
     /// its contact flickering, and the body tipped over that corner in the next shift
-    /// (`docs/timed-swing-training.md`).
+    /// (`docs/presets.md`).
     pub touchdown_force: Option<f64>,
     /// Load compensation ([`crate::load_compensation`]): in task mode the stance legs' servo
     /// targets are offset by the deflection their share of the weight (from statics over the
@@ -234,7 +234,7 @@ pub struct GaitOptions {
     /// (the servo targets as the controller integrates them). Project choice for the static
     /// crawl on rocks, whose falls at longer strides began with a lift-off after which the
     /// body rolled towards the lifted corner and the opposite foot rose
-    /// (`docs/timed-swing-training.md`).
+    /// (`docs/presets.md`).
     pub load_compensation: bool,
 }
 

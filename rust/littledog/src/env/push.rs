@@ -3,7 +3,7 @@
 //! With `com_speed` the COM command carries a steady forward velocity along the heading, under
 //! the COM guard like the policy's own forward action. A static crawl cannot follow a push
 //! blindly: the push moves the COM whatever the legs do, and on the rocks the compensated
-//! crawl (`docs/compensated-crawl/config.yml`) fell when the COM went on while the legs could
+//! crawl (`docs/presets.md`) fell when the COM went on while the legs could
 //! not. Two pauses, each off by default, withhold the push (never the policy's action):
 //!
 //! - [`super::GaitOptions::com_speed_waits`]: while the lift-off gate holds a four-foot phase
