@@ -112,30 +112,28 @@ def test_long_is_the_long_crawl_rounded_and_unrounded_replays_it_bit_for_bit():
     assert v1(gait=LONG_UNROUNDED, **ROUGH_V1) == old
     # The rounding changes the episode (it is not a no-op) ...
     assert v1(gait=gaits.LONG, **ROUGH_V1) != old
+
     # ... and each rounded value is within half a unit of its last digit of the search's.
-    rounded = config.core_kwargs({"gait": gaits.LONG})
-    search = config.core_kwargs({"gait": LONG_UNROUNDED})
-    for key, unit in [
-        ("swing_lift_margin", 1e-3),
-        ("com_guard_margin", 1e-3),
-        ("swing_duration", 0.1),
-        ("com_speed", 0.01),
-        ("com_speed_lead", 1e-3),
-        ("swing_touchdown_force", 1.0),
-        ("shift_duration", 1e-3),
-    ]:
-        assert abs(rounded[key] - search[key]) <= unit / 2 + 1e-12, key
-    assert abs(rounded["swing_reach"][0] - search["swing_reach"][0]) <= 5e-4
-    assert {k for k in rounded if rounded[k] != search[k]} == {
-        "swing_lift_margin",
-        "com_guard_margin",
-        "swing_reach",
-        "swing_duration",
-        "com_speed",
-        "com_speed_lead",
-        "swing_touchdown_force",
-        "shift_duration",
+    def at(gait, path):
+        value = gait
+        for part in path.split("."):
+            value = getattr(value, part)
+        return value
+
+    units = {
+        "gate.margin": 1e-3,
+        "guard.margin": 1e-3,
+        "swing.duration": 0.1,
+        "com.push.speed": 0.01,
+        "com.push.lead": 1e-3,
+        "touchdown_force": 1.0,
+        "shift_s": 1e-3,
     }
+    for path, unit in units.items():
+        rounded, search = at(gaits.LONG, path), at(LONG_UNROUNDED, path)
+        assert rounded != search and abs(rounded - search) <= unit / 2 + 1e-12, path
+    assert abs(gaits.LONG.reach[0] - LONG_UNROUNDED.reach[0]) <= 5e-4
+    assert gaits.LONG.replace(**{"reach": LONG_UNROUNDED.reach}).reach == LONG_UNROUNDED.reach
 
 
 def test_free_is_the_default_gait_and_the_flat_policy_config_replays_v0():
@@ -292,3 +290,24 @@ def test_fuzzed_groups_build_or_raise_invalid_argument(group, tree):
 
 def test_import_registers_every_version():
     assert set(littledog._registration.ENV_IDS) <= set(gym.registry)
+
+
+def test_the_rough_variants_zero_actions_fall_rarely():
+    """``CrawlRough-v1`` with zero actions (``gaits.LONG`` alone) on 60 episodes of 20 s on
+    seeds no selection used (41000-41059): at most 3 falls. Sized to its claim: at the long
+    crawl's measured rate (about 2 %, ``docs/presets.md``) 60 episodes stay within 3 falls with
+    a chance of 0.97, at 10 % with one of 0.14 (``scipy.stats.binom.cdf(3, 60, p)``), so a
+    regression to a 10 % fall rate fails it."""
+    n = 60
+    venv = gym.make_vec("littledog/CrawlRough-v1", num_envs=n, threads=2)
+    venv.reset(seed=41000)
+    ended = np.zeros(n, dtype=bool)
+    fell = np.zeros(n, dtype=bool)
+    for _ in range(2000):
+        _, _, term, trunc, _ = venv.step(np.zeros((n, 6)))
+        fell |= term & ~ended
+        ended |= term | trunc
+        if ended.all():
+            break
+    assert ended.all()
+    assert fell.sum() <= 3, np.flatnonzero(fell) + 41000

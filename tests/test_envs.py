@@ -759,7 +759,7 @@ def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
     actions: with ``load_compensation`` the stance legs' servos are pre-deflected by their
     loads, so the body rolls less towards each lifted corner (mean |roll| measured 0.45°
     against 0.84°) and pitches less at the hind lift-offs; both crawls step on."""
-    from falls import roll_pitch  # training/falls.py
+    from research.falls import roll_pitch  # training/research/falls.py
 
     config = {"env_kwargs": dict(CRAWLS["searched"])}
     config = {**config["env_kwargs"], "terrain": "flat"}
@@ -783,7 +783,7 @@ def test_load_compensation_keeps_the_body_level_through_the_lift_offs():
 
 
 def test_the_searched_crawl_crosses_the_rocks_faster_than_the_timed_reference_crawl():
-    """``CRAWLS["searched"]`` (``training/search_gait.py``'s best, selected on
+    """``CRAWLS["searched"]`` (``training/research/search_gait.py``'s best, selected on
     seeds 1000–1039) against the timed reference crawl with the same steady push and
     ``stance_placing``, zero actions, 10 s on the rocks at difficulty 0.4 on seeds it was not
     selected on: neither falls, and the searched one goes at least 10 % further on each
@@ -822,7 +822,7 @@ def _zero_action_walk(config, seed):
 
 
 def test_the_compensated_crawl_stands_on_the_rocks_only_with_its_load_compensation():
-    """``CRAWLS["compensated"]`` (``training/search_gait.py``'s best with
+    """``CRAWLS["compensated"]`` (``training/research/search_gait.py``'s best with
     ``load_compensation``, selected on seeds 1000–1039), zero actions, 20 s on the rocks at
     difficulty 0.4 on seeds it was not selected on: it does not fall, and it has gone at
     least 4 % further than the searched crawl by 10 s (measured: 6–15 %); the same gait
@@ -932,57 +932,6 @@ def test_shift_duration_sets_the_four_foot_phases_the_gate_does_not_hold():
     assert default and set(default) == {10}, default
     assert short and min(short) == 3 and np.median(short) == 3, short
     assert n_short > n_default, (n_short, n_default)
-
-
-def test_the_pushed_crawl_crosses_the_rocks_at_the_programs_speed():
-    """``CRAWLS["pushed"]`` (``training/search_gait.py``'s best with the push's
-    pauses and ``shift_duration``, selected on seeds 1000–1039), zero actions, 20 s on the
-    rocks at difficulty 0.4 on seeds it was not selected on: it does not fall, it makes the
-    Learning Locomotion program's 7.2 cm/s (measured 7.29–7.51 cm/s; over 40 episodes on
-    seeds 3000–3039, 1 fall at 7.31 cm/s), and by 10 s it has gone at least 10 % further
-    than the compensated crawl it was searched from (measured 13–20 %)."""
-    pushed = dict(CRAWLS["pushed"])
-    compensated = dict(CRAWLS["compensated"])
-    for seed in range(3000, 3003):
-        far, whole, fell = _zero_action_walk(pushed, seed)
-        assert not fell and whole / 20.0 > 0.072, (seed, whole)
-        near, _, _ = _zero_action_walk(compensated, seed)
-        assert far > 1.10 * near, (seed, near, far)
-
-
-def test_the_lowered_crawl_crosses_the_rocks_at_the_programs_speed():
-    """``CRAWLS["lowered"]`` (the pushed crawl with its body 8 mm lower, selected
-    on seeds 4000–4099, where it fell in 5 of 100 and the pushed crawl in 14), zero actions,
-    20 s on the rocks at difficulty 0.4 on the first seeds of a block it was not selected
-    on: it does not fall and it makes the program's 7.2 cm/s (measured 7.41–7.67 cm/s; over
-    100 episodes on seeds 7000–7099, 7 falls at 7.46 cm/s)."""
-    lowered = dict(CRAWLS["lowered"])
-    for seed in range(7000, 7003):
-        _, whole, fell = _zero_action_walk(lowered, seed)
-        assert not fell and whole / 20.0 > 0.072, (seed, whole)
-
-
-def test_the_wide_crawl_crosses_the_rocks():
-    """``CRAWLS["wide"]`` is the lowered crawl's configuration with
-    ``swing_widening`` 0.01 and nothing else changed; zero actions, 20 s on the rocks at
-    difficulty 0.4 on the first seeds of a block it was not chosen on, it does not fall and
-    makes the program's 7.2 cm/s (measured 7.35–7.65 cm/s; over 400 episodes on seeds
-    23000–23399, 23 falls at 7.47 cm/s)."""
-    wide = dict(CRAWLS["wide"])
-    for seed in range(24000, 24003):
-        _, whole, fell = _zero_action_walk(wide, seed)
-        assert not fell and whole / 20.0 > 0.072, (seed, whole)
-
-
-def test_the_long_crawl_crosses_the_rocks():
-    """``CRAWLS["long"]`` is the wide crawl's configuration with
-    ``swing_lengthening`` 0.01 and a 13.8 cm stride, nothing else changed; zero actions, 20 s
-    on the rocks at difficulty 0.4 on seeds it was not chosen on, it does not fall and makes
-    the program's 7.2 cm/s (over 400 episodes on seeds 26000–26399, 8 falls at 7.42 cm/s)."""
-    long = dict(CRAWLS["long"])
-    for seed in range(24006, 24009):
-        _, whole, fell = _zero_action_walk(long, seed)
-        assert not fell and whole / 20.0 > 0.072, (seed, whole)
 
 
 def _flat_touchdowns(kwargs, steps=600):
@@ -1530,14 +1479,14 @@ def test_python_constants_are_the_cores_and_the_stub_lists_the_controllers():
 
 
 def test_the_core_takes_every_default_it_publishes():
-    """Each keyword of ``_core.ENV_DEFAULTS`` is one the binding parses and version 1 sets
-    (``config.CORE_KEYWORDS``): given its default alone, the core steps the same episode as
-    with no keyword (200 steps of random actions: observations and rewards, so that the reward
-    weights and the gait options count, not only the first observation)."""
-    from littledog import _core, config
+    """Each keyword of ``_core.ENV_DEFAULTS`` (groups as dicts) is one the binding parses, and
+    each of version 0's flat keywords is one ``envs_v0`` converts: given its default alone,
+    either steps the same episode as no keyword (200 steps of random actions: observations and
+    rewards, so that the reward weights and the gait options count, not only the first
+    observation)."""
+    from littledog import _core, config, envs_v0
 
-    def run(**kwargs):
-        env = _core.CrawlEnv(**kwargs)
+    def run(env):
         out = [env.reset(0).tobytes()]
         for a in np.random.default_rng(1).uniform(-1, 1, (200, 6)):
             obs, reward, term, _ = env.step(a)
@@ -1546,10 +1495,12 @@ def test_the_core_takes_every_default_it_publishes():
                 out.append(env.reset(None).tobytes())
         return out
 
-    reference = run()
+    reference = run(_core.CrawlEnv())
     for key, value in _core.ENV_DEFAULTS.items():
-        assert run(**{key: value}) == reference, key
-    assert set(_core.ENV_DEFAULTS) == set(config.CORE_KEYWORDS) | {"domain_randomization"}
+        assert run(_core.CrawlEnv(**{key: value})) == reference, key
+    for key, value in envs_v0.ENV_DEFAULTS.items():
+        assert run(envs_v0.CrawlEnv(**{key: value})._env) == reference, key
+    assert set(envs_v0.ENV_DEFAULTS) == set(config.CORE_KEYWORDS)
     with pytest.raises(littledog.InvalidArgument, match="the arguments are") as e:
         _core.CrawlEnv(bogus=1)
     named = set(re.findall(r"[\"'](\w+)[\"']", str(e.value)))

@@ -125,7 +125,7 @@ def test_bad_randomization_input_is_refused():
     for value, part in [
         ("yes", "domain_randomization"),
         (1, "domain_randomization"),
-        ({"bogus": 1}, "domain_randomization"),
+        ({"bogus": 1}, "domain_randomization.bogus"),
         ({"friction": (1.0, 0.5)}, "domain_randomization.friction"),
         ({"friction": (0.5,)}, "domain_randomization.friction"),
         ({"friction": (0.5, float("nan"))}, "domain_randomization.friction"),

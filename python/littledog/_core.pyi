@@ -19,8 +19,11 @@ OBS_BOUND: float
 TERRAINS: tuple[str, ...]
 #: The controller names, in the paper's order (ControllerName lists the same for type checkers).
 CONTROLLERS: tuple[str, str, str]
-#: Every keyword of CrawlEnv/CrawlBatch but ``mode``, with the core's default.
-ENV_DEFAULTS: dict[str, float | int | str | bool]
+#: Every keyword of CrawlEnv/CrawlBatch but ``mode``, with the core's default (groups as
+#: dicts of their fields, optional sub-groups None).
+ENV_DEFAULTS: dict[str, object]
+#: The defaults of the optional sub-groups' fields, by the group's path ("gait.swing", ...).
+GROUP_DEFAULTS: dict[str, dict[str, object]]
 #: The reward terms' info keys and the gait and body facts' info keys.
 REWARD_TERMS: tuple[str, ...]
 INFO_KEYS: tuple[str, ...]

@@ -10,8 +10,10 @@ where ``gait.swing`` (a :class:`ReferenceSwing`, with its stride) does.
 Every group checks its fields' names and types when it is made, and raises
 :class:`littledog.InvalidArgument` naming the full path (``gait.swing.stride``); the ranges are
 the Rust core's (``EnvOptions::validate``), checked when an environment is made, with the same
-paths. :func:`core_kwargs` is the one conversion from the groups to the core's keywords, and
-every default here is the core's (``littledog._core.ENV_DEFAULTS``).
+paths. The groups have the Rust options' field names (``GaitOptions``, ``LiftGate``,
+``ReferenceSwing``, ...): :func:`core_kwargs` hands each over as the dict of its fields, which
+the binding parses by name, the one conversion between them; every default here is the core's
+(``littledog._core.ENV_DEFAULTS`` and ``GROUP_DEFAULTS``).
 
 ``replace`` returns a copy with fields changed; a mapping given for a group field changes
 that group's fields (``gaits.LONG.replace(swing={"stride": 0.14})``), None turns an optional
@@ -30,10 +32,23 @@ import numpy as np
 from littledog import _core
 
 InvalidArgument = _core.InvalidArgument
-#: The core's defaults of its keywords (the one source of every default below).
+#: The core's defaults of its keywords, groups as dicts (the one source of every default below),
+#: and those of the optional sub-groups' fields.
 _D = _core.ENV_DEFAULTS
+_G = _core.GROUP_DEFAULTS
 #: The full set of domain randomisation.
 _R = _core.RANDOMIZATION_DEFAULTS
+
+
+def _default(path: str) -> Any:
+    """The core's default of the option at ``path``."""
+    group, _, name = path.rpartition(".")
+    if group in _G:
+        return _G[group][name]
+    value = _D
+    for part in path.split("."):
+        value = value[part]
+    return value
 
 
 def invalid(path: str, message: str) -> InvalidArgument:
@@ -245,23 +260,35 @@ class Physics(Group):
 
     PATH: ClassVar[str] = "physics"
     control_hz: float = _field(
-        _Real(), "control rate, Hz (LittleDog's host ran about 100 Hz)", _D["control_hz"]
+        _Real(),
+        "control rate, Hz (LittleDog's host ran about 100 Hz)",
+        _default("physics.control_hz"),
     )
     physics_dt: float = _field(
-        _Real(), "physics step, s (1/control_hz must be a multiple)", _D["physics_dt"]
+        _Real(),
+        "physics step, s (1/control_hz must be a multiple)",
+        _default("physics.physics_dt"),
     )
     solver_iterations: int = _field(
-        _Int(), "rapier substeps per physics step", _D["solver_iterations"]
+        _Int(),
+        "rapier substeps per physics step",
+        _default("physics.solver_iterations"),
     )
     pgs_iterations: int = _field(
-        _Int(), "PGS sweeps over the constraints in each substep", _D["pgs_iterations"]
+        _Int(),
+        "PGS sweeps over the constraints in each substep",
+        _default("physics.pgs_iterations"),
     )
     mass_matrix: str = _field(
         _Choice(("step", "substep")),
         "multibody mass matrix rebuilt per physics step or substep",
-        _D["mass_matrix"],
+        _default("physics.mass_matrix"),
     )
-    friction: float = _field(_Real(), "foot-ground friction coefficient", _D["friction"])
+    friction: float = _field(
+        _Real(),
+        "foot-ground friction coefficient",
+        _default("physics.friction"),
+    )
 
 
 @dataclass(frozen=True)
@@ -270,31 +297,49 @@ class Reward(Group):
 
     PATH: ClassVar[str] = "reward"
     forward_reward_weight: float = _field(
-        _Real(), "per m/s of COM velocity along world +x", _D["forward_reward_weight"]
+        _Real(),
+        "per m/s of COM velocity along world +x",
+        _default("reward.forward_reward_weight"),
     )
     forward_speed_cap: float = _field(
-        _Real(), "largest rewarded forward speed, m/s (> 0)", _D["forward_speed_cap"]
+        _Real(),
+        "largest rewarded forward speed, m/s (> 0)",
+        _default("reward.forward_speed_cap"),
     )
     healthy_reward: float = _field(
-        _Real(), "per step that does not terminate", _D["healthy_reward"]
+        _Real(),
+        "per step that does not terminate",
+        _default("reward.healthy_reward"),
     )
-    ctrl_cost_weight: float = _field(_Real(), "per mean squared action", _D["ctrl_cost_weight"])
-    tilt_cost_weight: float = _field(_Real(), "per rad² of body tilt", _D["tilt_cost_weight"])
+    ctrl_cost_weight: float = _field(
+        _Real(),
+        "per mean squared action",
+        _default("reward.ctrl_cost_weight"),
+    )
+    tilt_cost_weight: float = _field(
+        _Real(),
+        "per rad² of body tilt",
+        _default("reward.tilt_cost_weight"),
+    )
     stability_reward_weight: float = _field(
         _Real(),
         "per m of static stability margin (clipped to ±5 cm)",
-        _D["stability_reward_weight"],
+        _default("reward.stability_reward_weight"),
     )
     slip_cost_weight: float = _field(
-        _Real(), "per m/s of foot slip on the ground", _D["slip_cost_weight"]
+        _Real(),
+        "per m/s of foot slip on the ground",
+        _default("reward.slip_cost_weight"),
     )
     swing_contact_cost_weight: float = _field(
-        _Real(), "per step of a swing foot on the ground", _D["swing_contact_cost_weight"]
+        _Real(),
+        "per step of a swing foot on the ground",
+        _default("reward.swing_contact_cost_weight"),
     )
     action_rate_cost_weight: float = _field(
         _Real(),
         "per mean squared change of the action from the step before",
-        _D["action_rate_cost_weight"],
+        _default("reward.action_rate_cost_weight"),
     )
 
 
@@ -306,10 +351,12 @@ class Terrain(Group):
     kind: str = _field(
         _Choice(tuple(_core.TERRAINS)),
         "flat, or a board: rough, steps, slope, barrier, course (all four)",
-        _D["terrain"],
+        _default("terrain.kind"),
     )
     difficulty: float = _field(
-        _Real(), "obstacle height / 10.7 cm, in [0, 1] (0.4: 4.3 cm)", _D["terrain_difficulty"]
+        _Real(),
+        "obstacle height / 10.7 cm, in [0, 1] (0.4: 4.3 cm)",
+        _default("terrain.difficulty"),
     )
 
 
@@ -357,12 +404,12 @@ class ActionScale(Group):
     com_velocity: tuple[float, float, float] = _field(
         _Reals(3, "three real numbers"),
         "COM velocity (forward, left, up) at ±1, m/s",
-        _D["com_velocity_scale"],
+        _default("action_scale.com_velocity"),
     )
     swing_velocity: tuple[float, float, float] = _field(
         _Reals(3, "three real numbers"),
         "swing-foot velocity (forward, left, up) at ±1, m/s",
-        _D["swing_velocity_scale"],
+        _default("action_scale.swing_velocity"),
     )
 
 
@@ -376,7 +423,9 @@ class LiftGate(Group):
     PATH: ClassVar[str] = "gait.gate"
     margin: float = _field(_Real(), "COM margin in the coming triangle a lift-off waits for, m")
     wait_s: float | None = _field(
-        _Real(optional=True), "longest wait, s (None: no limit)", _D["swing_lift_wait"]
+        _Real(optional=True),
+        "longest wait, s (None: no limit)",
+        _default("gait.gate.wait_s"),
     )
 
 
@@ -388,7 +437,9 @@ class ComGuard(Group):
     PATH: ClassVar[str] = "gait.guard"
     margin: float = _field(_Real(), "least distance of the COM from the support's edges, m")
     next_triangle: bool = _field(
-        _Flag(), "in four-foot phases guard the coming triangle", _D["com_guard_next_triangle"]
+        _Flag(),
+        "in four-foot phases guard the coming triangle",
+        _default("gait.guard.next_triangle"),
     )
 
 
@@ -401,7 +452,9 @@ class TouchdownSearch(Group):
     PATH: ClassVar[str] = "gait.search"
     speed: float = _field(_Real(), "touch-down search speed, m/s (> 0)")
     stance_placing: bool = _field(
-        _Flag(), "stance feet without a contact moved back down", _D["stance_placing"]
+        _Flag(),
+        "stance feet without a contact moved back down",
+        _default("gait.search.stance_placing"),
     )
 
     def _check(self):
@@ -419,18 +472,22 @@ class ReferenceSwing(Group):
     foothold_search: float | None = _field(
         _Real(optional=True),
         "radius in which the foothold seeks level ground, m",
-        _D["foothold_search"],
+        _default("gait.swing.foothold_search"),
     )
     widening: float | None = _field(
-        _Real(optional=True), "targets this much wider on each side, m", _D["swing_widening"]
+        _Real(optional=True),
+        "targets this much wider on each side, m",
+        _default("gait.swing.widening"),
     )
     lengthening: float | None = _field(
         _Real(optional=True),
         "front targets this much ahead, hind ones behind, m",
-        _D["swing_lengthening"],
+        _default("gait.swing.lengthening"),
     )
     duration: float | None = _field(
-        _Real(optional=True), "a timed swing path of this duration, s", _D["swing_duration"]
+        _Real(optional=True),
+        "a timed swing path of this duration, s",
+        _default("gait.swing.duration"),
     )
 
 
@@ -441,12 +498,14 @@ class ComPush(Group):
     PATH: ClassVar[str] = "gait.com.push"
     speed: float = _field(_Real(), "forward COM speed with zero actions, m/s")
     waits: bool = _field(
-        _Flag(), "the push pauses while the lift-off gate waits", _D["com_speed_waits"]
+        _Flag(),
+        "the push pauses while the lift-off gate waits",
+        _default("gait.com.push.waits"),
     )
     lead: float | None = _field(
         _Real(optional=True),
         "the push pauses while the COM leads the feet by more, m",
-        _D["com_speed_lead"],
+        _default("gait.com.push.lead"),
     )
 
 
@@ -456,12 +515,14 @@ class ReferenceCom(Group):
 
     PATH: ClassVar[str] = "gait.com"
     centering: bool = _field(
-        _Flag(), "a COM shift towards the guarded support's centroid", _D["com_centering"]
+        _Flag(),
+        "a COM shift towards the guarded support's centroid",
+        _default("gait.com.centering"),
     )
     height: float | None = _field(
         _Real(optional=True),
         "a COM height above the stance feet, m (home pose: 0.130)",
-        _D["com_height"],
+        _default("gait.com.height"),
     )
     push: ComPush | None = _field(_Sub(ComPush, optional=True), "a steady forward push", None)
 
@@ -472,14 +533,22 @@ class Gait(Group):
     the policy's actions alone). :mod:`littledog.gaits` has named presets."""
 
     PATH: ClassVar[str] = "gait"
-    shift_s: float = _field(_Real(), "the least a four-foot phase lasts, s", _D["shift_duration"])
+    shift_s: float = _field(
+        _Real(),
+        "the least a four-foot phase lasts, s",
+        _default("gait.shift_s"),
+    )
     lift_height: float = _field(
-        _Real(), "lift-off height in a swing's first 0.1 s, m (0: off)", _D["swing_lift_height"]
+        _Real(),
+        "lift-off height in a swing's first 0.1 s, m (0: off)",
+        _default("gait.lift_height"),
     )
     gate: LiftGate | None = _field(_Sub(LiftGate, optional=True), "the lift-off gate", None)
     guard: ComGuard | None = _field(_Sub(ComGuard, optional=True), "the COM guard", None)
     capture_point: bool = _field(
-        _Flag(), "the gate and the guard measure the extrapolated COM", _D["capture_point"]
+        _Flag(),
+        "the gate and the guard measure the extrapolated COM",
+        _default("gait.capture_point"),
     )
     search: TouchdownSearch | None = _field(
         _Sub(TouchdownSearch, optional=True), "the touch-down search", None
@@ -487,26 +556,45 @@ class Gait(Group):
     touchdown_force: float | None = _field(
         _Real(optional=True),
         "the load a swing foot must bear to touch down, N",
-        _D["swing_touchdown_force"],
+        _default("gait.touchdown_force"),
     )
     reach: tuple[float, float] | None = _field(
         _Reals(2, "a (forward, sideways) pair", optional=True),
         "half-sizes of the swing foot's box about its nominal foothold, m",
-        _D["swing_reach"],
+        _default("gait.reach"),
     )
     swing: ReferenceSwing | None = _field(
         _Sub(ReferenceSwing, optional=True), "the reference swing", None
     )
     com: ReferenceCom = _field(_Sub(ReferenceCom), "the reference COM motion", factory=ReferenceCom)
     load_compensation: bool = _field(
-        _Flag(), "stance servo targets offset by their load deflection", _D["load_compensation"]
+        _Flag(),
+        "stance servo targets offset by their load deflection",
+        _default("gait.load_compensation"),
     )
 
 
 # --- the one conversion: groups -> the core's keywords ---------------------------------------
 
-#: Each core keyword and the path of the option that sets it. An option in an optional group
-#: that is off (None) is left to the core's default.
+
+def core_kwargs(groups: Mapping[str, Any]) -> dict[str, Any]:
+    """The core's keywords for an environment's checked arguments (``controller``, the groups
+    as instances, ``perception``, ``reset_noise_scale``, ``width``, ``height``): each group as
+    the dict of its fields, which the binding parses by the same names into the core's options
+    (``rust/littledog-py/src/args.rs``); ``domain_randomization`` None is False."""
+    out: dict[str, Any] = {}
+    for key, value in groups.items():
+        if isinstance(value, Group):
+            value = value.to_dict()
+        elif key == "domain_randomization" and value is None:
+            value = False
+        out[key] = value
+    return out
+
+
+#: Each version 0 keyword (the core's flat keywords before version 1) and the path of the
+#: version 1 option it set: ``littledog.envs_v0`` converts with it, ``docs/arguments.md``
+#: lists it.
 CORE_KEYWORDS: dict[str, str] = {
     "controller": "controller",
     "control_hz": "physics.control_hz",
@@ -544,50 +632,18 @@ CORE_KEYWORDS: dict[str, str] = {
     "load_compensation": "gait.load_compensation",
     "com_velocity_scale": "action_scale.com_velocity",
     "swing_velocity_scale": "action_scale.swing_velocity",
+    "domain_randomization": "domain_randomization",
     "width": "width",
     "height": "height",
 }
-_PATH_OF = {**CORE_KEYWORDS, "domain_randomization": "domain_randomization"}
-
-
-def _lookup(root: Mapping[str, Any], path: str) -> tuple[bool, Any]:
-    """(whether ``path`` is set, its value) in the groups ``root``; False where a group on the
-    way is off."""
-    head, *rest = path.split(".")
-    value = root[head]
-    for name in rest:
-        if value is None:
-            return False, None
-        value = getattr(value, name)
-    return True, value
-
-
-def core_kwargs(groups: Mapping[str, Any]) -> dict[str, Any]:
-    """The core's keywords for an environment's checked arguments (``controller``, the six
-    groups as instances, ``perception``, ``reset_noise_scale``, ``width``, ``height``)."""
-    out: dict[str, Any] = {}
-    for key, path in CORE_KEYWORDS.items():
-        if path.split(".")[0] not in groups:
-            continue
-        present, value = _lookup(groups, path)
-        if present:
-            out[key] = list(value) if isinstance(value, tuple) else value
-    dr = groups.get("domain_randomization")
-    if dr is not None:
-        out["domain_randomization"] = {
-            k: (list(v) if isinstance(v, tuple) else v) for k, v in dr.to_dict().items()
-        }
-    return out
-
-
-def core_error(err: InvalidArgument) -> InvalidArgument:
-    """A core error on a keyword, renamed to the option's path (the message keeps the core's
-    reason)."""
-    keyword = getattr(err, "argument", None)
-    path = _PATH_OF.get(keyword, keyword)
-    if path == keyword or path is None:
-        return err
-    return invalid(path, str(err).split(": ", 1)[-1])
+#: The optional groups, the field each needs (and the version 0 keyword that set it).
+OPTIONAL_GROUPS: dict[str, str] = {
+    "gait.gate": "margin",
+    "gait.guard": "margin",
+    "gait.search": "speed",
+    "gait.swing": "stride",
+    "gait.com.push": "speed",
+}
 
 
 def randomization(value: Any) -> Randomization | None:

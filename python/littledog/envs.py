@@ -381,7 +381,7 @@ class CrawlEnv(_CoreEnv):
             width,
             height,
         )
-        self._setup(core, render_mode, config.core_error)
+        self._setup(core, render_mode)
 
 
 class JointCrawlEnv(CrawlEnv):
@@ -628,7 +628,7 @@ class CrawlVectorEnv(_CoreVectorEnv):
             None,
             None,
         )
-        self._setup(num_envs, max_episode_steps, autoreset_mode, threads, core, config.core_error)
+        self._setup(num_envs, max_episode_steps, autoreset_mode, threads, core)
 
 
 class JointCrawlVectorEnv(CrawlVectorEnv):

@@ -112,7 +112,6 @@ def markdown() -> str:
     ]
     for keyword, path in config.CORE_KEYWORDS.items():
         out.append(f"| `{keyword}` | `{path}` |")
-    out.append("| `domain_randomization` | `domain_randomization` |")
     return "\n".join(out) + "\n"
 
 

@@ -25,6 +25,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.py().get_type::<convert::InvalidArgument>(),
     )?;
     m.add("ENV_DEFAULTS", args::env_defaults(m.py())?)?;
+    m.add("GROUP_DEFAULTS", args::group_defaults(m.py())?)?;
     m.add(
         "RANDOMIZATION_DEFAULTS",
         args::randomization_defaults(m.py())?,
@@ -35,8 +36,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OBS_DIM", littledog::env::OBS_DIM)?;
     m.add("PERCEPTION_DIM", littledog::env::PERCEPTION_DIM)?;
     m.add("OBS_BOUND", f64::from(littledog::env::OBS_BOUND))?;
-    m.add("FOOTHOLD_PATCH", littledog::env::foothold::FOOTHOLD_PATCH)?;
-    m.add("FOOTHOLD_LEVEL", littledog::env::foothold::FOOTHOLD_LEVEL)?;
+    m.add("FOOTHOLD_PATCH", littledog::gait::foothold::FOOTHOLD_PATCH)?;
+    m.add("FOOTHOLD_LEVEL", littledog::gait::foothold::FOOTHOLD_LEVEL)?;
     m.add(
         "CONTROLLERS",
         littledog::controller::ControllerKind::ALL.map(|k| k.name()),

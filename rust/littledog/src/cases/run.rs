@@ -313,24 +313,8 @@ fn run(
         sim.step(&command)?;
         let state = sim.state();
         let next = plan.at(t + dt);
-        let (roll, pitch, yaw) = state.base_orientation.euler_angles();
-        series.push(Record {
-            t: t + dt,
-            measuring: next.measuring,
-            com_desired: next.com.position,
-            com: state.com,
-            swing_desired: next.swing.map_or(Vector3::repeat(f64::NAN), |s| s.position),
-            swing: state.feet[swing_index],
-            zmp: state.zmp.unwrap_or(Vector2::repeat(f64::NAN)),
-            margin: stance_margin(next.stance, &state.feet, &state.com),
-            rpy: Vector3::new(roll, pitch, yaw),
-            contacts: state.contacts,
-            feet: state.feet,
-            limited,
-            speed_limited,
-            q_command: *command.position(),
-            qdot_command: *command.velocity(),
-        });
+        let limits = (limited, speed_limited);
+        series.push(record(t + dt, &next, state, swing_index, limits, &command));
         if opts.fall.fell(state) {
             fall_time = t + dt;
             break;
@@ -344,6 +328,37 @@ fn run(
         metrics,
         series,
     })
+}
+
+/// The record of the step that ended at `t`: the reference `next` there, the measured `state`,
+/// the swing foot (`swing_index`), the limit tasks' activity (`limits`: joints position-limited,
+/// whether the speed limit scaled the solution) and the servo command.
+fn record(
+    t: f64,
+    next: &Reference,
+    state: &SimState,
+    swing_index: usize,
+    limits: (usize, bool),
+    command: &JointCommand,
+) -> Record {
+    let (roll, pitch, yaw) = state.base_orientation.euler_angles();
+    Record {
+        t,
+        measuring: next.measuring,
+        com_desired: next.com.position,
+        com: state.com,
+        swing_desired: next.swing.map_or(Vector3::repeat(f64::NAN), |s| s.position),
+        swing: state.feet[swing_index],
+        zmp: state.zmp.unwrap_or(Vector2::repeat(f64::NAN)),
+        margin: stance_margin(next.stance, &state.feet, &state.com),
+        rpy: Vector3::new(roll, pitch, yaw),
+        contacts: state.contacts,
+        feet: state.feet,
+        limited: limits.0,
+        speed_limited: limits.1,
+        q_command: *command.position(),
+        qdot_command: *command.velocity(),
+    }
 }
 
 fn measure(plan: &Plan, series: &[Record], settled: &SimState, fall_time: f64, dt: f64) -> Metrics {

@@ -9,36 +9,25 @@
 //! velocity are built the same way from a[3..6], during four-foot phases that part of the action
 //! is ignored. The controller turns the command into q̇, integrated into the servo targets.
 
-use nalgebra::{UnitQuaternion, Vector2, Vector3};
+use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::com_height::reference_height_velocity;
-use super::foothold::{
-    clamp_to_reach, lowest_ground_under, nominal_footholds, path_clearance_height,
-    reference_com_velocity, reference_swing_velocity, reference_target, select_foothold,
-    spread_foothold,
-};
-use super::gait::{GaitScheduler, SwingEnd};
 use super::info::StepInfo;
 use super::observation::{write_observation, OBS_BOUND};
 use super::options::{ActionMode, EnvOptions};
 #[cfg(feature = "profile")]
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
-use super::push::{com_lead, push_paused};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
-use super::swing_path::SwingPath;
-use crate::capture_point::extrapolated_com;
 use crate::cases::FallCause;
-use crate::com_guard::{clamp_point, guard_velocity};
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
-use crate::load_compensation::{servo_offsets, support_loads};
-use crate::model::{JointVector, Leg, Model, NUM_JOINTS, NUM_LEGS};
+use crate::gait::{GaitScheduler, ReferenceCrawl, Situation, SwingEnd};
+use crate::model::{JointVector, Model, NUM_JOINTS, NUM_LEGS};
 use crate::sim::{JointCommand, PhysicsVariation, SimState, Simulation};
 use crate::stance::StanceSet;
-use crate::support::{stance_hull, stance_margin};
+use crate::support::stance_margin;
 
 /// Largest speed of the body before a step counts as a numerical blow-up, m/s.
 const DIVERGENCE_SPEED: f64 = 50.0;
@@ -169,18 +158,8 @@ pub struct CrawlEnv {
     steps: u64,
     done: bool,
     last_margin: f64,
-    /// The COM's velocity over the last control step, m/s (zero after reset): what
-    /// [`super::GaitOptions::capture_point`]'s extrapolated COM extrapolates with.
-    com_velocity: Vector3<f64>,
-    /// The home pose's footholds about its COM ([`super::foothold::nominal_footholds`]),
-    /// the centres of the swing reach boxes.
-    nominal_footholds: [Vector2<f64>; NUM_LEGS],
-    /// The current swing's foothold chosen on the terrain at its start
-    /// ([`super::GaitOptions::foothold_search`]; `None` outside swings and without it).
-    swing_foothold: Option<Vector2<f64>>,
-    /// The current swing's timed path, planned at its start
-    /// ([`super::GaitOptions::swing_duration`]; `None` outside swings and without it).
-    swing_path: Option<SwingPath>,
+    /// The reference crawl the task action adds to, and its state.
+    reference: ReferenceCrawl,
     last_outcome: Option<StepOutcome>,
     episode_seed: u64,
     /// The terrain difficulty this episode's board was made with.
@@ -212,7 +191,7 @@ impl CrawlEnv {
             ActionMode::Task(kind) => Some(kind.build(&model, options.controller)?),
             ActionMode::Joint => None,
         };
-        let footholds = nominal_footholds(&model);
+        let reference = ReferenceCrawl::new(&model, options.gait);
         let mut env = CrawlEnv {
             gait: GaitScheduler::new(options.gait)?,
             options,
@@ -227,10 +206,7 @@ impl CrawlEnv {
             steps: 0,
             done: true,
             last_margin: 0.0,
-            com_velocity: Vector3::zeros(),
-            nominal_footholds: footholds,
-            swing_foothold: None,
-            swing_path: None,
+            reference,
             last_outcome: None,
             episode_seed: 0,
             episode_difficulty: options.terrain.difficulty,
@@ -288,7 +264,7 @@ impl CrawlEnv {
     /// Sets the terrain's difficulty from the next reset on (a curriculum's level); fails,
     /// changing nothing, outside [0, 1].
     pub fn set_terrain_difficulty(&mut self, difficulty: f64) -> Result<(), Error> {
-        crate::terrain::options::validate_difficulty(difficulty)?;
+        crate::terrain::boards::validate_difficulty(difficulty)?;
         self.options.terrain.difficulty = difficulty;
         Ok(())
     }
@@ -346,7 +322,7 @@ impl CrawlEnv {
             limit_activations: last.map_or(0, |o| o.limit_activations),
             diverged: last.is_some_and(|o| o.diverged),
             fall_cause: last.and_then(|o| o.fall),
-            swing_foothold: self.swing_foothold,
+            swing_foothold: self.reference.swing_foothold(),
         }
     }
 
@@ -400,13 +376,11 @@ impl CrawlEnv {
         let s = self.sim.state();
         self.com_target = s.com;
         self.swing_target = s.feet[self.gait.leg().index()];
-        self.swing_foothold = None;
-        self.swing_path = None;
+        self.reference.reset();
         self.yaw0 = 0.0;
         self.steps = 0;
         self.done = false;
         self.last_margin = self.margin();
-        self.com_velocity = Vector3::zeros();
         self.last_outcome = None;
         self.draw_observation_noise();
         Ok(())
@@ -484,28 +458,14 @@ impl CrawlEnv {
             clipped
         };
         let actuation = self.actuate(&applied[..action.len()], &mut watch)?;
-        if self.sim.state().time >= self.randomization.next_push {
-            let impulse = dr.draw_push(&mut self.randomization.rng);
-            self.sim.push(&impulse)?;
-            self.randomization.next_push += dr.draw_push_delay(&mut self.randomization.rng);
-        }
+        self.random_push()?;
         watch.begin();
         self.sim.step(&self.command)?;
         watch.end(Phase::Physics);
-        self.com_velocity = (self.sim.state().com - before.com) / self.options.sim.control_dt;
+        let com_velocity = (self.sim.state().com - before.com) / self.options.sim.control_dt;
+        self.reference.set_com_velocity(com_velocity);
         let swing_end = self.advance_gait();
-        let after = self.sim.state();
-        // A blow-up: non-finite or absurd state, or IK that could not be solved (degenerate
-        // stance or singular Jacobians).
-        let blew_up = after.diverged || !state_is_sane(after);
-        let diverged = blew_up || actuation.ik_failed;
-        let fall = if blew_up {
-            Some(FallCause::Diverged)
-        } else if actuation.ik_failed {
-            Some(FallCause::Ik)
-        } else {
-            self.options.fall.cause(after)
-        };
+        let (diverged, fall) = self.episode_end(&actuation);
         let terminated = fall.is_some();
         self.last_margin = if diverged { 0.0 } else { self.margin() };
         let terms = if diverged {
@@ -529,6 +489,33 @@ impl CrawlEnv {
         #[cfg(feature = "profile")]
         watch.finish(&mut self.timings);
         Ok(outcome)
+    }
+
+    /// Domain randomisation's push, when one is due.
+    fn random_push(&mut self) -> Result<(), Error> {
+        let dr = self.options.randomization;
+        if self.sim.state().time >= self.randomization.next_push {
+            let impulse = dr.draw_push(&mut self.randomization.rng);
+            self.sim.push(&impulse)?;
+            self.randomization.next_push += dr.draw_push_delay(&mut self.randomization.rng);
+        }
+        Ok(())
+    }
+
+    /// Whether the step diverged, and why the episode ends if it does: a blow-up (non-finite
+    /// or absurd state), an IK that could not be solved (degenerate stance or singular
+    /// Jacobians), or a fall.
+    fn episode_end(&self, actuation: &Actuation) -> (bool, Option<FallCause>) {
+        let after = self.sim.state();
+        let blew_up = after.diverged || !state_is_sane(after);
+        let fall = if blew_up {
+            Some(FallCause::Diverged)
+        } else if actuation.ik_failed {
+            Some(FallCause::Ik)
+        } else {
+            self.options.fall.cause(after)
+        };
+        (blew_up || actuation.ik_failed, fall)
     }
 
     /// Refuses a step after the episode ended, or an action of the wrong length or with a NaN
@@ -592,13 +579,7 @@ impl CrawlEnv {
             Ok(sol) => {
                 self.command
                     .integrate(&sol.qdot, self.options.sim.control_dt, &s.q)?;
-                if self.options.gait.load_compensation {
-                    // The stance legs' servo targets offset by their loads' deflections
-                    // (`GaitOptions::load_compensation`).
-                    let weight = self.model.total_mass() * self.model.gravity;
-                    let loads = support_loads(&s.feet, cmd.stance, &s.com, weight);
-                    let offsets =
-                        servo_offsets(&self.model, &s.kinematics, &s.base_orientation, &loads);
+                if let Some(offsets) = self.reference.load_offsets(&self.model, s, cmd.stance) {
                     self.command.set_offset(&offsets)?;
                 }
                 Ok(Actuation {
@@ -620,138 +601,39 @@ impl CrawlEnv {
 
     /// Decodes the task action `a` (module doc): the COM velocity command and, during a
     /// swing, the swing foot's, both scaled and turned from the body's heading frame to the
-    /// world, with the desired positions advanced by them.
+    /// world, with the reference crawl's added ([`ReferenceCrawl`]) and the desired positions
+    /// advanced by them. A foot the lift-off gate puts back down takes the swing task's place.
     fn task_command(&mut self, a: &[f64]) -> TaskCommand {
         let sc = self.options.scale;
         let dt = self.options.sim.control_dt;
-        let heading = self.heading();
         let s = self.sim.state();
+        let sit = Situation {
+            state: s,
+            gait: &self.gait,
+            terrain: self.sim.terrain(),
+            heading: self.heading(),
+            model: &self.model,
+        };
         let scaled = |v: &[f64], k: &[f64; 3]| Vector3::new(v[0] * k[0], v[1] * k[1], v[2] * k[2]);
-        let mut v_com = heading * scaled(&a[0..3], &sc.com_velocity);
-        if let Some(speed) = self.options.gait.com_speed {
-            // The reference forward COM speed (`GaitOptions::com_speed`), under the guard,
-            // but for its pauses (module doc of `push`).
-            let gait = &self.options.gait;
-            let lead = || com_lead(&s.com, &s.feet, &heading);
-            let waiting = self.gait.gate_waiting();
-            if !push_paused(gait.com_speed_waits, waiting, gait.com_speed_lead, lead) {
-                v_com += heading * Vector3::new(speed, 0.0, 0.0);
-            }
-        }
-        // A foot put back down while the lift-off gate waits (`GaitScheduler::placing`): the
-        // controller's swing foot over the other three, straight down.
-        let map = self.sim.terrain();
-        let r = self.model.foot_radius;
-        // A foot's height above the lowest ground under it.
-        let gap = |l: Leg| {
-            let f = s.feet[l.index()];
-            f.z - r - map.map_or(0.0, |m| lowest_ground_under(m, &f, r))
-        };
-        let placing = self.gait.placing(s.contacts, gap);
-        // The COM guard (module doc of `com_guard`) over the support polygon, or in a shift
-        // over the coming triangle (`GaitOptions::com_guard_next`): the velocity damped on the
-        // measured COM, and the target, which `advance` keeps within the lead of a COM that
-        // ran ahead, kept in the flat region.
-        let guarded = match placing {
-            Some((foot, _)) => StanceSet::without(foot),
-            None if self.options.gait.com_guard_next && !self.gait.swinging() => {
-                StanceSet::without(self.gait.leg())
-            }
-            None => self.gait.stance(),
-        };
-        let gait = &self.options.gait;
-        let hull = (gait.com_centering || gait.com_margin.is_some())
-            .then(|| stance_hull(guarded, &s.feet));
-        if let (true, Some(hull)) = (gait.com_centering, &hull) {
-            // The reference COM shift (`GaitOptions::com_centering`), under the guard.
-            v_com += reference_com_velocity(hull, &s.com);
-        }
-        if let Some(height) = gait.com_height {
-            // The reference COM height (`GaitOptions::com_height`) over the stance feet.
-            let feet = self.gait.stance().legs().map(|l| &s.feet[l.index()]);
-            v_com.z += reference_height_velocity(height, feet, &s.com);
-        }
-        let guard = gait.com_margin.zip(hull);
-        if let Some((m, hull)) = &guard {
-            let g = guard_velocity(hull, &self.stability_point().xy(), &v_com.xy(), *m);
-            v_com.x = g.x;
-            v_com.y = g.y;
-        }
+        let placing = self.reference.placing(&sit);
+        let commanded = sit.heading * scaled(&a[0..3], &sc.com_velocity);
+        let (v_com, guard) = self
+            .reference
+            .com_velocity(&sit, commanded, placing.map(|p| p.0));
         Self::advance(&mut self.com_target, &v_com, &s.com, dt, sc.target_lead);
-        if let Some((m, hull)) = &guard {
-            let t = clamp_point(hull, &self.com_target.xy(), *m);
-            self.com_target.x = t.x;
-            self.com_target.y = t.y;
-        }
+        ReferenceCrawl::clamp_com_target(guard.as_ref(), &mut self.com_target);
         let swing = self.gait.swinging().then(|| {
-            let mut v = heading * scaled(&a[3..6], &sc.swing_velocity);
-            let leg = self.gait.leg().index();
-            if let Some(stride) = self.options.gait.swing_stride {
-                // The reference footholds longer and wider (`GaitOptions::swing_lengthening`,
-                // `swing_widening`); without either, the nominal ones bit for bit.
-                let nominal = spread_foothold(
-                    &self.nominal_footholds[leg],
-                    self.options.gait.swing_lengthening.unwrap_or(0.0),
-                    self.options.gait.swing_widening.unwrap_or(0.0),
-                );
-                let lifted = self.gait.elapsed() >= self.options.gait.min_swing_s;
-                let mut target = reference_target(&s.com, &heading, &nominal, stride);
-                let r = self.model.foot_radius;
-                let map = self.sim.terrain();
-                let search = self.options.gait.foothold_search.zip(map);
-                if let Some((radius, map)) = search {
-                    // Chosen once, at the swing's start; the world spot stays put.
-                    target = *self
-                        .swing_foothold
-                        .get_or_insert_with(|| select_foothold(map, &target, radius));
-                }
-                // The height to clear between the foot and the target (with the search only).
-                let clear = |foot: &Vector3<f64>| {
-                    search.map(|(_, map)| path_clearance_height(map, &foot.xy(), &target, r))
-                };
-                match self.options.gait.swing_duration {
-                    Some(duration) => {
-                        // Planned once, at the swing's start, from the foot there.
-                        let path = self.swing_path.get_or_insert_with(|| {
-                            let ground = map.map_or(0.0, |m| m.height_at(target.x, target.y));
-                            let end = Vector3::new(target.x, target.y, ground + r);
-                            SwingPath::new(s.feet[leg], end, clear(&s.feet[leg]), duration)
-                        });
-                        v += path.velocity(self.gait.elapsed(), &s.feet[leg]);
-                    }
-                    None => {
-                        let clear = clear(&s.feet[leg]);
-                        v += reference_swing_velocity(&s.feet[leg], &target, lifted, clear);
-                    }
-                }
-            }
-            let lift = self.options.gait.lift_speed(self.gait.elapsed());
-            if lift > 0.0 {
-                v.z = v.z.max(lift);
-            }
-            if let Some(down) = self.gait.search_speed() {
-                // The touch-down search (`GaitOptions::touchdown_speed`): straight down.
-                v = Vector3::new(0.0, 0.0, -down);
-            }
-            let measured = s.feet[leg];
+            let commanded = sit.heading * scaled(&a[3..6], &sc.swing_velocity);
+            let mut v = self.reference.swing_velocity(&sit, commanded);
+            let measured = s.feet[self.gait.leg().index()];
             Self::advance(&mut self.swing_target, &v, &measured, dt, sc.target_lead);
-            if let Some(reach) = self.options.gait.swing_reach {
-                let nominal = &self.nominal_footholds[leg];
-                clamp_to_reach(
-                    &mut self.swing_target,
-                    &mut v,
-                    &s.com,
-                    &heading,
-                    nominal,
-                    reach,
-                );
-            }
+            self.reference
+                .clamp_swing(&sit, &mut self.swing_target, &mut v);
             SwingTarget {
                 position: self.swing_target,
                 velocity: v,
             }
         });
-        // A foot being put back down takes the swing task's place.
         let (stance, swing) = match placing {
             Some((foot, down)) => {
                 let v = Vector3::new(0.0, 0.0, -down);
@@ -763,44 +645,21 @@ impl CrawlEnv {
             }
             None => (self.gait.stance(), swing),
         };
-        // Stance feet without a contact put back down (`GaitOptions::stance_placing`).
-        let mut stance_descent = [0.0; NUM_LEGS];
-        if self.options.gait.stance_placing {
-            for l in stance.legs().filter(|l| !s.contacts[l.index()]) {
-                stance_descent[l.index()] = self.options.gait.placing_speed(gap(l));
-            }
-        }
         TaskCommand {
             stance,
             com_position: self.com_target,
             com_velocity: v_com,
             swing,
             body_yaw: self.yaw0,
-            stance_descent,
-        }
-    }
-
-    /// The point whose margin the lift-off gate and the COM guard measure: the COM, or with
-    /// [`super::GaitOptions::capture_point`] the extrapolated COM over the local ground.
-    fn stability_point(&self) -> Vector3<f64> {
-        let s = self.sim.state();
-        if self.options.gait.capture_point {
-            extrapolated_com(
-                &s.com,
-                &self.com_velocity,
-                s.ground_height,
-                self.model.gravity,
-            )
-        } else {
-            s.com
+            stance_descent: self.reference.stance_descent(&sit, stance),
         }
     }
 
     /// Advances the gait scheduler on the new contacts; when a swing ends or the next one
     /// starts, anchors the swing target at that foot.
     fn advance_gait(&mut self) -> Option<SwingEnd> {
-        let point = self.stability_point();
         let s = self.sim.state();
+        let point = self.reference.stability_point(s, self.model.gravity);
         let prev_leg = self.gait.leg();
         let contacts = self
             .gait
@@ -812,8 +671,7 @@ impl CrawlEnv {
             });
         if !self.gait.swinging() || self.gait.leg() != prev_leg || swing_end.is_some() {
             self.swing_target = s.feet[self.gait.leg().index()];
-            self.swing_foothold = None;
-            self.swing_path = None;
+            self.reference.swing_restarted();
         }
         swing_end
     }

@@ -37,7 +37,7 @@ pub struct StepInfo {
     /// Why the last step ended the episode (`None` while it goes on, and after a reset).
     pub fall_cause: Option<FallCause>,
     /// The ground spot (world x, y, m) the swing foot aims at, chosen by the foothold search
-    /// (`GaitOptions::foothold_search`, on a terrain) at the swing's first command, the step
+    /// (`ReferenceSwing::foothold_search`, on a terrain) at the swing's first command, the step
     /// after the one whose gait update lifted the foot; `None` without a search, in a
     /// four-foot phase, on that first step, and from the step the swing ends.
     pub swing_foothold: Option<Vector2<f64>>,

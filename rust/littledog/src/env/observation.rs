@@ -22,8 +22,8 @@
 
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 
-use super::gait::GaitScheduler;
 use super::perception::{push_heights, PERCEPTION_DIM};
+use crate::gait::GaitScheduler;
 use crate::model::NUM_LEGS;
 use crate::sim::SimState;
 

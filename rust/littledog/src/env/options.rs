@@ -1,11 +1,11 @@
 //! Options of the crawl environments, each with its documented default; `validate` rejects any
 //! value out of its domain with an error naming it.
 
-use super::gait::GaitOptions;
 use super::randomization::RandomizationOptions;
 use crate::cases::FallCriteria;
 use crate::controller::{ControllerKind, ControllerOptions};
 use crate::error::Error;
+use crate::gait::GaitOptions;
 use crate::sim::SimOptions;
 use crate::terrain::TerrainOptions;
 
@@ -172,58 +172,16 @@ impl EnvOptions {
         super::observation::obs_dim(self.perception)
     }
 
-    /// Fails on any value out of its domain.
+    /// Fails on any value out of its domain, naming it by its path (`gait.swing.stride`,
+    /// `reward.healthy_reward`; the simulation's by their bare names).
     pub fn validate(&self) -> Result<(), Error> {
         self.sim.validate()?;
         self.terrain.validate()?;
         self.randomization.validate()?;
         self.controller.validate()?;
         self.gait.validate()?;
-        let s = &self.scale;
-        for (name, v) in [
-            ("scale.com_velocity", &s.com_velocity),
-            ("scale.swing_velocity", &s.swing_velocity),
-        ] {
-            if v.iter()
-                .any(|x| !(x.is_finite() && *x >= 0.0 && *x <= 10.0))
-            {
-                return Err(Error::invalid(name, "entries must be in [0, 10] m/s"));
-            }
-        }
-        if !(s.joint_offset.is_finite() && s.joint_offset > 0.0 && s.joint_offset <= 3.5) {
-            return Err(Error::invalid(
-                "scale.joint_offset",
-                "must be in (0, 3.5] rad",
-            ));
-        }
-        if !(s.target_lead.is_finite() && s.target_lead > 0.0 && s.target_lead <= 1.0) {
-            return Err(Error::invalid("scale.target_lead", "must be in (0, 1] m"));
-        }
-        let w = &self.reward;
-        for (name, x) in [
-            ("forward_reward_weight", w.forward_reward_weight),
-            ("healthy_reward", w.healthy_reward),
-            ("ctrl_cost_weight", w.ctrl_cost_weight),
-            ("tilt_cost_weight", w.tilt_cost_weight),
-            ("stability_reward_weight", w.stability_reward_weight),
-            ("slip_cost_weight", w.slip_cost_weight),
-            ("swing_contact_cost_weight", w.swing_contact_cost_weight),
-            ("action_rate_cost_weight", w.action_rate_cost_weight),
-            ("forward_speed_cap", w.forward_speed_cap),
-        ] {
-            if !x.is_finite() || x.abs() > 1e6 {
-                return Err(Error::invalid(
-                    name,
-                    format!("must be finite (|w| <= 1e6), got {x}"),
-                ));
-            }
-        }
-        if w.forward_speed_cap <= 0.0 {
-            return Err(Error::invalid(
-                "forward_speed_cap",
-                format!("must be positive, got {}", w.forward_speed_cap),
-            ));
-        }
+        self.scale.validate()?;
+        self.reward.validate()?;
         let f = &self.fall;
         if !(f.max_tilt.is_finite() && f.max_tilt > 0.0 && f.max_tilt <= std::f64::consts::PI) {
             return Err(Error::invalid("fall.max_tilt", "must be in (0, π] rad"));
@@ -236,6 +194,78 @@ impl EnvOptions {
             return Err(Error::invalid(
                 "reset_noise_scale",
                 format!("must be in [0, 0.2] rad, got {noise}"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl ActionScale {
+    /// Fails on a scale out of its domain.
+    pub fn validate(&self) -> Result<(), Error> {
+        for (name, v) in [
+            ("action_scale.com_velocity", &self.com_velocity),
+            ("action_scale.swing_velocity", &self.swing_velocity),
+        ] {
+            if v.iter()
+                .any(|x| !(x.is_finite() && *x >= 0.0 && *x <= 10.0))
+            {
+                return Err(Error::invalid(name, "entries must be in [0, 10] m/s"));
+            }
+        }
+        let j = self.joint_offset;
+        if !(j.is_finite() && j > 0.0 && j <= 3.5) {
+            return Err(Error::invalid(
+                "action_scale.joint_offset",
+                "must be in (0, 3.5] rad",
+            ));
+        }
+        let lead = self.target_lead;
+        if !(lead.is_finite() && lead > 0.0 && lead <= 1.0) {
+            return Err(Error::invalid(
+                "action_scale.target_lead",
+                "must be in (0, 1] m",
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl RewardWeights {
+    /// Fails on a weight that is not finite or beyond ±1e6, or a speed cap that is not
+    /// positive.
+    pub fn validate(&self) -> Result<(), Error> {
+        for (name, x) in [
+            ("reward.forward_reward_weight", self.forward_reward_weight),
+            ("reward.healthy_reward", self.healthy_reward),
+            ("reward.ctrl_cost_weight", self.ctrl_cost_weight),
+            ("reward.tilt_cost_weight", self.tilt_cost_weight),
+            (
+                "reward.stability_reward_weight",
+                self.stability_reward_weight,
+            ),
+            ("reward.slip_cost_weight", self.slip_cost_weight),
+            (
+                "reward.swing_contact_cost_weight",
+                self.swing_contact_cost_weight,
+            ),
+            (
+                "reward.action_rate_cost_weight",
+                self.action_rate_cost_weight,
+            ),
+            ("reward.forward_speed_cap", self.forward_speed_cap),
+        ] {
+            if !x.is_finite() || x.abs() > 1e6 {
+                return Err(Error::invalid(
+                    name,
+                    format!("must be finite (|w| <= 1e6), got {x}"),
+                ));
+            }
+        }
+        if self.forward_speed_cap <= 0.0 {
+            return Err(Error::invalid(
+                "reward.forward_speed_cap",
+                format!("must be positive, got {}", self.forward_speed_cap),
             ));
         }
         Ok(())

@@ -24,7 +24,7 @@ pub struct JointCommand {
     /// e_sat, the largest lead over the measured angles, rad.
     max_lead: JointVector,
     /// Added to the position targets the servos track ([`JointCommand::target`]), rad: the
-    /// load compensation's deflections (`crate::load_compensation`). Zero unless set.
+    /// load compensation's deflections (`crate::gait::load_compensation`). Zero unless set.
     offset: JointVector,
 }
 

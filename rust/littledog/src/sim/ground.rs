@@ -15,8 +15,11 @@ use std::sync::Arc;
 
 use rapier3d::prelude::*;
 
-use super::world::GROUND_GROUP;
 use crate::terrain::HeightMap;
+
+/// The collision group of the ground (the flat plane or a terrain's mesh), which the feet
+/// collide with and the body's and knees' sensors watch ([`super::world`]).
+pub(crate) const GROUND_GROUP: Group = Group::GROUP_1;
 
 /// Half-size of the flat ground, m.
 const GROUND_HALF_SIZE: f32 = 100.0;

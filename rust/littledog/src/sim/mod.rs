@@ -10,6 +10,6 @@ mod world;
 
 pub use command::JointCommand;
 pub use options::{JointModel, MassMatrixUpdate, SimOptions};
-pub use state::SimState;
+pub use state::{SimState, CONTACT_FORCE_THRESHOLD};
 pub use variation::PhysicsVariation;
-pub use world::{Simulation, CONTACT_FORCE_THRESHOLD};
+pub use world::Simulation;

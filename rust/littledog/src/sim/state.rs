@@ -3,9 +3,12 @@
 
 use nalgebra::{UnitQuaternion, Vector2, Vector3};
 
-use super::world::CONTACT_FORCE_THRESHOLD;
 use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Model, NUM_LEGS};
+
+/// Mean normal force above which a foot counts as touching the ground, N. Project choice:
+/// 0.5 % of a foot's share of the weight.
+pub const CONTACT_FORCE_THRESHOLD: f64 = 0.03;
 
 /// The measured state after a control step (world frame, SI units).
 #[derive(Clone, Debug, PartialEq)]

@@ -30,7 +30,7 @@ use rapier3d::prelude::*;
 use std::sync::Arc;
 
 use super::command::JointCommand;
-use super::ground::{add_ground, TerrainGround};
+use super::ground::{add_ground, TerrainGround, GROUND_GROUP};
 use super::options::{JointModel, MassMatrixUpdate, SimOptions};
 use super::state::SimState;
 use super::variation::PhysicsVariation;
@@ -39,7 +39,6 @@ use crate::kinematics::Kinematics;
 use crate::model::{JointVector, Leg, Model, JOINTS_PER_LEG, NUM_JOINTS, NUM_LEGS};
 use crate::terrain::HeightMap;
 
-pub(crate) const GROUND_GROUP: Group = Group::GROUP_1;
 const FOOT_GROUP: Group = Group::GROUP_2;
 const SENSOR_GROUP: Group = Group::GROUP_3;
 /// Radius of the knee sensors that flag a knee touching the ground, m (the lower-leg
@@ -47,9 +46,6 @@ const SENSOR_GROUP: Group = Group::GROUP_3;
 const KNEE_SENSOR_RADIUS: f64 = 0.012;
 /// Gap left under the lowest foot when the robot is placed at reset, m.
 const PLACEMENT_GAP: f64 = 1e-4;
-/// Mean normal force above which a foot counts as touching the ground, N. Project choice:
-/// 0.5 % of a foot's share of the weight.
-pub const CONTACT_FORCE_THRESHOLD: f64 = 0.03;
 /// Mass of each foot body, kg, taken from the lower leg (project choice: 5 g sank 9.5 mm into
 /// the soft contact and fell under a 5 N push, 20 g jittered). The lower leg keeps its
 /// inertia; the foot adds 2/5·m·r² about its own centre and m·d² about the leg's COM, so the

@@ -76,7 +76,7 @@ crate::names::public_names!(TerrainKind, "terrain");
 /// The height map of `kind` at `difficulty` (in [0, 1]) from `seed`. Fails on a difficulty
 /// out of range.
 pub fn generate(kind: TerrainKind, difficulty: f64, seed: u64) -> Result<HeightMap, Error> {
-    super::options::validate_difficulty(difficulty)?;
+    validate_difficulty(difficulty)?;
     let boards = if kind == TerrainKind::Course { 4 } else { 1 };
     let x0 = -0.4;
     let length = PAD_END - x0 + boards as f64 * BOARD_LENGTH + 0.4;
@@ -230,6 +230,18 @@ impl Board {
         } else {
             height * (2.0 * ramp + plateau - u) / ramp
         }
+    }
+}
+
+/// Fails unless `difficulty` is finite and in [0, 1].
+pub fn validate_difficulty(difficulty: f64) -> Result<(), Error> {
+    if difficulty.is_finite() && (0.0..=1.0).contains(&difficulty) {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "terrain_difficulty",
+            format!("must be in [0, 1], got {difficulty}"),
+        ))
     }
 }
 

@@ -1,6 +1,6 @@
 //! Which terrain an environment stands on, with its documented defaults.
 
-use super::boards::{generate, TerrainKind};
+use super::boards::{generate, validate_difficulty, TerrainKind};
 use super::height_map::HeightMap;
 use crate::error::Error;
 
@@ -38,17 +38,5 @@ impl TerrainOptions {
             return Ok(None);
         }
         generate(self.kind, self.difficulty, seed).map(Some)
-    }
-}
-
-/// Fails unless `difficulty` is finite and in [0, 1].
-pub fn validate_difficulty(difficulty: f64) -> Result<(), Error> {
-    if difficulty.is_finite() && (0.0..=1.0).contains(&difficulty) {
-        Ok(())
-    } else {
-        Err(Error::invalid(
-            "terrain_difficulty",
-            format!("must be in [0, 1], got {difficulty}"),
-        ))
     }
 }

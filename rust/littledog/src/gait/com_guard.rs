@@ -7,7 +7,7 @@
 //! a COM already beyond it is sent back in.
 //!
 //! The environment applies it to the COM command over the stance feet's support polygon
-//! (`com_guard_margin` in Python, [`crate::env::GaitOptions::com_margin`]): the velocity,
+//! (`gait.guard` in Python, [`super::GaitOptions::guard`]): the velocity,
 //! damped on the measured COM, and the COM target, kept in the flat region. On rough ground
 //! the policies let the COM drift out of the support triangle during a swing, or past the
 //! front feet while a lift-off waited, tipped over the polygon's edge, and fell

@@ -4,7 +4,7 @@
 //! margin measured on ξ instead of the COM's projection is the margin of a COM that moves:
 //! it is the static margin for a COM at rest, and a COM moving at ẋ towards an edge counts as
 //! ẋ/ω₀ nearer to it (about 1.2 cm at 10 cm/s and LittleDog's 13 cm). The environment's
-//! lift-off gate and COM guard may measure it ([`crate::env::GaitOptions::capture_point`]).
+//! lift-off gate and COM guard may measure it ([`super::GaitOptions::capture_point`]).
 
 use nalgebra::Vector3;
 

@@ -1,4 +1,4 @@
-//! The timed reference swing ([`super::GaitOptions::swing_duration`]): a swing path of a set
+//! The timed reference swing ([`super::ReferenceSwing::duration`]): a swing path of a set
 //! duration from the foot's lift-off point, over the ground between, to its target, which
 //! the swing foot tracks (the path's velocity plus a feedback on its position) and the
 //! policy's swing action adds to.

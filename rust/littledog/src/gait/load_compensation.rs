@@ -14,7 +14,7 @@
 //! turned into the body frame), and the offset τ / k_p added to the servo targets
 //! ([`servo_offsets`]). A position-controlled robot with known servo gains can do this with its
 //! own kinematics and mass model alone; it is an option of the crawl environment
-//! (`GaitOptions::load_compensation`).
+//! ([`super::GaitOptions::load_compensation`]).
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 

@@ -1,4 +1,4 @@
-//! The reference forward push ([`super::GaitOptions::com_speed`]) and when it pauses.
+//! The reference forward push ([`super::ComPush`]) and when it pauses.
 //!
 //! With `com_speed` the COM command carries a steady forward velocity along the heading, under
 //! the COM guard like the policy's own forward action. A static crawl cannot follow a push
@@ -6,12 +6,12 @@
 //! crawl (`docs/presets.md`) fell when the COM went on while the legs could
 //! not. Two pauses, each off by default, withhold the push (never the policy's action):
 //!
-//! - [`super::GaitOptions::com_speed_waits`]: while the lift-off gate holds a four-foot phase
+//! - [`super::ComPush::waits`]: while the lift-off gate holds a four-foot phase
 //!   past its nominal length ([`super::GaitScheduler::gate_waiting`]). Under the push the COM
 //!   stayed pinned against the coming triangle's front edge, 3 mm inside it, short of both
 //!   the guard's 6 mm and the gate's 3.9 mm, for seconds, until the body pitched over its
 //!   front feet.
-//! - [`super::GaitOptions::com_speed_lead`]: while the COM is more than a set distance ahead
+//! - [`super::ComPush::lead`]: while the COM is more than a set distance ahead
 //!   of the mean of the four feet along the heading ([`com_lead`]). Pushed at 6 cm/s, the
 //!   compensated crawl's falls came with the COM 8–9 cm ahead of the feet, where it walks a
 //!   median 1.2 cm (3.2 cm at the 99th percentile): the feet had fallen behind a COM that

@@ -1,4 +1,4 @@
-//! The reference COM height ([`super::GaitOptions::com_height`]): a vertical COM velocity
+//! The reference COM height ([`super::ReferenceCom::height`]): a vertical COM velocity
 //! that holds the COM a set height above the stance feet, which the policy's vertical COM
 //! action adds to.
 //!

@@ -1,7 +1,7 @@
 //! The swing foot's nominal footholds and what is built on them: the reach box
-//! ([`super::GaitOptions::swing_reach`]), a rectangle about the leg's nominal foothold that
+//! ([`super::GaitOptions::reach`]), a rectangle about the leg's nominal foothold that
 //! moves with the COM and that a swing may not take its foot out of; and the reference swing
-//! ([`super::GaitOptions::swing_stride`]), a swing velocity that takes the foot to that
+//! ([`super::GaitOptions::swing`]), a swing velocity that takes the foot to that
 //! foothold advanced by half a stride and then puts it down, which the policy's swing action
 //! adds to (a crawl from zero actions, as a residual policy's base). The nominal
 //! foothold is the home pose's foot relative to the home pose's COM, in the heading frame (the
@@ -9,7 +9,7 @@
 //! the four feet in the home pose's rectangle, give or take the box: the support triangles
 //! stay wide, whatever gait the policy learns.
 //!
-//! On a terrain the reference swing can read the board ([`super::GaitOptions::foothold_search`]):
+//! On a terrain the reference swing can read the board ([`super::ReferenceSwing::foothold_search`]):
 //! its target moves to the nearest level spot within a search radius ([`select_foothold`]),
 //! and the foot rises until it clears the ground between it and the target
 //! ([`path_clearance_height`]) before it heads there. LittleDog's terrain controllers chose
@@ -128,7 +128,7 @@ pub fn reference_swing_velocity(
     )
 }
 
-/// The reference COM shift's feedback gain, 1/s ([`super::GaitOptions::com_centering`]).
+/// The reference COM shift's feedback gain, 1/s ([`super::ReferenceCom::centering`]).
 /// Project choice, with [`REFERENCE_COM_SPEED`]: at 2 /s and 0.1 m/s (the guard's restoring
 /// speed) the reference crawl fell on the flat board, its stance feet sliding as
 /// the COM swung across a three-foot stance; at 0.5 /s and 3 cm/s it crawls, faster than
