@@ -33,6 +33,7 @@ def test_readme_layout_names_every_source_file_and_only_existing_ones():
         ("rust/littledog/", ROOT / "rust/littledog/src", ".rs"),
         ("rust/littledog-py/", ROOT / "rust/littledog-py/src", ".rs"),
         ("python/littledog/", ROOT / "python/littledog", ".py"),
+        ("training/", ROOT / "training", ".py"),
     ):
         named = {part.removesuffix(".py") for n in rows[row] for part in n.split("/") if part}
         named = {n for n in named if re.fullmatch(r"[a-z_][a-z0-9_]*", n)}

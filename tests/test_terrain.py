@@ -125,9 +125,9 @@ def test_perception_reads_the_documented_grid_on_a_slope():
     """The committed (blind) policy walks onto a gentle slope; every perception entry is the
     body's height above the ground at the documented points, and the grid ahead of the
     body sees the ramp before the feet reach it."""
-    import evaluate
+    import episodes
 
-    _, model, norm = evaluate.load_run(POLICY)
+    _, model, norm = episodes.load_run(POLICY)
     env = CrawlEnv(terrain="slope", terrain_difficulty=0.3, perception=True)
     obs, info = env.reset(seed=0)
     ramp_seen = False

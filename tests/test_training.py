@@ -6,10 +6,13 @@ import json
 import math
 from pathlib import Path
 
-import evaluate  # training/, on pytest's pythonpath (pyproject.toml)
+import episodes  # training/, on pytest's pythonpath (pyproject.toml)
+import evaluate
+import gait_metrics
 import numpy as np
 import pytest
 import train
+from research import analyses
 
 import littledog
 
@@ -80,20 +83,20 @@ def test_action_change_is_the_mean_absolute_step_of_the_action():
     """0 for a constant command, 2 for one jumping between the box's ends every step, and a
     hand-computed value in between."""
     const = [{"action": np.full(6, 0.3)} for _ in range(5)]
-    assert evaluate.action_change(const) == 0.0
+    assert gait_metrics.action_change(const) == 0.0
     jumping = [{"action": np.full(6, (-1.0) ** k)} for k in range(5)]
-    assert evaluate.action_change(jumping) == 2.0
+    assert gait_metrics.action_change(jumping) == 2.0
     ramp = [{"action": np.array([0.0, 0.5])}, {"action": np.array([0.25, 0.0])}]
-    assert evaluate.action_change(ramp) == 0.375
+    assert gait_metrics.action_change(ramp) == 0.375
 
 
 def test_fall_statistics_are_the_wilson_interval_and_the_binomial_chance_of_a_block():
-    """``evaluate.fall_statistics`` against the Wilson score interval's closed form and the
+    """``gait_metrics.fall_statistics`` against the Wilson score interval's closed form and the
     binomial probability of at most one fall in 20, worked out here without scipy."""
     fell = [False] * 100
     for i in (3, 17, 24, 58, 97):  # 5 falls in 100: blocks of 20 with 2, 1, 1, 0 and 1
         fell[i] = True
-    m = evaluate.fall_statistics(fell)
+    m = gait_metrics.fall_statistics(fell)
     z, n, k = 1.959963984540054, 100, 5
     centre = (k + z * z / 2) / (n + z * z)
     half = z / (n + z * z) * math.sqrt(k * (n - k) / n + z * z / 4)
@@ -112,7 +115,7 @@ def test_fall_statistics_are_the_wilson_interval_and_the_binomial_chance_of_a_bl
     assert m["goal_block_chance_ci95"] == pytest.approx([within(high), within(low)], abs=1e-12)
     assert (m["goal_blocks"], m["goal_blocks_met"]) == (5, 4)
     # A shorter last block is left out; no fall at all still leaves the rate uncertain.
-    m = evaluate.fall_statistics([False] * 30)
+    m = gait_metrics.fall_statistics([False] * 30)
     assert (m["goal_blocks"], m["goal_blocks_met"], m["fall_rate"]) == (1, 1, 0.0)
     assert m["fall_rate_ci95"][0] == 0.0 and 0.1 < m["fall_rate_ci95"][1] < 0.12
 
@@ -131,14 +134,14 @@ def test_touchdown_slide_is_the_foot_travel_after_it_lands():
             rows.append({"swinging": k < 5, "swing_leg": "FR", "feet": feet, "contacts": contacts})
         return {"rows": rows, "dt": 0.01}
 
-    m = evaluate.touchdown_slide([episode(0.03), episode(0.0)])
+    m = analyses.touchdown_slide([episode(0.03), episode(0.0)])
     assert m["touchdown_slide_m"] == pytest.approx(0.015)
     assert 0.015 < m["touchdown_slide_p90_m"] <= 0.03
     late = episode(0.03)
     late["rows"] = late["rows"][:20]  # fewer than 0.2 s after the touch-down
     none = {"touchdown_slide_m": 0.0, "touchdown_slide_p90_m": 0.0}
-    assert evaluate.touchdown_slide([late]) == none
-    assert evaluate.touchdown_slide([episode(0.03, down=False)]) == none
+    assert analyses.touchdown_slide([late]) == none
+    assert analyses.touchdown_slide([episode(0.03, down=False)]) == none
 
 
 def test_gait_phases_split_the_time_and_the_distance_by_the_foot_in_the_air():
@@ -156,13 +159,13 @@ def test_gait_phases_split_the_time_and_the_distance_by_the_foot_in_the_air():
 
     first = rows([(10, False, "FR", 0.01), (10, True, "FR", 0.0), (20, True, "HL", 0.03)], 0.0)
     second = rows([(20, False, "HR", 0.04)], 0.5)
-    m = evaluate.gait_phases([{"rows": first, "x0": 0.0}, {"rows": second, "x0": 0.5}])
+    m = analyses.gait_phases([{"rows": first, "x0": 0.0}, {"rows": second, "x0": 0.5}])
     time, advance = m["phase_time_share"], m["phase_advance_share"]
     assert time == pytest.approx({"shift": 0.5, "front_swing": 1 / 6, "hind_swing": 1 / 3})
     assert advance == pytest.approx({"shift": 0.625, "front_swing": 0.0, "hind_swing": 0.375})
-    assert evaluate.gait_phases([{"rows": rows([(5, False, "FL", 0.0)], 0.0), "x0": 0.0}])[
+    assert analyses.gait_phases([{"rows": rows([(5, False, "FL", 0.0)], 0.0), "x0": 0.0}])[
         "phase_advance_share"
-    ] == dict.fromkeys(evaluate.PHASES, 0.0)
+    ] == dict.fromkeys(analyses.PHASES, 0.0)
 
 
 def test_stance_foot_off_counts_the_swings_that_stand_on_two_feet():
@@ -179,9 +182,9 @@ def test_stance_foot_off_counts_the_swings_that_stand_on_two_feet():
     rows += [row("HR", True, [False, True, True, False])]
     rows += [row("HR", True, [True, True, False, True])]
     rows += [row("FR", False, [True, False, True, True])] * 4
-    m = evaluate.stance_foot_off([{"rows": rows}])["stance_foot_off_share"]
+    m = analyses.stance_foot_off([{"rows": rows}])["stance_foot_off_share"]
     assert m == pytest.approx({"front": 0.25, "hind": 0.4})
-    assert evaluate.stance_foot_off([{"rows": rows[-4:]}])["stance_foot_off_share"] == {
+    assert analyses.stance_foot_off([{"rows": rows[-4:]}])["stance_foot_off_share"] == {
         "front": 0.0,
         "hind": 0.0,
     }
@@ -192,7 +195,7 @@ def test_trace_follows_an_episode_to_its_fall():
     with that fall, its steps 10 ms apart. On flat ground it walks the whole 20 s, and every
     foot the trace reports down has its lowest point within a few millimetres of the ground:
     a height the environment does not use to decide contact."""
-    import episode_trace  # training/episode_trace.py
+    from research import episode_trace  # training/research/episode_trace.py
 
     policy = Path(__file__).resolve().parents[1] / "policies" / "crawl-hybrid"
     rows, fell = episode_trace.trace(
@@ -220,7 +223,7 @@ def test_fall_onset_names_the_feet_that_stumbled_or_came_off_before_the_tilt():
     stance foot is 2 cm up; earlier, at 1.2 s, the HR foot was 3 cm up and FL swung on a rock,
     both outside the window; after the onset everything is left out; a swing foot 3 cm up in
     the air (no contact) is neither."""
-    import falls  # training/falls.py
+    from research import falls  # training/research/falls.py
 
     def row(t, tilt, leg="FR", swinging=True, contacts="1011", **gaps):
         return {
@@ -259,7 +262,7 @@ def test_fall_kind_reads_which_way_the_body_went():
     formula): a body whose left side (+y) scipy's rotation lowers rolled left, one whose nose
     (+x) it lowers pitched forward; the opposite rotations the other ways; below 10° the fall
     ended level, and the larger of roll and pitch decides."""
-    import falls  # training/falls.py
+    from research import falls  # training/research/falls.py
     from scipy.spatial.transform import Rotation
 
     def kind(axes: str, degrees) -> str:
@@ -279,11 +282,11 @@ def test_fall_kind_reads_which_way_the_body_went():
 
 
 def test_fall_anatomy_counts_the_falls_by_kind_and_onset():
-    """``falls.fall_anatomy`` over hand-made episodes in ``evaluate.run_episode``'s row format
+    """``falls.fall_anatomy`` over hand-made episodes in ``episodes.run_episode``'s row format
     (10 ms steps): one rolls onto its left side after an HR swing in which FL stood 2 cm above
     the ground; one pitches forward after a stumble of its FR swing foot; one ends level (a
     knee on a rock) in a four-foot phase; one walks to the end and is not counted."""
-    import falls  # training/falls.py
+    from research import falls  # training/research/falls.py
     from scipy.spatial.transform import Rotation
 
     def info(t, leg, swinging, degrees=(0.0, 0.0), contacts=(1, 1, 1, 1), gaps=(0, 0, 0, 0)):
@@ -333,7 +336,7 @@ def test_fall_anatomy_counts_the_falls_by_kind_and_onset():
 
 
 def test_landing_error_measures_each_landing_against_its_foothold():
-    """``evaluate.landing_error`` on hand-made swings, the body turned 90° (heading +y): a
+    """``analyses.landing_error`` on hand-made swings, the body turned 90° (heading +y): a
     foot aimed at (1, 2) that lands at (1.003, 1.996) is 5 mm off and 4 mm short; one that
     lands 1 mm past (1, 2) along +y is 1 mm off and −1 mm short; a swing that ends in the
     air and one without a foothold are not counted. Median, 90th percentile (linear, 4.6 mm)
@@ -348,7 +351,7 @@ def test_landing_error_measures_each_landing_against_its_foothold():
     radius = littledog.Robot().foot_radius
 
     def swing(aim, land, down=True, leg="HR", ground=0.0, z=None):
-        i = evaluate.LEGS.index(leg)
+        i = episodes.LEGS.index(leg)
         feet = np.zeros((4, 3))
         feet[i, :2] = land
         feet[i, 2] = radius + ground if z is None else z
@@ -373,7 +376,7 @@ def test_landing_error_measures_each_landing_against_its_foothold():
 
     near = swing([1.0, 2.0], [1.003, 1.996]) + swing([1.0, 2.0], [1.0, 2.001])
     rows = near + swing([1.0, 2.0], [1.05, 2.0], down=False) + swing(nan, [1.05, 2.0])
-    m = evaluate.landing_error([{"rows": rows}])
+    m = analyses.landing_error([{"rows": rows}])
     assert m["landing_swings"] == 2
     assert m["landing_error_median_mm"] == pytest.approx(3.0)
     assert m["landing_error_p90_mm"] == pytest.approx(4.6)
@@ -381,13 +384,13 @@ def test_landing_error_measures_each_landing_against_its_foothold():
     assert m["landing_short_hind_median_mm"] == pytest.approx(1.5)
     assert m["landing_short_front_median_mm"] is None
     assert m["landing_far_share"] == 0.0 and m["landing_far_short_share"] is None
-    none = evaluate.landing_error([{"rows": swing(nan, [1.0, 2.0])}])
+    none = analyses.landing_error([{"rows": swing(nan, [1.0, 2.0])}])
     assert none["landing_swings"] == 0 and none["landing_error_median_mm"] is None
     assert none["landing_far_share"] is None and none["landing_short_hind_median_mm"] is None
 
     far_short = swing([1.0, 2.0], [1.0, 1.98], ground=0.02, z=0.021 + radius)
     far_past = swing([1.0, 2.0], [1.0, 2.02], leg="FL", ground=0.0, z=0.04 + radius)
-    m = evaluate.landing_error([{"rows": near + far_short + far_past}])
+    m = analyses.landing_error([{"rows": near + far_short + far_past}])
     assert m["landing_swings"] == 4
     assert m["landing_error_median_mm"] == pytest.approx(12.5)
     assert m["landing_short_hind_median_mm"] == pytest.approx(4.0)
@@ -428,7 +431,7 @@ def test_evaluate_tallies_the_falls_of_the_seeds_it_is_given(tmp_path):
 
 
 def test_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
-    """``evaluate.com_lead``: a 20 × 14 cm stance about (1, 2), the body turned 90° (its
+    """``analyses.com_lead``: a 20 × 14 cm stance about (1, 2), the body turned 90° (its
     heading +y): a COM 3 cm along +y and 5 cm along −x of the feet's mean is 3 cm ahead;
     unturned, the same COM is 5 cm behind. ``com_lead_spread`` leaves out each episode's
     first second and, in one that fell, its last: of a walk at 1 cm then a fall at 9 cm it
@@ -436,9 +439,9 @@ def test_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
     feet = [[1.07, 2.1, 0.03], [0.93, 2.1, 0.03], [1.07, 1.9, 0.0], [0.93, 1.9, 0.0]]
     turned = [np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)]
     info = {"orientation": turned, "com_position": [0.95, 2.03, 0.14], "feet": feet}
-    assert evaluate.com_lead(info) == pytest.approx(0.03, abs=1e-12)
+    assert analyses.com_lead(info) == pytest.approx(0.03, abs=1e-12)
     info["orientation"] = [1.0, 0.0, 0.0, 0.0]
-    assert evaluate.com_lead(info) == pytest.approx(-0.05, abs=1e-12)
+    assert analyses.com_lead(info) == pytest.approx(-0.05, abs=1e-12)
 
     def at(lead):
         return {
@@ -449,11 +452,11 @@ def test_com_lead_is_the_coms_way_ahead_of_the_feet_along_the_heading():
 
     start, walk, fall = [at(0.5)] * 10, [at(0.01)] * 30, [at(0.09)] * 10
     episode = {"dt": 0.1, "fell": True, "rows": start + walk + fall}
-    m = evaluate.com_lead_spread([episode])
+    m = analyses.com_lead_spread([episode])
     assert m["com_lead_median_cm"] == pytest.approx(1.0) and m["com_lead_p99_cm"] == pytest.approx(
         1.0
     )
-    assert evaluate.com_lead_spread([{**episode, "rows": start}])["com_lead_p99_cm"] == 0.0
+    assert analyses.com_lead_spread([{**episode, "rows": start}])["com_lead_p99_cm"] == 0.0
 
 
 def test_trace_plays_a_config_under_a_constant_action(tmp_path, timed_reference):
@@ -462,7 +465,7 @@ def test_trace_plays_a_config_under_a_constant_action(tmp_path, timed_reference)
     20 s with zero actions and with a forward push of 0.2, and the push moves the stance
     feet at other times than zero actions do (a different episode, not the same one
     relabelled); an action of the wrong length exits with status 2 before anything runs."""
-    import episode_trace  # training/episode_trace.py
+    from research import episode_trace  # training/research/episode_trace.py
 
     flat = {"terrain": "flat"}
     zero, fell_zero = episode_trace.trace(timed_reference, 0, flat, [0.0] * 6)
@@ -590,7 +593,7 @@ def test_committed_rough_policy_crosses_the_rocks_at_the_programs_speed(tmp_path
     config's terrain: two whole 20 s episodes on seeds it was not evaluated on, without a fall
     and at more than the program's 7.2 cm/s (the 20-episode and 1200-episode evaluations are
     in its REPRODUCE.md); perception is on, so the observation holds the terrain heights."""
-    config = evaluate.run_config(ROUGH_POLICY, {})
+    config = episodes.run_config(ROUGH_POLICY, {})
     assert config["env_id"] == "littledog/CrawlRough-v1"
     assert config["env_kwargs"]["perception"]
     assert config["env_kwargs"]["terrain"] == {"kind": "rough", "difficulty": 0.4}
@@ -693,7 +696,7 @@ def test_a_perception_policy_starts_as_the_blind_policy_it_widens(tmp_path):
     _, params, _ = load_from_zip_file(str(POLICY / "model.zip"), device="cpu")
     old_norm = pickle.loads((POLICY / "vecnormalize.pkl").read_bytes())
     transfer.widen(new, params, old_norm, venv)
-    _, old, old_norm = evaluate.load_run(POLICY)
+    _, old, old_norm = episodes.load_run(POLICY)
     assert transfer.obs_dim(venv) == 145 and transfer.obs_dim(old_norm) == 60
     np.testing.assert_array_equal(venv.obs_rms.mean[:60], old_norm.obs_rms.mean)
     heights = venv.obs_rms.mean[60:]
@@ -719,7 +722,7 @@ def test_a_perception_policy_starts_as_the_blind_policy_it_widens(tmp_path):
         + ["--name", "widened", "--runs-dir", str(tmp_path), "--eval-freq", "1000000000"]
         + ["--no-progress"]
     )
-    _, trained, norm = evaluate.load_run(tmp_path / "widened")
+    _, trained, norm = episodes.load_run(tmp_path / "widened")
     assert transfer.obs_dim(norm) == 145
     assert trained.policy.mlp_extractor.policy_net[0].weight.shape == (128, 145)
 
@@ -792,7 +795,7 @@ def test_gait_search_starts_from_the_config_and_its_best_replays(tmp_path, timed
     the best trial's configuration so that ``evaluate.py`` plays the same episodes again, and
     gives the same trials on the same arguments; a range upside down or an option the
     environment does not have exits with status 2."""
-    import search_gait  # training/search_gait.py
+    from research import search_gait  # training/research/search_gait.py
 
     space = ["--space", "swing_stride=0.08:0.14", "--space", "swing_reach[0]=0.05:0.08"]
     common = [str(timed_reference), "--trials", "4", "--episodes", "2", "--max-seconds", "3"]

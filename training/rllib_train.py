@@ -34,7 +34,9 @@ import time
 from pathlib import Path
 from typing import Any
 
+import run_args  # a sibling (training/)
 import yaml
+from run_args import load_hyperparams
 
 from littledog.config import env_arguments, merge
 
@@ -53,13 +55,6 @@ RUNNER_RESOURCE_SHARE = 0.01
 #: Where, inside a checkpoint, RLlib keeps the policy module and the env-to-module connectors.
 MODULE_PATH = Path("learner_group") / "learner" / "rl_module" / "default_policy"
 CONNECTOR_PATH = Path("env_runner") / "env_to_module_connector"
-
-
-def load_hyperparams(path: Path, env_id: str) -> dict[str, Any]:
-    table = yaml.safe_load(path.read_text())
-    if env_id not in table:
-        raise SystemExit(f"{path} has no entry for {env_id}")
-    return dict(table[env_id])
 
 
 def build_config(args: argparse.Namespace, hp: dict[str, Any], env_kwargs: dict[str, Any]):
@@ -151,12 +146,11 @@ def progress_row(it: int, result: dict, wall: float, sampled: float, before: flo
 
 def train(args: argparse.Namespace) -> Path:
     import ray
-    import train as sb3_train  # the --env-kwarg parser and the controller default
 
     hp_path = args.hyperparams or HERE / "hyperparams" / "rllib_ppo.yml"
     hp = load_hyperparams(Path(hp_path), args.env)
     hp.update(dict(args.set or []))
-    kwargs = merge(sb3_train.env_kwargs(args.env, args.controller), dict(args.env_kwarg or []))
+    kwargs = merge(run_args.env_kwargs(args.env, args.controller), dict(args.env_kwarg or []))
     # The run's changes on top of the registered arguments (make_vec would replace a group).
     kwargs = {**env_arguments(args.env, kwargs), "max_episode_steps": args.max_episode_steps}
     # Each runner's Rust batch steps on as many threads as the runner has CPUs (not all of the
@@ -170,7 +164,7 @@ def train(args: argparse.Namespace) -> Path:
         "seed": args.seed,
         "max_episode_steps": args.max_episode_steps,
         "env_kwargs": merge(
-            sb3_train.env_kwargs(args.env, args.controller), dict(args.env_kwarg or [])
+            run_args.env_kwargs(args.env, args.controller), dict(args.env_kwarg or [])
         ),
         "cpus_per_env_runner": args.cpus_per_env_runner,
         "hyperparams": hp,
@@ -269,10 +263,9 @@ class RLlibPolicy:
 
 
 def parser() -> argparse.ArgumentParser:
-    import train as sb3_train
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    sb3_train.add_env_arguments(p)
+    run_args.add_env_arguments(p)
     p.add_argument("--iterations", type=int, default=10)
     p.add_argument("--timesteps", type=float, default=None, help="stop once this many sampled")
     p.add_argument("--seed", type=int, default=0)
@@ -298,7 +291,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--set",
         action="append",
-        type=sb3_train.key_value,
+        type=run_args.key_value,
         metavar="KEY=VALUE",
         help="override one entry of the hyperparameters (YAML value)",
     )

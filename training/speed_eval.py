@@ -85,17 +85,16 @@ class SpeedEvalCallback(BaseCallback):
         return True
 
     def check(self) -> dict:
-        """Runs the episodes now (``evaluate.run_episode``'s, with the training statistics as
+        """Runs the episodes now (``episodes.run_episode``'s, with the training statistics as
         the observation normaliser) and appends their row."""
-        # A sibling, imported here: evaluate imports train, which imports this module.
-        import evaluate
+        import episodes  # a sibling (training/)
 
         if self._env is None:
             self._env = gym.make(self.env_id, **env_arguments(self.env_id, self.env_kwargs))
         norm = self.model.get_vec_normalize_env()
         started = time.perf_counter()
         episodes = [
-            evaluate.run_episode(self._env, self.model, norm, SEED_BASE + i, False, self.max_steps)
+            episodes.run_episode(self._env, self.model, norm, SEED_BASE + i, False, self.max_steps)
             for i in range(self.episodes)
         ]
         falls = sum(ep["fell"] for ep in episodes)

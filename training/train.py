@@ -31,7 +31,8 @@ import speed_eval
 import torch
 import transfer
 import yaml
-from stable_baselines3 import PPO, SAC
+from episodes import ALGOS
+from run_args import add_env_arguments, env_kwargs, key_value, load_hyperparams
 from stable_baselines3.common.callbacks import BaseCallback, CheckpointCallback, EvalCallback
 from stable_baselines3.common.save_util import load_from_zip_file
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
@@ -39,34 +40,14 @@ from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 from littledog.config import merge
 from littledog.sb3 import SB3CrawlVecEnv
 
-ALGOS = {"ppo": PPO, "sac": SAC}
 HERE = Path(__file__).resolve().parent
 #: Keys of a zoo entry that are not constructor arguments of the algorithm.
 ZOO_ONLY = {"n_envs", "n_timesteps", "policy", "normalize"}
 
 
-def load_hyperparams(path: Path, env_id: str) -> dict[str, Any]:
-    """The zoo-format entry for ``env_id`` (strings such as policy_kwargs evaluated)."""
-    with path.open() as f:
-        table = yaml.safe_load(f)
-    if env_id not in table:
-        raise SystemExit(f"{path} has no entry for {env_id}")
-    return dict(table[env_id])
-
-
 def _evaluate(expr: str) -> Any:
     """Evaluates a zoo-style string ("dict(net_arch=[64, 64])") with only safe names."""
     return eval(expr, {"__builtins__": {}}, {"dict": dict, "nn": torch.nn})  # noqa: S307
-
-
-def env_kwargs(env_id: str, controller: str | None) -> dict[str, Any]:
-    """``--controller``'s environment argument: the task-action envs take one (hybrid by
-    default), the joint-action ones none."""
-    if "/JointCrawl" not in env_id:
-        return {"controller": controller or "hybrid"}
-    if controller not in (None, "joint"):
-        raise SystemExit("--controller applies to the littledog/Crawl environments only")
-    return {}
 
 
 def make_venv(env_id, n_envs, seed, kwargs, max_episode_steps):
@@ -302,30 +283,6 @@ def init_files(source: str) -> tuple[Path, Path]:
     return model, stats
 
 
-def key_value(text: str) -> tuple[str, Any]:
-    """``KEY=VALUE`` as (key, the YAML value): the type of ``--set`` and ``--env-kwarg`` here and
-    in evaluate.py."""
-    key, sep, value = text.partition("=")
-    if not key or not sep:
-        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
-    return key, yaml.safe_load(value)
-
-
-def add_env_arguments(p: argparse.ArgumentParser) -> None:
-    """``--env``, ``--controller`` and ``--env-kwarg``: the environment of a training run, here
-    and in rllib_train.py (``env_kwargs`` turns them into the environment's arguments)."""
-    p.add_argument("--env", default="littledog/Crawl-v1", choices=sorted(env_ids()))
-    p.add_argument("--controller", default=None, help="a Crawl env's controller (default hybrid)")
-    p.add_argument(
-        "--env-kwarg",
-        type=key_value,
-        action="append",
-        default=None,
-        help="an environment argument, KEY=VALUE, on the registered configuration (e.g. "
-        "reward.healthy_reward=1.0, gait=timed)",
-    )
-
-
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     add_env_arguments(p)
@@ -393,13 +350,6 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--speed-eval-episodes", type=int, default=5)
     p.add_argument("--no-progress", dest="progress", action="store_false")
     return p
-
-
-def env_ids() -> list[str]:
-    """The environment ids the SB3 adapter takes."""
-    from littledog.sb3 import ENVS
-
-    return list(ENVS)
 
 
 def main(argv: list[str] | None = None) -> int:

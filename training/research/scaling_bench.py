@@ -5,7 +5,7 @@ hyperparameters in ``training/hyperparams`` (4 environments, 512-step rollouts).
 
 Usage (in ``.venv-ray``, which has both)::
 
-    .venv-ray/bin/python training/scaling_bench.py --iterations 4
+    .venv-ray/bin/python training/research/scaling_bench.py --iterations 4
 
 RLlib runs with 1 CPU (and one batch thread) per env runner, and once with 1 runner of 2 CPUs.
 For each trainer it prints env steps/s while sampling (policy inference and env steps) and over
@@ -13,6 +13,11 @@ whole iterations (sampling and learning), the medians over the iterations after 
 """
 
 from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # training/, for its siblings
 
 import argparse
 import csv
@@ -23,7 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
-HERE = Path(__file__).resolve().parent
+HERE = Path(__file__).resolve().parents[1]  # training/
 
 
 def rllib_rates(
@@ -55,13 +60,14 @@ def rllib_rates(
 
 
 def sb3_rates(iterations: int) -> tuple[float, float]:
+    import run_args
     import torch
     import train
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     torch.set_num_threads(1)
-    hp = train.load_hyperparams(HERE / "hyperparams" / "ppo.yml", "littledog/Crawl-v0")
+    hp = run_args.load_hyperparams(HERE / "hyperparams" / "ppo.yml", "littledog/Crawl-v1")
     n_envs = int(hp["n_envs"])
     kwargs = {k: v for k, v in hp.items() if k not in train.ZOO_ONLY}
     kwargs["policy_kwargs"] = train._evaluate(kwargs["policy_kwargs"])

@@ -2,7 +2,7 @@
 
 Usage::
 
-    python training/search_gait.py docs/timed-reference-crawl --trials 50 --episodes 40 \\
+    python training/research/search_gait.py docs/timed-reference-crawl --trials 50 --episodes 40 \\
         --seed 1000 --workers 2 --out out/search --env-kwarg stance_placing=true
 
 RUN is a run folder (only its ``config.yml`` is read), played with zero actions as
@@ -24,6 +24,11 @@ which ``evaluate.py OUT/best --zero-actions`` plays again, on other seeds too.
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # training/, for its siblings
+
 import argparse
 import copy
 import csv
@@ -31,7 +36,9 @@ import math
 import warnings
 from pathlib import Path
 
+import episodes
 import evaluate
+import gait_metrics
 import gymnasium as gym
 import optuna
 import yaml
@@ -139,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.trials < 1 or args.episodes < 1:
         p.error("--trials and --episodes must be at least 1")
     space = dict(args.space) if args.space else SPACE
-    config = evaluate.run_config(args.run, dict(args.env_kwarg))
+    config = episodes.run_config(args.run, dict(args.env_kwarg))
     kwargs = config["env_kwargs"]
     try:
         start = current_values(kwargs, space)
@@ -160,8 +167,8 @@ def main(argv: list[str] | None = None) -> int:
     def objective(trial: optuna.Trial) -> float:
         values = {k: trial.suggest_float(k, *b) for k, b in space.items()}
         overrides = with_values(kwargs, values)
-        episodes = evaluate.play(args.run, overrides, seeds, max_steps, zeros, args.workers)
-        m = evaluate.metrics(episodes, mass)
+        played = episodes.play(args.run, overrides, seeds, max_steps, zeros, args.workers)
+        m = gait_metrics.metrics(played, mass)
         speed, falls = m["mean_forward_speed_cm_s"], m["falls"]
         score = speed - args.fall_cost * falls
         rows.writerow([trial.number, *values.values(), falls, f"{speed:.4f}", f"{score:.4f}"])
@@ -186,7 +193,8 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "best").mkdir(exist_ok=True)
     config["env_kwargs"] = with_values(kwargs, best.params)
     (args.out / "best" / "config.yml").write_text(
-        f"# The best of {len(study.trials)} trials of training/search_gait.py on {args.run}\n"
+        f"# The best of {len(study.trials)} trials of training/research/search_gait.py"
+        f" on {args.run}\n"
         f"# (trial {best.number}, score {best.value:.4f}; {args.out / 'trials.csv'}).\n"
         + yaml.safe_dump(config, sort_keys=False)
     )

@@ -2,8 +2,8 @@
 
 Usage::
 
-    python training/zoo_vs_native.py [--env littledog/Crawl-v0] [--n-envs 4] [--repeats 3] \\
-        [--steps 1000] [--threads N] [--zoo-vec-env dummy|subproc] [--mode step ppo]
+    python training/research/zoo_vs_native.py [--env littledog/Crawl-v1] [--n-envs 4] \\
+        [--repeats 3] [--steps 1000] [--threads N] [--zoo-vec-env dummy|subproc] [--mode step ppo]
 
 The zoo (``python -m rl_zoo3.train``) builds its training environment as
 ``make_vec_env(gym.spec(env_id).make, n_envs, vec_env_cls=DummyVecEnv)``: ``n_envs``
@@ -30,6 +30,11 @@ GPU is needed (SB3 on the CPU, one torch thread, as train.py).
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # training/, for its siblings
+
 import argparse
 import os
 import statistics
@@ -38,9 +43,10 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
-import torch
 
 # train is a sibling (a script's folder is first on sys.path).
+import run_args
+import torch
 import train
 from stable_baselines3 import PPO
 from stable_baselines3.common.env_util import make_vec_env
@@ -110,7 +116,7 @@ def ppo_iteration(venv, hp: dict[str, Any], seed: int) -> dict[str, float]:
 
 def measure(args: argparse.Namespace) -> dict[str, dict[str, list[float]]]:
     """{mode figure: {"zoo": [per repeat], "native": [...]}} over alternating runs."""
-    hp = train.load_hyperparams(HP_PATH, args.env)
+    hp = run_args.load_hyperparams(HP_PATH, args.env)
     results: dict[str, dict[str, list[float]]] = {}
 
     def build(kind: str, seed: int):
@@ -155,7 +161,7 @@ def report(results: dict[str, dict[str, list[float]]], args: argparse.Namespace)
 
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
-    p.add_argument("--env", default="littledog/Crawl-v0", choices=sorted(train.env_ids()))
+    p.add_argument("--env", default="littledog/Crawl-v1", choices=sorted(run_args.env_ids()))
     p.add_argument("--n-envs", type=int, default=4)
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--steps", type=int, default=1000, help="vector steps per 'step' run")
