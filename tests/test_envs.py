@@ -1463,13 +1463,14 @@ def test_dt_is_the_control_period():
     assert info["time"] - t0 == pytest.approx(env.unwrapped.dt)
 
 
-def test_python_constants_are_the_cores_and_the_stub_lists_the_controllers():
+def test_python_constants_are_the_documented_ones_and_the_stub_lists_the_controllers():
     import typing
 
-    from littledog import _core, envs
+    from littledog import envs
 
-    assert (envs.OBS_DIM, envs.OBS_BOUND) == (_core.OBS_DIM, _core.OBS_BOUND) == (60, 100.0)
-    assert envs.CONTROLLERS == tuple(_core.CONTROLLERS)
+    # The docstring's observation table (60 entries, clipped to ±100) and the paper's three.
+    assert (envs.OBS_DIM, envs.OBS_BOUND) == (60, 100.0)
+    assert envs.CONTROLLERS == ("single_leg", "workspace_centering", "hybrid")
     stub = (Path(envs.__file__).parent / "_core.pyi").read_text()
     literal = re.search(r"ControllerName = (Literal\[.*\])", stub).group(1)
     assert typing.get_args(eval(literal, {"Literal": typing.Literal})) == envs.CONTROLLERS

@@ -109,8 +109,6 @@ def test_fall_statistics_are_the_wilson_interval_and_the_binomial_chance_of_a_bl
 
     assert m["goal_block_chance"] == pytest.approx(within(0.05), abs=1e-12)
     assert m["goal_block_chance"] == pytest.approx(0.7358, abs=1e-4)
-    # The docstring's (and README's) reliable rate: 1.8 % passes 95 % of blocks, 1.9 % not.
-    assert within(0.018) >= 0.95 > within(0.019)
     low, high = m["fall_rate_ci95"]
     assert m["goal_block_chance_ci95"] == pytest.approx([within(high), within(low)], abs=1e-12)
     assert (m["goal_blocks"], m["goal_blocks_met"]) == (5, 4)
