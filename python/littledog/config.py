@@ -707,6 +707,17 @@ def describe(cls: type[Group] = Gait, prefix: str | None = None) -> list[tuple[s
     return rows
 
 
+def _document_fields() -> None:
+    """Appends to each group's docstring a table of its fields (path, type, default, meaning),
+    so that ``help(littledog.config.Gait)`` lists what the group takes."""
+    for cls in Group.__subclasses__():
+        rows = [
+            (p, k, d, m) for p, k, d, m in describe(cls) if p.count(".") == cls.PATH.count(".") + 1
+        ]
+        lines = [f"    {path}: {kind} = {default}. {doc}." for path, kind, default, doc in rows]
+        cls.__doc__ = f"{cls.__doc__}\n\n    Fields:\n\n" + "\n".join(lines)
+
+
 GROUPS: dict[str, type[Group]] = {
     "physics": Physics,
     "reward": Reward,
@@ -727,3 +738,6 @@ def env_arguments(env_id: str, *overrides: Mapping[str, Any]) -> dict[str, Any]:
     for o in overrides:
         out = merge(out, o or {})
     return out
+
+
+_document_fields()

@@ -85,7 +85,7 @@ def markdown() -> str:
         out += [
             f"## `{name}`: `{group.__name__}`",
             "",
-            " ".join((group.__doc__ or "").split()),
+            " ".join((group.__doc__ or "").split("Fields:")[0].split()),
             "",
             "| path | type | default | meaning |",
             "|---|---|---|---|",
