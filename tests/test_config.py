@@ -15,53 +15,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import littledog
+from crawl_configs import CRAWLS, ROUGH, STATIC
 from littledog import config, gaits
 from littledog.config import Gait, InvalidArgument, ReferenceSwing
 from littledog.envs import CrawlEnv, CrawlVectorEnv
 
-#: The rough board every replaced crawl config ran on, and its action scale.
-ROUGH_V0 = {"terrain": "rough", "terrain_difficulty": 0.4, "com_velocity_scale": [0.15, 0.2, 0.05]}
+#: The rough board every replaced crawl config ran on, and its action scale, in version 1.
 ROUGH_V1 = {
     "terrain": {"kind": "rough", "difficulty": 0.4},
     "action_scale": {"com_velocity": [0.15, 0.2, 0.05]},
-}
-#: The static crawl's gait keywords (policies/crawl-static-wip, before it left the tree).
-STATIC_V0 = {
-    "swing_lift_height": 0.05,
-    "swing_lift_margin": 0.01,
-    "swing_lift_wait": None,
-    "com_guard_margin": 0.01,
-    "com_guard_next_triangle": True,
-    "swing_touchdown_speed": 0.2,
-}
-#: docs/reference-crawl/config.yml's gait keywords.
-REFERENCE_V0 = {
-    **STATIC_V0,
-    "capture_point": True,
-    "swing_reach": [0.06, 0.04],
-    "swing_stride": 0.1,
-    "foothold_search": 0.03,
-}
-#: docs/timed-reference-crawl/config.yml's.
-TIMED_V0 = {**REFERENCE_V0, "com_centering": True, "swing_duration": 0.4, "com_height": 0.11}
-#: docs/long-crawl/config.yml's: the gait search's unrounded values.
-LONG_V0 = {
-    **TIMED_V0,
-    "swing_lift_margin": 0.003922881176241727,
-    "com_guard_margin": 0.0050039832066793325,
-    "swing_reach": [0.0878690608296412, 0.04],
-    "swing_stride": 0.138,
-    "swing_widening": 0.01,
-    "swing_lengthening": 0.01,
-    "swing_duration": 0.3955355805381345,
-    "com_height": 0.106,
-    "stance_placing": True,
-    "com_speed": 0.06980614817748501,
-    "swing_touchdown_force": 6.005274016745863,
-    "load_compensation": True,
-    "com_speed_waits": True,
-    "shift_duration": 0.044710061182928654,
-    "com_speed_lead": 0.023656769614489502,
 }
 #: LONG with the search's values: what the rounding changed, path by path.
 LONG_UNROUNDED = gaits.LONG.replace(
@@ -98,17 +60,21 @@ def v1(**kwargs):
 
 @pytest.mark.parametrize(
     ("preset", "flat"),
-    [(gaits.STATIC, STATIC_V0), (gaits.REFERENCE, REFERENCE_V0), (gaits.TIMED, TIMED_V0)],
+    [
+        (gaits.STATIC, {**ROUGH, **STATIC}),
+        (gaits.REFERENCE, CRAWLS["reference"]),
+        (gaits.TIMED, CRAWLS["timed-reference"]),
+    ],
     ids=["static", "reference", "timed"],
 )
 def test_each_preset_steps_its_old_configuration_bit_for_bit(preset, flat):
-    old = v0(**ROUGH_V0, **flat)
+    old = v0(**flat)
     assert len(old) > 100
     assert v1(gait=preset, **ROUGH_V1) == old
 
 
 def test_long_is_the_long_crawl_rounded_and_unrounded_replays_it_bit_for_bit():
-    old = v0(**ROUGH_V0, **LONG_V0)
+    old = v0(**CRAWLS["long"])
     assert v1(gait=LONG_UNROUNDED, **ROUGH_V1) == old
     # The rounding changes the episode (it is not a no-op) ...
     assert v1(gait=gaits.LONG, **ROUGH_V1) != old
@@ -153,7 +119,8 @@ def test_rough_variants_are_the_rough_policies_old_configurations():
     }
     joint = episode("littledog/JointCrawl-v0", **rough_v0)
     assert episode("littledog/JointCrawlRough-v1") == joint
-    task = episode("littledog/Crawl-v0", **rough_v0, **LONG_V0)
+    long = {k: v for k, v in CRAWLS["long"].items() if k not in ROUGH}
+    task = episode("littledog/Crawl-v0", **rough_v0, **long)
     assert episode("littledog/CrawlRough-v1", gait=LONG_UNROUNDED) == task
     env = gym.make("littledog/CrawlRough-v1")
     assert env.observation_space.shape == (145,)
