@@ -164,3 +164,39 @@ def test_robot_pickles(robot):
 
     r = pickle.loads(pickle.dumps(robot))
     np.testing.assert_array_equal(r.home_pose(), robot.home_pose())
+
+
+def _stance_slide(robot, q, qdot, stance):
+    """The largest stance-foot speed that no body twist explains: each stance foot moves at
+    v + ω × P + J_leg q̇_leg (body level at the origin's orientation); least squares over
+    (v, ω), independent of the controller."""
+    feet, jacs = robot.foot_positions(q), robot.leg_jacobians(q)
+    rows, rhs = [], []
+    for i in np.flatnonzero(stance):
+        p = feet[i]
+        cross = np.array([[0, p[2], -p[1]], [-p[2], 0, p[0]], [p[1], -p[0], 0]])
+        rows.append(np.hstack([np.eye(3), cross]))
+        rhs.append(-jacs[i] @ qdot[3 * i : 3 * i + 3])
+    a, b = np.vstack(rows), np.concatenate(rhs)
+    twist = np.linalg.lstsq(a, b, rcond=None)[0]
+    return np.abs(a @ twist - b).max()
+
+
+@pytest.mark.parametrize("kind", ["workspace_centering", "hybrid"])
+def test_consistent_motions_keep_the_stance_feet_in_place_and_meet_the_com_task(robot, kind):
+    """``consistent_motions=True``: the joint rates move the stance feet by no more than a
+    body twist does (measured from the leg Jacobians alone), where the default solve's
+    minimum-norm correction over all joints slides them; the COM task is met exactly."""
+    q = robot.home_pose() + 0.05 * np.sin(1.3 * np.arange(12))
+    com = np.array(BASE) + robot.com(q)
+    feet = np.array(BASE) + robot.foot_positions(q)
+    stance = [True, False, True, True]
+    args = (q, BASE, IDENTITY, stance, com, [0.04, 0.01, 0.0], feet[1], [0.2, 0.0, 0.1])
+    jac = littledog.whole_body_jacobians(q, BASE, IDENTITY, stance)
+    consistent = littledog.Controller(kind, consistent_motions=True).solve(*args)
+    plain = littledog.Controller(kind).solve(*args)
+    assert _stance_slide(robot, q, consistent["qdot"], stance) < 1e-9
+    assert _stance_slide(robot, q, plain["qdot"], stance) > 1e-4
+    np.testing.assert_allclose(
+        jac["com"] @ consistent["qdot"], consistent["com_velocity"], atol=1e-9
+    )

@@ -78,6 +78,7 @@ class Controller:
         limit_gain: float | None = None,
         speed_limits: bool | None = None,
         pinv_max_joint_rate: float | None = None,
+        consistent_motions: bool | None = None,
     ) -> None: ...
     @property
     def kind(self) -> ControllerName: ...

@@ -28,7 +28,7 @@ impl PyController {
     #[new]
     #[pyo3(signature = (kind = "hybrid", *, com_gain = None, swing_gain = None, orientation_gain = None,
         centering_gain = None, position_limits = None, limit_margin = None, limit_gain = None,
-        speed_limits = None, pinv_max_joint_rate = None))]
+        speed_limits = None, pinv_max_joint_rate = None, consistent_motions = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         kind: &str,
@@ -41,6 +41,7 @@ impl PyController {
         limit_gain: Option<f64>,
         speed_limits: Option<bool>,
         pinv_max_joint_rate: Option<f64>,
+        consistent_motions: Option<bool>,
     ) -> PyResult<Self> {
         let kind = kind.parse::<ControllerKind>().map_err(to_py)?;
         let g = Gains::default();
@@ -63,6 +64,7 @@ impl PyController {
                 max_joint_rate: pinv_max_joint_rate.unwrap_or(p.max_joint_rate),
             },
             posture: None,
+            consistent_motions: consistent_motions.unwrap_or(false),
         };
         let inner = kind.build(&Model::littledog(), options).map_err(to_py)?;
         Ok(PyController { inner })

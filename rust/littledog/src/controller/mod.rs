@@ -15,6 +15,7 @@
 //! are damped only as much as the speed limit needs ([`crate::pinv`]). The caller integrates q_cmd ← q_cmd + q̇ Δt
 //! and the servos track q_cmd.
 
+pub mod consistent;
 pub mod gains;
 pub mod hierarchy;
 pub mod joint_limits;
@@ -89,6 +90,12 @@ pub struct ControllerOptions {
     /// Workspace centering's favoured posture q₀, rad. Default `None`: the model's home pose
     /// (the servo home target).
     pub posture: Option<JointVector>,
+    /// The whole-body controllers solve eq. (18) over the joint motions that keep the stance
+    /// feet in place ([`consistent`]) instead of over all twelve joint rates. Default false
+    /// (the paper's formulation, the case tables' and the committed policies'). Project
+    /// option for issue 39's first suspect: eq. (18)'s minimum-norm corrections over all
+    /// joints include motions the fixed feet cannot follow.
+    pub consistent_motions: bool,
 }
 
 impl ControllerOptions {

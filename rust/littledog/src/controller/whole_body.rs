@@ -20,6 +20,9 @@
 //!   feedback then comes only through the COM stage's minimum-norm correction, which does not
 //!   keep the stance feet in place: 16 mm of slip in case 1 and a fall in case 2 at 8.5 s).
 //!
+//! With [`super::ControllerOptions::consistent_motions`] the same tasks are solved over the
+//! joint motions that keep the stance feet in place ([`super::consistent`]).
+//!
 //! The joint-limit task sits above eq. (18) ([`super::joint_limits`]): locked joints' columns
 //! are removed from J_XMG and J_SW and their prescribed motion is subtracted from the task
 //! velocities before solving. The reference is computed under the same locks (the hybrid's is
@@ -27,6 +30,7 @@
 //! keep its stance foot in place), and its locked entries are the locked rates, which the
 //! nested solve leaves unchanged.
 
+use super::consistent::{consistent_basis, consistent_solve};
 use super::hierarchy::{nested_solve, Task};
 use super::joint_limits::{solve_with_limits, LockedJoints};
 use super::single_leg::SingleLegController;
@@ -136,7 +140,18 @@ impl Controller for WholeBodyController {
                 }
             }),
         };
+        let basis = opts
+            .consistent_motions
+            .then(|| consistent_basis(ctx.kin, &ctx.r_b, cmd.stance))
+            .transpose()?;
         let (qdot, limited) = solve_with_limits(&self.model, &opts.limits, &state.q, |locked| {
+            if let Some(m) = &basis {
+                // Over the motions that keep the stance feet in place (module doc of
+                // `consistent`), the locked joints' rates set on top.
+                let swing = jac.swing.as_ref().map(|(_, j)| (j, ctx.swing_velocity));
+                let com = (&jac.com, ctx.com_velocity);
+                return consistent_solve(m, com, swing, &reference(locked), locked, &opts.pinv);
+            }
             let j_com = without_columns(&jac.com, &locked.mask);
             let com = Task {
                 jacobian: &j_com,

@@ -64,6 +64,10 @@ pub struct CasesArgs {
     /// `substep`.
     #[arg(long, default_value = "step")]
     mass_matrix: MassMatrixUpdate,
+    /// The whole-body controllers solve over the joint motions that keep the stance feet in
+    /// place (`ControllerOptions::consistent_motions`; default off, the paper's formulation).
+    #[arg(long)]
+    consistent_motions: bool,
 }
 
 /// One setting of `cases --sweep`.
@@ -127,6 +131,7 @@ pub fn run(args: CasesArgs) -> Result<(), String> {
     }
     opts.sim.joints = args.joints;
     opts.sim.mass_matrix = args.mass_matrix;
+    opts.controller.consistent_motions = args.consistent_motions;
     opts.sim.validate().map_err(|e| e.to_string())?;
     opts.controller.validate().map_err(|e| e.to_string())?;
     if args.replay {
