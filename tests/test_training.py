@@ -90,6 +90,32 @@ def test_action_change_is_the_mean_absolute_step_of_the_action():
     assert gait_metrics.action_change(ramp) == 0.375
 
 
+def test_stance_only_slide_leaves_out_a_dragged_swing_foot():
+    """Three steps of a crawl whose FL swing foot is dragged 3 cm a step along the ground
+    while the HR stance foot slips 1 cm a step and the others stay put, over 0.5 m of body
+    travel: every foot on the ground slides (2 × 4 cm) / 4 feet / 0.5 m = 0.04 m per metre,
+    the stance feet alone (2 × 1 cm) / 4 / 0.5 = 0.01; and the COM outside the support in one
+    step of three."""
+
+    def row(k):
+        feet = np.zeros((4, 3))
+        feet[0, 0] = 0.03 * k  # FL, swinging, on the ground
+        feet[3, 0] = 0.01 * k  # HR, in stance, slipping
+        margin = -0.01 if k == 1 else 0.02
+        return {
+            "feet": feet,
+            "contacts": np.array([True, True, True, True]),
+            "swinging": True,
+            "swing_leg": "FL",
+            "stability_margin": margin,
+        }
+
+    rows = [row(k) for k in range(3)]
+    assert gait_metrics.stance_slide(rows, 0.5) == pytest.approx(0.04)
+    assert gait_metrics.stance_slide(rows, 0.5, stance_only=True) == pytest.approx(0.01)
+    assert gait_metrics.com_outside_support([{"rows": rows}]) == pytest.approx(1 / 3)
+
+
 def test_fall_statistics_are_the_wilson_interval_and_the_binomial_chance_of_a_block():
     """``gait_metrics.fall_statistics`` against the Wilson score interval's closed form and the
     binomial probability of at most one fall in 20, worked out here without scipy."""

@@ -1,7 +1,9 @@
 """The gait metrics of a run's episodes (``evaluate.py`` prints them and writes them to
 ``metrics.json``): falls and their causes, speed and distance, duty factor, stride frequency,
-stability margins, cost of transport, joint-limit activations, contact changes, stance slide,
-action change, swing clearance and what the falls say of the fall rate. The research analyses
+stability margins (and the share of steps with the COM outside the support), cost of
+transport, joint-limit activations, contact changes, stance slide (every foot on the ground,
+and the stance feet alone, without a dragged swing foot), action change, swing clearance and
+what the falls say of the fall rate. The research analyses
 (where feet land, where the time goes, how the falls began) are ``research/analyses.py``'s.
 """
 
@@ -33,7 +35,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         [],
         [],
     )
-    changes, slides, jumps = [], [], []
+    changes, slides, stance_slides, jumps = [], [], [], []
     falls = 0
     for ep in episodes:
         rows, dt = ep["rows"], ep["dt"]
@@ -54,6 +56,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         limits.append(sum(r["limit_activations"] for r in rows if "limit_activations" in r))
         changes.append(contact_changes_hz(rows, dt))
         slides.append(stance_slide(rows, distance))
+        stance_slides.append(stance_slide(rows, distance, stance_only=True))
         jumps.append(action_change(rows))
     speed = float(np.mean(speeds))
     return {
@@ -73,6 +76,8 @@ def metrics(episodes, mass_kg: float) -> dict:
         "joint_limit_activations": int(np.sum(limits)),
         "contact_changes_hz": float(np.mean(changes)),
         "stance_slide_per_m": float(np.median(slides)),
+        "stance_only_slide_per_m": float(np.median(stance_slides)),
+        "com_outside_support_share": com_outside_support(episodes),
         "mean_action_change": float(np.mean(jumps)),
         **swing_clearance(episodes),
         **fall_statistics([ep["fell"] for ep in sorted(episodes, key=lambda ep: ep["seed"])]),
@@ -133,15 +138,29 @@ def action_change(rows) -> float:
     return float(np.abs(np.diff(a, axis=0)).mean())
 
 
-def stance_slide(rows, distance: float) -> float:
+def stance_slide(rows, distance: float, stance_only: bool = False) -> float:
     """How far the feet move horizontally while on the ground (on two consecutive steps), per
-    foot and per metre the body travels: 0 for feet that stay where they land."""
+    foot and per metre the body travels: 0 for feet that stay where they land. With
+    ``stance_only``, a swing foot dragged along the ground does not count: only feet in the
+    stance at both steps (the three the gait does not swing, or all four in a shift)."""
     if len(rows) < 2 or distance <= 1e-3:
         return float("inf") if len(rows) >= 2 else 0.0
     feet = np.array([r["feet"] for r in rows])[:, :, :2]
     c = np.array([r["contacts"] for r in rows], dtype=bool)
+    if stance_only:
+        swinging = np.array(
+            [[r["swinging"] and r["swing_leg"] == leg for leg in LEGS] for r in rows]
+        )
+        c &= ~swinging
     moved = np.linalg.norm(np.diff(feet, axis=0), axis=2) * (c[1:] & c[:-1])
     return float(moved.sum() / feet.shape[1] / distance)
+
+
+def com_outside_support(episodes) -> float:
+    """The share of steps whose COM is outside the support polygon of the stance feet (a
+    negative static stability margin): 0 for a statically stable crawl."""
+    margins = [r["stability_margin"] for ep in episodes for r in ep["rows"]]
+    return float(np.mean(np.array(margins) < 0.0)) if margins else 0.0
 
 
 def swing_clearance(episodes) -> dict:
