@@ -61,3 +61,10 @@ def test_no_api_doc_cites_the_notebook():
             if path.suffix in (".rs", ".py") and "target" not in path.parts:
                 text = path.read_text()
                 assert "timed-swing-training" not in text and "notebook/" not in text, path
+
+
+def test_readme_python_example_runs():
+    """The README's Python block, as a newcomer would paste it."""
+    text = (ROOT / "README.md").read_text()
+    block = text.split("```python", 1)[1].split("```", 1)[0]
+    exec(compile(block, "README.md", "exec"), {})  # noqa: S102
