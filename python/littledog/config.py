@@ -657,9 +657,9 @@ def randomization(value: Any) -> Randomization | None:
 
 
 def merge(base: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, Any]:
-    """``base`` (environment arguments as plain values) with ``overrides``, whose keys may be
-    dotted paths (``"gait.swing.stride"``): a mapping merges into the mapping it replaces, and
-    a group given as an instance or a preset name is expanded to its fields first."""
+    """``base`` (environment arguments) with ``overrides``, whose keys may be dotted paths
+    (``"gait.swing.stride"``): a mapping merges into the group it changes (a group given as an
+    instance or a preset's name is expanded to its fields first), anything else replaces."""
     from littledog import gaits
 
     def expand(key: str, value: Any) -> Any:
@@ -669,7 +669,7 @@ def merge(base: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, An
             return gaits.get(value).to_dict()
         return value
 
-    out = {k: expand(k, v) for k, v in base.items()}
+    out = dict(base)
     for key, value in overrides.items():
         head, _, rest = key.partition(".")
         if rest:
@@ -681,7 +681,9 @@ def merge(base: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, An
                 nested = merge(nested, {k: v})
             out[head] = nested
         else:
-            out[head] = expand(head, value)
+            # As given (a preset stays a name, a group instance an instance) until a field of
+            # it is changed.
+            out[head] = value
     return out
 
 
