@@ -116,7 +116,7 @@ pub struct ReferenceSwing {
     /// duration (s, from [`GaitOptions::min_swing_s`] to [`GaitOptions::max_swing_s`]) from
     /// the lift-off point, over the ground between, to its target (chosen at the swing's
     /// start), instead of the untimed rise, approach and descent. Default `None`. Project
-    /// choice for a fast crawl on rough ground: the untimed swing takes 0.66 s a step in the
+    /// choice for a fast crawl on rough ground: the untimed swing takes 0.68 s a step in the
     /// reference crawl on the rocks (`docs/DESIGN.md` §4), and a crawl of four of them and
     /// four 0.1 s shifts cannot make 7.2 cm/s on LittleDog's reach.
     pub duration: Option<f64>,
