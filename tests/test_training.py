@@ -813,6 +813,32 @@ def test_sb3_env_method_sets_each_environments_difficulty():
         venv.env_method("reset")
 
 
+def test_gait_search_sets_version_1_paths_on_a_preset():
+    """On a version 1 environment the search's keys are paths (a version 0 keyword maps to
+    its path), set on the preset the configuration names, field by field; on version 0 they
+    stay flat keywords."""
+    from research import search_gait  # training/research/search_gait.py
+
+    from littledog import gaits
+    from littledog.config import Gait
+
+    kwargs, env = {"controller": "hybrid", "gait": "timed"}, "littledog/Crawl-v1"
+    space = {"swing_stride": (0.0, 1.0), "gait.reach[0]": (0.0, 1.0)}
+    assert search_gait.current_values(kwargs, space, env) == {
+        "swing_stride": 0.1,
+        "gait.reach[0]": 0.06,
+    }
+    out = search_gait.with_values(kwargs, {"swing_stride": 0.12, "swing_reach[0]": 0.07}, env)
+    assert Gait.build(out["gait"]) == gaits.TIMED.replace(
+        swing={"stride": 0.12}, reach=(0.07, 0.04)
+    )
+    assert kwargs["gait"] == "timed"  # a copy
+    flat = search_gait.with_values(
+        {"swing_stride": 0.1}, {"swing_stride": 0.12}, "littledog/Crawl-v0"
+    )
+    assert flat == {"swing_stride": 0.12}
+
+
 def test_gait_search_starts_from_the_config_and_its_best_replays(tmp_path, timed_reference):
     """``search_gait.py`` plays the configuration as it is first, then options drawn within
     the space's ranges, scores each trial by its speed less the fall cost per fall, writes

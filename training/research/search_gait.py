@@ -2,18 +2,19 @@
 
 Usage::
 
-    python training/research/search_gait.py docs/timed-reference-crawl --trials 50 --episodes 40 \\
-        --seed 1000 --workers 2 --out out/search --env-kwarg stance_placing=true
+    python training/research/search_gait.py littledog/CrawlRough-v1 --trials 50 --episodes 40 \\
+        --seed 1000 --workers 2 --out out/search --space gait.swing.stride=0.12:0.16
 
-RUN is a run folder (only its ``config.yml`` is read), played with zero actions as
-``evaluate.py RUN --zero-actions`` plays it: the environment's own gait, the reference swing
-under the gate and guard, with no policy. Each trial sets the options of the search space
-(``SPACE``, or the ``--space KEY=LOW:HIGH`` given; ``KEY[i]`` is element ``i`` of a list
-option such as ``swing_reach``) to values that optuna's TPE sampler draws within their ranges,
-plays ``--episodes`` episodes of ``--max-seconds`` on seeds S, S+1, … and scores the trial by
-its mean forward speed (cm/s) less ``--fall-cost`` per fall. The first trial is the
-configuration as it is (``--env-kwarg`` overrides applied), so the search starts from it,
-when it has a value within range for every option of the space.
+RUN is a run folder (only its ``config.yml`` is read) or a registered id, played with zero
+actions as ``evaluate.py RUN --zero-actions`` plays it: the environment's own gait, the
+reference swing under the gate and guard, with no policy. Each trial sets the options of the
+search space (``SPACE``, or the ``--space KEY=LOW:HIGH`` given: a version 0 keyword, which on a
+version 1 environment means its path, or a path such as ``gait.swing.stride``; ``KEY[i]`` is
+element ``i`` of a list option such as ``swing_reach``) to values that optuna's TPE sampler
+draws within their ranges, plays ``--episodes`` episodes of ``--max-seconds`` on seeds S, S+1,
+… and scores the trial by its mean forward speed (cm/s) less ``--fall-cost`` per fall. The
+first trial is the configuration as it is (``--env-kwarg`` overrides applied), so the search
+starts from it, when it has a value within range for every option of the space.
 The sampler is seeded (``--sampler-seed``) and every episode depends only on its seed, so
 the same arguments give the same trials, for any ``--workers``.
 
@@ -44,6 +45,8 @@ import optuna
 import yaml
 
 import littledog
+from littledog import gaits
+from littledog.config import CORE_KEYWORDS, Group, merge
 
 #: The default search space: the reference gait's numeric options (README, "Rough ground")
 #: and their ranges, each about the timed reference crawl's value. Project choice: wide enough
@@ -100,26 +103,52 @@ def split_key(key: str) -> tuple[str, int | None]:
     return key, None
 
 
-def current_values(kwargs: dict, space: dict) -> dict[str, float]:
+def option_path(env_id: str, key: str) -> str:
+    """Where ``key`` (a version 0 keyword such as ``swing_stride``, or a version 1 path such as
+    ``gait.swing.stride``, either with an optional ``[i]``) sits in ``env_id``'s arguments:
+    version 1's environments take the path of a version 0 keyword
+    (``littledog.config.CORE_KEYWORDS``), so the default space fits either version."""
+    name, index = split_key(key)
+    if not env_id.endswith("-v0"):
+        name = CORE_KEYWORDS.get(name, name)
+    return name if index is None else f"{name}[{index}]"
+
+
+def _at(kwargs: dict, name: str):
+    """The value at ``name`` (a keyword, or a dotted path into the groups; a preset's name or a
+    group instance is read as its fields)."""
+    node = kwargs
+    for part in name.split("."):
+        if isinstance(node, str):
+            node = gaits.get(node).to_dict()
+        elif isinstance(node, Group):
+            node = node.to_dict()
+        node = node.get(part) if isinstance(node, dict) else None
+    return node
+
+
+def current_values(kwargs: dict, space: dict, env_id: str) -> dict[str, float]:
     """The configuration's own values of the space's options (``None`` where it has none)."""
     values = {}
     for key in space:
-        name, index = split_key(key)
-        value = kwargs.get(name)
+        name, index = split_key(option_path(env_id, key))
+        value = _at(kwargs, name)
         values[key] = value if index is None or value is None else value[index]
     return values
 
 
-def with_values(kwargs: dict, values: dict[str, float]) -> dict:
-    """A copy of the environment arguments ``kwargs`` with the space's ``values`` set."""
+def with_values(kwargs: dict, values: dict[str, float], env_id: str) -> dict:
+    """A copy of the environment arguments ``kwargs`` with the space's ``values`` set (each
+    at :func:`option_path`; a dotted path changes one field of its group)."""
     out = copy.deepcopy(kwargs)
     for key, value in values.items():
-        name, index = split_key(key)
+        name, index = split_key(option_path(env_id, key))
         if index is None:
-            out[name] = float(value)
+            out = merge(out, {name: float(value)})
         else:
-            out[name] = list(out[name])
-            out[name][index] = float(value)
+            items = list(_at(out, name))
+            items[index] = float(value)
+            out = merge(out, {name: items})
     return out
 
 
@@ -149,11 +178,11 @@ def main(argv: list[str] | None = None) -> int:
     config = episodes.run_config(args.run, dict(args.env_kwarg))
     kwargs = config["env_kwargs"]
     try:
-        start = current_values(kwargs, space)
+        start = current_values(kwargs, space, config["env_id"])
         # Both ends of every range must make a valid environment (checks names and ranges).
         for end in (0, 1):
             values = {k: b[end] for k, b in space.items()}
-            gym.make(config["env_id"], **with_values(kwargs, values)).close()
+            gym.make(config["env_id"], **with_values(kwargs, values, config["env_id"])).close()
         env = gym.make(config["env_id"], **kwargs)
     except (KeyError, IndexError, TypeError, ValueError) as e:
         p.error(f"the search space does not fit {args.run}'s environment: {e}")
@@ -166,7 +195,7 @@ def main(argv: list[str] | None = None) -> int:
 
     def objective(trial: optuna.Trial) -> float:
         values = {k: trial.suggest_float(k, *b) for k, b in space.items()}
-        overrides = with_values(kwargs, values)
+        overrides = with_values(kwargs, values, config["env_id"])
         played = episodes.play(args.run, overrides, seeds, max_steps, zeros, args.workers)
         m = gait_metrics.metrics(played, mass)
         speed, falls = m["mean_forward_speed_cm_s"], m["falls"]
@@ -191,7 +220,7 @@ def main(argv: list[str] | None = None) -> int:
         study.optimize(objective, n_trials=args.trials)
     best = study.best_trial
     (args.out / "best").mkdir(exist_ok=True)
-    config["env_kwargs"] = with_values(kwargs, best.params)
+    config["env_kwargs"] = with_values(kwargs, best.params, config["env_id"])
     (args.out / "best" / "config.yml").write_text(
         f"# The best of {len(study.trials)} trials of training/research/search_gait.py"
         f" on {args.run}\n"
