@@ -5,9 +5,9 @@
 //! within [`FALL_TIME_TOLERANCE_S`], and the RMS errors of the runs that stand are within
 //! [`RMS_TOLERANCE_M`] of the reference. One run is exempt from the fall time:
 //! [`CHAOTIC_RUN`], the hybrid in case 4, which rocks about a diagonal of its support triangle
-//! for many seconds before it tips, and whose fall time moves between 14.5 and 18.1 s across the
-//! 1–2 ms settings of `docs/cases/sweep.csv` (17.0 s at the finest); that it falls is still
-//! compared.
+//! for many seconds before it tips, and whose fall time moves between 17.0 and 19.0 s across the
+//! settings of `docs/cases/sweep.csv` that keep the rest of the table (13.9 to 19.0 s across
+//! all its 1–2 ms settings; 17.1 s at the finest); that it falls is still compared.
 
 use super::plan::Case;
 use super::run::RunResult;
