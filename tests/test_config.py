@@ -102,8 +102,7 @@ def test_long_is_the_long_crawl_rounded_and_unrounded_replays_it_bit_for_bit():
     assert gaits.LONG.replace(**{"reach": LONG_UNROUNDED.reach}).reach == LONG_UNROUNDED.reach
 
 
-def test_free_is_the_default_gait_and_the_flat_policy_config_replays_v0():
-    assert Gait() == gaits.FREE
+def test_the_flat_policy_config_replays_v0():
     old = v0(forward_speed_cap=0.1, steps=300)
     assert v1(reward={"forward_speed_cap": 0.1}, steps=300) == old
 

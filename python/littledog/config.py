@@ -186,10 +186,6 @@ class Group:
         for f in fields(self):
             value = f.metadata["kind"].check(getattr(self, f.name), f"{self.PATH}.{f.name}")
             object.__setattr__(self, f.name, value)
-        self._check()
-
-    def _check(self) -> None:
-        """Checks between fields (none by default)."""
 
     @classmethod
     def build(cls, value: Any, path: str | None = None):
@@ -457,10 +453,6 @@ class TouchdownSearch(Group):
         _default("gait.search.stance_placing"),
     )
 
-    def _check(self):
-        if not self.speed > 0.0:
-            raise invalid(f"{self.PATH}.speed", f"must be > 0 m/s, got {self.speed}")
-
 
 @dataclass(frozen=True)
 class ReferenceSwing(Group):
@@ -573,6 +565,15 @@ class Gait(Group):
         _default("gait.load_compensation"),
     )
 
+    @classmethod
+    def build(cls, value: Any, path: str | None = None):
+        """As :meth:`Group.build`, and a preset's name (:mod:`littledog.gaits`) as that preset."""
+        if isinstance(value, str):
+            from littledog import gaits
+
+            return gaits.get(value)
+        return super().build(value, path)
+
 
 # --- the one conversion: groups -> the core's keywords ---------------------------------------
 
@@ -636,7 +637,7 @@ CORE_KEYWORDS: dict[str, str] = {
     "width": "width",
     "height": "height",
 }
-#: The optional groups, the field each needs (and the version 0 keyword that set it).
+#: The optional groups and the field each needs (a group without it is off).
 OPTIONAL_GROUPS: dict[str, str] = {
     "gait.gate": "margin",
     "gait.guard": "margin",
@@ -660,13 +661,12 @@ def merge(base: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, An
     """``base`` (environment arguments) with ``overrides``, whose keys may be dotted paths
     (``"gait.swing.stride"``): a mapping merges into the group it changes (a group given as an
     instance or a preset's name is expanded to its fields first), anything else replaces."""
-    from littledog import gaits
 
     def expand(key: str, value: Any) -> Any:
         if isinstance(value, Group):
             return value.to_dict()
         if key == "gait" and isinstance(value, str):
-            return gaits.get(value).to_dict()
+            return Gait.build(value).to_dict()
         return value
 
     out = dict(base)

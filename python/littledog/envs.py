@@ -65,19 +65,6 @@ def _invalid(name: str, message: str) -> InvalidArgument:
     return err
 
 
-def _gait(value: Any) -> Gait:
-    """``gait=``: a :class:`Gait`, a preset's name or a mapping of Gait's fields."""
-    if isinstance(value, str):
-        return gaits.get(value)
-    return Gait.build(value)
-
-
-def _flag(name: str, value: Any) -> bool:
-    if not isinstance(value, bool | np.bool_):
-        raise _invalid(name, f"invalid {name}: must be a bool, got {value!r}")
-    return bool(value)
-
-
 def core_arguments(
     mode: str,
     controller: str | None,
@@ -94,20 +81,15 @@ def core_arguments(
 ) -> dict[str, Any]:
     """The core's keywords for version 1's arguments, each group checked (names and types,
     InvalidArgument with the full path) and converted by :func:`littledog.config.core_kwargs`."""
-    if not config._is_real(reset_noise_scale):
-        raise _invalid(
-            "reset_noise_scale",
-            f"invalid reset_noise_scale: must be a real number, got {reset_noise_scale!r}",
-        )
     groups = {
-        "gait": _gait(gait),
+        "gait": Gait.build(gait),
         "reward": Reward.build(reward),
         "physics": Physics.build(physics),
         "terrain": Terrain.build(terrain),
-        "perception": _flag("perception", perception),
+        "perception": config._Flag().check(perception, "perception"),
         "domain_randomization": config.randomization(domain_randomization),
         "action_scale": ActionScale.build(action_scale),
-        "reset_noise_scale": float(reset_noise_scale),
+        "reset_noise_scale": config._Real().check(reset_noise_scale, "reset_noise_scale"),
     }
     if width is not None:
         groups["width"], groups["height"] = width, height

@@ -72,17 +72,14 @@ def core_arguments(mode: str, flat: dict[str, Any]) -> dict[str, Any]:
         value = given.get(needed)
         off = value is None or (group == "gait.search" and config._is_real(value) and value == 0)
         if off:
-            changed = [k for k, v in given.items() if k != needed and v != _default_of(group, k)]
+            defaults = config._G[group]
+            changed = [k for k, v in given.items() if k != needed and v != defaults[k]]
             if changed:
                 key, need = _KEYWORD[f"{group}.{changed[0]}"], _KEYWORD[f"{group}.{needed}"]
                 what = "> 0" if group == "gait.search" else ""
                 raise envs._invalid(key, f"invalid {key}: needs {need}{' ' + what if what else ''}")
             parent[name] = None
     return out
-
-
-def _default_of(group: str, field: str) -> Any:
-    return config._G[group][field]
 
 
 class CrawlEnv(envs.CrawlEnv):

@@ -12,9 +12,7 @@ from __future__ import annotations
 from collections import Counter
 
 import numpy as np
-
-#: The legs in the environment's order (``info["contacts"]``, ``info["feet"]``).
-LEGS = ("FL", "FR", "HL", "HR")
+from episodes import LEGS  # the legs in the environment's order (training/)
 
 #: How :func:`fall_onset` reads a fall (project choices, from the traced falls of
 #: ``docs/presets.md``): the tilt (larger of |roll| and |pitch|, degrees) past

@@ -565,11 +565,11 @@ impl EnvArgs {
     }
 }
 
-/// A core validation error with its option named by its Python path: the gait's and domain
-/// randomisation's names are already paths; the simulation's bare names are `physics.`'s (and
-/// `control_dt` is given as the control rate), the reward weights' `reward.`'s, the action
-/// scales' `scale.` is `action_scale.`, the difficulty is `terrain.difficulty` and the render
-/// options' `render.` prefix goes (the top-level `width` and `height`).
+/// A core validation error with its option named by its Python path: the gait's, reward's,
+/// action scales' and domain randomisation's names are already paths; the simulation's bare
+/// names (shared with the `littledog` CLI) are `physics.`'s (and `control_dt` is given as the
+/// control rate), the difficulty is `terrain.difficulty` and the render options' `render.`
+/// prefix goes (the top-level `width` and `height`).
 fn renamed_core(e: Error) -> PyErr {
     const SIM: [&str; 5] = [
         "physics_dt",
@@ -584,12 +584,8 @@ fn renamed_core(e: Error) -> PyErr {
                 return invalid("physics.control_hz", format!("1/control_hz {reason}"));
             } else if SIM.contains(&what.as_str()) {
                 format!("physics.{what}")
-            } else if REWARD_KEYS.contains(&what.as_str()) {
-                format!("reward.{what}")
             } else if what == "terrain_difficulty" {
                 "terrain.difficulty".to_string()
-            } else if let Some(rest) = what.strip_prefix("scale.") {
-                format!("action_scale.{rest}")
             } else if let Some(rest) = what.strip_prefix("render.") {
                 rest.to_string()
             } else {

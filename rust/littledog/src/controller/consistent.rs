@@ -30,15 +30,26 @@ use crate::stance::StanceSet;
 /// The reduced coordinates' size: body twist (6) and the swing leg's rates (3).
 pub const XI_DIM: usize = 9;
 
-/// M, 12×ξ: the joint rates of a motion ξ = (v_B, ω_B, q̇_swing) that keeps the `stance` feet
-/// in place (module doc); the swing leg's block is the identity on ξ's last three entries,
-/// which are zero columns with four stance feet. Fails where a stance leg's Jacobian is
-/// singular.
+/// The consistent motions of one control step: M, 12×ξ, the joint rates of a motion
+/// ξ = (v_B, ω_B, q̇_swing) that keeps the stance feet in place (module doc), and its
+/// pseudo-inverse (the least-squares ξ of a joint rate), both on the stack and made once per
+/// step for the limit task's re-solves.
+#[derive(Clone, Copy, Debug)]
+pub struct ConsistentBasis {
+    /// M; the swing leg's block is the identity on ξ's last three entries, which are zero
+    /// columns with four stance feet.
+    pub m: SMatrix<f64, NUM_JOINTS, XI_DIM>,
+    /// M⁺.
+    pub m_pinv: SMatrix<f64, XI_DIM, NUM_JOINTS>,
+}
+
+/// The consistent motions of the `stance` feet at `kin` with the body at `r_b`. Fails where a
+/// stance leg's Jacobian is singular.
 pub fn consistent_basis(
     kin: &Kinematics,
     r_b: &Matrix3<f64>,
     stance: StanceSet,
-) -> Result<SMatrix<f64, NUM_JOINTS, XI_DIM>, Error> {
+) -> Result<ConsistentBasis, Error> {
     let mut m = SMatrix::<f64, NUM_JOINTS, XI_DIM>::zeros();
     for leg in Leg::ALL {
         let row = JOINTS_PER_LEG * leg.index();
@@ -56,7 +67,10 @@ pub fn consistent_basis(
         m.fixed_view_mut::<3, 3>(row, 3)
             .copy_from(&(-a * foot.cross_matrix()));
     }
-    Ok(m)
+    let m_pinv = m
+        .pseudo_inverse(1e-12)
+        .map_err(|_| Error::invalid("kinematics", "the consistent motions are degenerate"))?;
+    Ok(ConsistentBasis { m, m_pinv })
 }
 
 /// ξ moved by `task` (J = the task's Jacobian times M): eq. (6) with α = 1 in ξ.
@@ -77,20 +91,15 @@ fn project_xi(
 /// Jacobians (no columns removed) and their full commanded velocities; the locked joints'
 /// rates are set exactly in the returned q̇.
 pub fn consistent_solve(
-    m: &SMatrix<f64, NUM_JOINTS, XI_DIM>,
+    basis: &ConsistentBasis,
     com: (&Matrix3x12, Vector3<f64>),
     swing: Option<(&Matrix3x12, Vector3<f64>)>,
     reference: &JointVector,
     locked: &LockedJoints,
     pinv: &PinvOptions,
 ) -> JointVector {
-    let md = DMatrix::from_column_slice(NUM_JOINTS, XI_DIM, m.as_slice());
-    let pinv_m = md
-        .clone()
-        .pseudo_inverse(1e-12)
-        .expect("the pseudo-inverse of a finite matrix");
-    let r = DVector::from_column_slice(reference.as_slice());
-    let mut xi = SVector::<f64, XI_DIM>::from_column_slice((pinv_m * r).as_slice());
+    let m = &basis.m;
+    let mut xi = basis.m_pinv * reference;
     if let Some((j, v)) = swing {
         let task = Task {
             jacobian: j,
@@ -176,7 +185,7 @@ mod tests {
     fn the_basis_keeps_the_stance_feet_in_place_and_the_whole_body_com_jacobian_is_exact_on_it() {
         let (model, kin, r_b) = setup();
         let stance = StanceSet::without(Leg::FL);
-        let m = consistent_basis(&kin, &r_b, stance).unwrap();
+        let m = consistent_basis(&kin, &r_b, stance).unwrap().m;
         let jac = crate::whole_body::whole_body_jacobians(&kin, &r_b, stance).unwrap();
         let xi = SVector::<f64, XI_DIM>::from_column_slice(&[
             0.02, -0.01, 0.005, 0.1, -0.2, 0.05, 0.3, -0.4, 0.2,

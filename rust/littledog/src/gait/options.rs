@@ -379,11 +379,6 @@ impl GaitOptions {
         Ok(())
     }
 
-    /// The lift-off gate's margin, if there is a gate.
-    pub fn lift_margin(&self) -> Option<f64> {
-        self.gate.map(|g| g.margin)
-    }
-
     /// The touch-down search's speed, m/s; 0 without a search.
     pub fn touchdown_speed(&self) -> f64 {
         self.search.map_or(0.0, |s| s.speed)
