@@ -191,20 +191,21 @@ def test_forward_reward_is_the_com_velocity_capped():
     assert capped > 0
 
 
-def test_slip_cost_is_the_grounded_feet_speed():
-    """The slip term recomputed from the feet and contacts in ``info`` (an independent
-    computation): −w · Σ |Δp_xy| / Δt over the feet on the ground before and after the step;
-    it is off (exactly 0) by default and costs something on a crawl whose feet slide."""
+def test_slip_cost_is_the_grounded_feet_slip_speed():
+    """The slip term recomputed from the slips and contacts in ``info``: −w · Σ slip / Δt
+    over the feet on the ground before and after the step; it is off (exactly 0) by default
+    and costs something on a crawl whose feet slide. ``tests/foot_slip.rs`` checks the slip
+    itself against rolling and sliding feet."""
     w, dt = 0.3, 0.01
     env = CrawlEnv(slip_cost_weight=w)
     _, info = env.reset(seed=0)
     rng = np.random.default_rng(1)
     costs = []
     for _ in range(200):
-        feet, contacts = info["feet"].copy(), info["contacts"].copy()
+        contacts = info["contacts"].copy()
         _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
         on = contacts & info["contacts"]
-        speed = np.linalg.norm((info["feet"] - feet)[on, :2], axis=1).sum() / dt
+        speed = info["foot_slip"][on].sum() / dt
         assert info["reward_slip"] == pytest.approx(-w * speed, rel=1e-9, abs=1e-12)
         costs.append(info["reward_slip"])
         if term:

@@ -2,7 +2,8 @@
 ``metrics.json``): falls and their causes, speed and distance, duty factor, stride frequency,
 stability margins (and the share of steps with the COM outside the support), cost of
 transport, joint-limit activations, contact changes, stance slide (every foot on the ground,
-and the stance feet alone, without a dragged swing foot), action change, swing clearance and
+and the stance feet alone, without a dragged swing foot), stance slip (the stance feet's slip
+at the contact, without the rolling of the ball feet), action change, swing clearance and
 what the falls say of the fall rate. The research analyses
 (where feet land, where the time goes, how the falls began) are ``research/analyses.py``'s.
 """
@@ -35,7 +36,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         [],
         [],
     )
-    changes, slides, stance_slides, jumps = [], [], [], []
+    changes, slides, stance_slides, slips, jumps = [], [], [], [], []
     falls = 0
     for ep in episodes:
         rows, dt = ep["rows"], ep["dt"]
@@ -57,6 +58,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         changes.append(contact_changes_hz(rows, dt))
         slides.append(stance_slide(rows, distance))
         stance_slides.append(stance_slide(rows, distance, stance_only=True))
+        slips.append(stance_slip(rows, distance))
         jumps.append(action_change(rows))
     speed = float(np.mean(speeds))
     return {
@@ -77,6 +79,7 @@ def metrics(episodes, mass_kg: float) -> dict:
         "contact_changes_hz": float(np.mean(changes)),
         "stance_slide_per_m": float(np.median(slides)),
         "stance_only_slide_per_m": float(np.median(stance_slides)),
+        "stance_slip_per_m": float(np.median(slips)),
         "com_outside_support_share": com_outside_support(episodes),
         "mean_action_change": float(np.mean(jumps)),
         **swing_clearance(episodes),
@@ -146,14 +149,29 @@ def stance_slide(rows, distance: float, stance_only: bool = False) -> float:
     if len(rows) < 2 or distance <= 1e-3:
         return float("inf") if len(rows) >= 2 else 0.0
     feet = np.array([r["feet"] for r in rows])[:, :, :2]
-    c = np.array([r["contacts"] for r in rows], dtype=bool)
-    if stance_only:
-        swinging = np.array(
-            [[r["swinging"] and r["swing_leg"] == leg for leg in LEGS] for r in rows]
-        )
-        c &= ~swinging
+    c = stance_mask(rows) if stance_only else np.array([r["contacts"] for r in rows], dtype=bool)
     moved = np.linalg.norm(np.diff(feet, axis=0), axis=2) * (c[1:] & c[:-1])
     return float(moved.sum() / feet.shape[1] / distance)
+
+
+def stance_mask(rows) -> np.ndarray:
+    """(steps, 4) bool: the feet on the ground that the gait does not swing (all four in a
+    shift)."""
+    c = np.array([r["contacts"] for r in rows], dtype=bool)
+    swinging = np.array([[r["swinging"] and r["swing_leg"] == leg for leg in LEGS] for r in rows])
+    return c & ~swinging
+
+
+def stance_slip(rows, distance: float) -> float:
+    """How far the stance feet slip at their ground contacts (``info["foot_slip"]``: the
+    point of the ball that touched the ground, not its centre, which moves as the ball rolls
+    over a planted foot), per foot and per metre the body travels, counting the steps whose
+    foot is in the stance at both ends."""
+    if len(rows) < 2 or distance <= 1e-3:
+        return float("inf") if len(rows) >= 2 else 0.0
+    stance = stance_mask(rows)
+    slip = np.array([r["foot_slip"] for r in rows])[1:] * (stance[1:] & stance[:-1])
+    return float(slip.sum() / stance.shape[1] / distance)
 
 
 def com_outside_support(episodes) -> float:

@@ -276,7 +276,9 @@ class CrawlEnv(_CoreEnv):
     ``swing_leg`` (``"FL"`` … ``"HR"``, swinging or next), ``swinging``, ``phase_progress``,
     ``steps_taken``, ``stability_margin`` (m), ``com_position`` (3,), ``x_position``,
     ``contacts`` (4,), ``time`` (s), ``mechanical_power`` (W), ``feet`` (4, 3),
-    ``limit_activations``, ``diverged``, ``fall_cause`` (below, else ``""``),
+    ``foot_slip`` (4,: how far each foot slipped at its ground contact in the step, m, the
+    ball's rolling left out), ``limit_activations``, ``diverged``, ``fall_cause`` (below,
+    else ``""``),
     ``swing_foothold`` (2,) and ``swing_foothold_chosen`` (the foothold search's choice);
     ``littledog.envs.INFO_KEYS`` lists them, ``docs/arguments.md`` says what each holds.
 

@@ -44,13 +44,14 @@ fn info_keys(py: Python<'_>) -> &InfoKeys {
     })
 }
 
-/// The array-valued entries of `info`: `com_position` (3,) and `feet` (4, 3) float64 in
-/// metres, world frame, and `contacts` (4,) bool, FL FR HL HR. Arrays rather than lists: three
-/// objects instead of seven lists and nineteen numbers per step.
+/// The array-valued entries of `info`: `com_position` (3,), `feet` (4, 3) and `foot_slip` (4,)
+/// float64 in metres, world frame, `contacts` (4,) bool, FL FR HL HR, and `swing_foothold`
+/// (2,). Arrays rather than lists: five objects instead of nine lists and 25 numbers per step.
 struct InfoArrays<'py> {
     com: Bound<'py, PyArray1<f64>>,
     contacts: Bound<'py, PyArray1<bool>>,
     feet: Bound<'py, PyArray2<f64>>,
+    slip: Bound<'py, PyArray1<f64>>,
     foothold: Bound<'py, PyArray1<f64>>,
 }
 
@@ -60,6 +61,7 @@ impl<'py> InfoArrays<'py> {
             com: PyArray1::zeros(py, 3, false),
             contacts: PyArray1::from_slice(py, &[false; 4]),
             feet: PyArray2::zeros(py, [4, 3], false),
+            slip: PyArray1::zeros(py, 4, false),
             foothold: PyArray1::zeros(py, 2, false),
         }
     }
@@ -323,7 +325,7 @@ impl PyCrawlEnv {
     fn fill_info(&self, d: &Bound<'_, PyDict>, arrays: InfoArrays<'_>) -> PyResult<()> {
         let py = d.py();
         let i = self.inner.info();
-        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold, chosen] =
+        let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, slip, limits, diverged, fall_cause, foothold, chosen] =
             &info_keys(py).facts;
         d.set_item(swing_leg, leg_name(py, i.swing_leg))?;
         d.set_item(swinging, i.swinging)?;
@@ -348,12 +350,15 @@ impl PyCrawlEnv {
             for (row, foot) in p.chunks_exact_mut(3).zip(&i.feet) {
                 row.copy_from_slice(foot.as_slice());
             }
+            let s = arrays.slip.as_slice_mut().expect("contiguous");
+            s.copy_from_slice(&i.foot_slip);
             let h = arrays.foothold.as_slice_mut().expect("contiguous");
             h.copy_from_slice(&foothold_xy(i.swing_foothold));
         }
         d.set_item(com, arrays.com)?;
         d.set_item(contacts, arrays.contacts)?;
         d.set_item(feet, arrays.feet)?;
+        d.set_item(slip, arrays.slip)?;
         d.set_item(foothold, arrays.foothold)?;
         Ok(())
     }
@@ -517,7 +522,7 @@ fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
     let py = d.py();
     let n = infos.len();
     let reals = |f: fn(&StepInfo) -> f64| PyArray1::from_vec(py, infos.iter().map(f).collect());
-    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, limits, diverged, fall_cause, foothold, chosen] =
+    let [swing_leg, swinging, progress, steps_taken, margin, com, x, contacts, time, power, feet, slip, limits, diverged, fall_cause, foothold, chosen] =
         StepInfo::NAMES;
     let legs: Vec<&str> = infos.iter().map(|i| i.swing_leg.name()).collect();
     d.set_item(swing_leg, legs)?;
@@ -542,6 +547,8 @@ fn set_infos(d: &Bound<'_, PyDict>, infos: &[StepInfo]) -> PyResult<()> {
         .flat_map(|i| i.feet.iter().flat_map(|p| p.iter().copied()))
         .collect();
     d.set_item(feet, PyArray1::from_vec(py, f).reshape([n, 4, 3])?)?;
+    let s: Vec<f64> = infos.iter().flat_map(|i| i.foot_slip).collect();
+    d.set_item(slip, PyArray1::from_vec(py, s).reshape([n, 4])?)?;
     let l: Vec<u64> = infos.iter().map(|i| i.limit_activations as u64).collect();
     d.set_item(limits, PyArray1::from_vec(py, l))?;
     let dv: Vec<bool> = infos.iter().map(|i| i.diverged).collect();

@@ -51,7 +51,9 @@ pub struct RewardTerms {
     pub tilt: f64,
     /// Stability: w · clip(margin, ±0.05 m).
     pub stability: f64,
-    /// Foot slip: −w · Σ horizontal speed of the feet on the ground at both ends of the step.
+    /// Foot slip: −w · Σ slip speed at the ground contact (`SimState::foot_slip` over the
+    /// step; the ball feet's rolling is not slip) of the feet on the ground at both ends of
+    /// the step.
     pub slip: f64,
     /// Grounded swing: −w while the swing foot touches the ground during its swing (the
     /// step whose touch-down ends the swing excluded).
@@ -121,7 +123,6 @@ pub struct StepOutcome {
 /// What the reward compares the state after a step with.
 struct Before {
     com: Vector3<f64>,
-    feet: [Vector3<f64>; NUM_LEGS],
     contacts: [bool; NUM_LEGS],
 }
 
@@ -129,7 +130,6 @@ impl Before {
     fn of(s: &SimState) -> Before {
         Before {
             com: s.com,
-            feet: s.feet,
             contacts: s.contacts,
         }
     }
@@ -319,6 +319,7 @@ impl CrawlEnv {
                 .map(|(t, w)| (t * w).abs())
                 .sum(),
             feet: s.feet,
+            foot_slip: s.foot_slip,
             limit_activations: last.map_or(0, |o| o.limit_activations),
             diverged: last.is_some_and(|o| o.diverged),
             fall_cause: last.and_then(|o| o.fall),
@@ -683,7 +684,7 @@ impl CrawlEnv {
         let dt = self.options.sim.control_dt;
         let slip_speed: f64 = (0..NUM_LEGS)
             .filter(|&i| before.contacts[i] && s.contacts[i])
-            .map(|i| (s.feet[i] - before.feet[i]).xy().norm() / dt)
+            .map(|i| s.foot_slip[i] / dt)
             .sum();
         RewardTerms {
             forward: w.forward_reward_weight

@@ -30,6 +30,10 @@ pub struct StepInfo {
     pub mechanical_power: f64,
     /// Foot centres, world frame, m.
     pub feet: [Vector3<f64>; NUM_LEGS],
+    /// How far each foot slipped in the last step at its ground contact (horizontally, the
+    /// ball's rolling left out: [`crate::sim::SimState::foot_slip`]), m; meaningful for a foot
+    /// on the ground before and after the step, 0 after a reset.
+    pub foot_slip: [f64; NUM_LEGS],
     /// Joints held by the limit task in the last step (0 after a reset).
     pub limit_activations: usize,
     /// The last step blew up (false after a reset).
@@ -56,6 +60,7 @@ impl Default for StepInfo {
             time: 0.0,
             mechanical_power: 0.0,
             feet: [Vector3::zeros(); NUM_LEGS],
+            foot_slip: [0.0; NUM_LEGS],
             limit_activations: 0,
             diverged: false,
             fall_cause: None,
@@ -69,7 +74,7 @@ impl StepInfo {
     /// as `x_position`, as Gymnasium's MuJoCo environments do; `swing_foothold` as its x, y,
     /// zeros for `None`, and whether it is `Some` as `swing_foothold_chosen`: an info value
     /// must equal itself, for Gymnasium's determinism check, which NaN does not).
-    pub const NAMES: [&'static str; 16] = [
+    pub const NAMES: [&'static str; 17] = [
         "swing_leg",
         "swinging",
         "phase_progress",
@@ -81,6 +86,7 @@ impl StepInfo {
         "time",
         "mechanical_power",
         "feet",
+        "foot_slip",
         "limit_activations",
         "diverged",
         "fall_cause",

@@ -2,6 +2,8 @@
 //! engine. [`Simulation`] steps the world at the control rate and reads out a [`SimState`].
 
 mod command;
+mod convert;
+mod foot_slip;
 mod ground;
 mod options;
 mod state;

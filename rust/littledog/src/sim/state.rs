@@ -40,6 +40,11 @@ pub struct SimState {
     pub kinematics: Kinematics,
     /// Foot centres, m.
     pub feet: [Vector3<f64>; NUM_LEGS],
+    /// How far each foot's point that touched the ground at the control step's start moved
+    /// horizontally by its end, m (`super::foot_slip`): the slip, without the ball's rolling
+    /// that moves its centre. Meaningful for a foot on the ground at both ends of the step;
+    /// zero after a reset.
+    pub foot_slip: [f64; NUM_LEGS],
     /// Normal contact force on each foot from the ground, averaged over the control step, N.
     pub foot_forces: [Vector3<f64>; NUM_LEGS],
     /// Whether each foot touches the ground: the vertical part of its mean contact force is
@@ -78,6 +83,7 @@ impl Default for SimState {
             torques: JointVector::zeros(),
             kinematics: Kinematics::new(&Model::littledog(), &JointVector::zeros()),
             feet: [Vector3::zeros(); NUM_LEGS],
+            foot_slip: [0.0; NUM_LEGS],
             foot_forces: [Vector3::zeros(); NUM_LEGS],
             contacts: [false; NUM_LEGS],
             com: Vector3::zeros(),

@@ -6,7 +6,7 @@
 //! non-foot contact with the ground. Only the feet collide.
 //!
 //! rapier's maths types are glam `f32`; the conversions to the project's `f64` nalgebra types
-//! happen here and nowhere else. Settings found by the prototypes (docs/DESIGN.md §4):
+//! are `super::convert`'s. Settings found by the prototypes (docs/DESIGN.md §4):
 //! `friction_in_bias_pass = true` (else the feet creep), force-based motors (acceleration-based
 //! ones scale gains by effective mass and collapse), the multibody's default 0.1 N·m·s/rad
 //! damping removed (the servo's kd is the only damping), and no sleeping. Joint rates are read
@@ -24,12 +24,14 @@
 //! raised (its natural frequency scales with the mass the contact sees, now the light foot).
 //! Stance feet then hold to 0.2 mm in the prototype's leg sweeps.
 
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{UnitQuaternion, Vector3};
 use rapier3d::prelude::*;
 
 use std::sync::Arc;
 
 use super::command::JointCommand;
+use super::convert::{q32, q64, v32, v64};
+use super::foot_slip::{contact_direction, foot_poses, ContactPoints};
 use super::ground::{add_ground, TerrainGround, GROUND_GROUP};
 use super::options::{JointModel, MassMatrixUpdate, SimOptions};
 use super::state::SimState;
@@ -54,24 +56,6 @@ pub const FOOT_MASS: f64 = 0.01;
 /// Natural frequency of rapier's static contact softness, Hz (rapier's default 60). Project
 /// choice: with a 10 g foot, 60 Hz let it sink 4.8 mm; 120 Hz keeps it under 1.2 mm.
 const CONTACT_NATURAL_FREQUENCY: f32 = 120.0;
-
-pub(crate) fn v32(v: &Vector3<f64>) -> Vector {
-    Vector::new(v.x as f32, v.y as f32, v.z as f32)
-}
-
-pub(crate) fn v64(v: Vector) -> Vector3<f64> {
-    Vector3::new(v.x as f64, v.y as f64, v.z as f64)
-}
-
-fn q64(r: &Rotation) -> UnitQuaternion<f64> {
-    UnitQuaternion::new_normalize(Quaternion::new(
-        r.w as f64, r.x as f64, r.y as f64, r.z as f64,
-    ))
-}
-
-fn q32(r: &UnitQuaternion<f64>) -> Rotation {
-    Rotation::from_xyzw(r.i as f32, r.j as f32, r.k as f32, r.w as f32)
-}
 
 /// The 12 leg joints, in either of the [`JointModel`] models.
 enum Joints {
@@ -316,6 +300,8 @@ pub struct Simulation {
     kp: JointVector,
     kd: JointVector,
     state: SimState,
+    /// The feet's contact points at the last readout (`super::foot_slip`).
+    contact_points: ContactPoints,
     /// Impulse to apply during the next physics step (as force × dt: rapier's multibody
     /// dynamics reads link forces, not impulses).
     pending_push: Vector3<f64>,
@@ -337,6 +323,7 @@ impl Simulation {
             kp: JointVector::from_fn(|j, _| model.servo.kp[j % JOINTS_PER_LEG]),
             kd: JointVector::from_fn(|j, _| model.servo.kd[j % JOINTS_PER_LEG]),
             state: SimState::default(),
+            contact_points: ContactPoints::default(),
             pending_push: Vector3::zeros(),
         };
         sim.reset(&model.home_pose(), 0.0, 0.0, 0.0)?;
@@ -775,8 +762,26 @@ impl Simulation {
                 .iter()
                 .any(|g| w.narrow_phase.intersection_pair(*s, *g) == Some(true))
         });
+        let poses = foot_poses(&w.bodies, &self.handles.foot_bodies);
+        let directions = std::array::from_fn(|i| {
+            let foot = self.handles.feet[i];
+            contact_direction(
+                &w.narrow_phase,
+                foot,
+                &self.handles.ground,
+                self.model.foot_radius,
+            )
+        });
+        let slip = match substeps {
+            0 => {
+                self.contact_points = ContactPoints::new(&poses, &directions);
+                [0.0; NUM_LEGS]
+            }
+            _ => self.contact_points.advance(&poses, &directions),
+        };
         let limit = self.model.servo.torque_limit;
         let s = &mut self.state;
+        s.foot_slip = slip;
         s.time = time;
         s.base_position = v64(b.translation());
         s.base_orientation = q64(b.rotation());
