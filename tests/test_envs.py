@@ -70,6 +70,9 @@ def test_info_holds_the_documented_entries_and_agrees_with_the_observation():
             "reward_slip",
             "reward_swing_contact",
             "reward_action_rate",
+            "reward_clearance",
+            "reward_stance_off",
+            "reward_contact_change",
         }
         assert info["com_position"].shape == (3,) and info["com_position"].dtype == np.float64
         assert info["feet"].shape == (4, 3) and info["feet"].dtype == np.float64
@@ -162,6 +165,9 @@ def test_reward_terms_add_up_exactly():
             "reward_slip",
             "reward_swing_contact",
             "reward_action_rate",
+            "reward_clearance",
+            "reward_stance_off",
+            "reward_contact_change",
         ]
         total = 0.0
         for k in terms:
@@ -242,8 +248,48 @@ def test_the_rough_ground_costs_are_off_by_default():
         _, _, term, _, info = env.step(rng.uniform(-1, 1, 6))
         assert info["reward_slip"] == 0.0 and info["reward_swing_contact"] == 0.0
         assert info["reward_action_rate"] == 0.0
+        assert info["reward_clearance"] == 0.0 and info["reward_stance_off"] == 0.0
+        assert info["reward_contact_change"] == 0.0
         if term:
             break
+
+
+def test_clearance_and_stance_off_costs_recomputed_from_info():
+    """The clearance cost is −w × max(0, target − the swing foot's lowest point above the
+    ground) in the steps after which a foot swings, 0 otherwise, from ``info["feet"]`` and
+    the foot's radius; the stance-off cost −w per foot of the gait's stance (all four in a
+    shift) without contact; the contact-change cost −w per foot whose contact flag changed.
+    All three charge something on a reference crawl that lifts its feet
+    (episodes on the flat ground, where the ground is at z = 0)."""
+    from littledog.envs import CrawlEnv as CrawlEnvV1
+
+    wc, target, ws, wx = 3.0, 0.04, 0.25, 0.125
+    reward = {"clearance_cost_weight": wc, "clearance_target": target}
+    reward |= {"stance_off_cost_weight": ws, "contact_change_cost_weight": wx}
+    env = CrawlEnvV1(gait="timed", reward=reward)
+    _, info = env.reset(seed=3)
+    r = littledog.Robot().foot_radius
+    legs = ["FL", "FR", "HL", "HR"]
+    rng = np.random.default_rng(4)
+    charged = [0, 0, 0]
+    for _ in range(400):
+        contacts = info["contacts"].copy()
+        _, _, term, _, info = env.step(rng.uniform(-0.3, 0.3, 6))
+        swing = legs.index(info["swing_leg"]) if info["swinging"] else None
+        want = 0.0
+        if swing is not None:
+            want = -wc * max(0.0, target - (info["feet"][swing][2] - r))
+        assert info["reward_clearance"] == pytest.approx(want, rel=1e-9, abs=1e-12)
+        off = sum(1 for i in range(4) if i != swing and not info["contacts"][i])
+        assert info["reward_stance_off"] == -ws * off
+        changed = int((contacts != info["contacts"]).sum())
+        assert info["reward_contact_change"] == -wx * changed
+        charged[0] += want < 0
+        charged[1] += off > 0
+        charged[2] += changed > 0
+        if term:
+            break
+    assert min(charged) > 0, charged
 
 
 def test_action_rate_cost_charges_the_change_of_the_clipped_action():

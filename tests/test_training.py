@@ -878,3 +878,80 @@ def test_gait_search_starts_from_the_config_and_its_best_replays(tmp_path, timed
         with pytest.raises(SystemExit) as e:
             search_gait.main([*common[:-4], "--space", bad, "--out", str(tmp_path / "bad")])
         assert e.value.code == 2
+
+
+def test_crawl_goal_names_each_row_a_crawl_fails():
+    """``crawl_goal.failures``: none for figures that meet every row; each figure moved just
+    past its threshold fails exactly its row, falls counted per 100 episodes."""
+    import crawl_goal
+
+    good = {
+        "episodes": 100,
+        "falls": 1,
+        "mean_forward_speed_cm_s": 11.3,
+        "swing_clearance_m": 0.021,
+        "grounded_swing": 0.04,
+        "stance_slip_per_m": 0.049,
+        "duty_factor": 0.76,
+        "com_outside_support_share": 0.0,
+    }
+    assert crawl_goal.failures(good) == []
+    bad = {
+        "mean_forward_speed_cm_s": 11.19,
+        "swing_clearance_m": 0.0199,
+        "grounded_swing": 0.051,
+        "stance_slip_per_m": 0.0501,
+        "duty_factor": 0.749,
+        "com_outside_support_share": 0.011,
+    }
+    for key, value in bad.items():
+        failed = crawl_goal.failures({**good, key: value})
+        assert len(failed) == 1 and failed[0].startswith(key), (key, failed)
+    assert crawl_goal.failures({**good, "falls": 2})[0].startswith("falls_per_100")
+    # One fall in 20 episodes is five in 100.
+    assert crawl_goal.failures({**good, "episodes": 20})[0].startswith("falls_per_100")
+
+
+def test_crawl_goal_reads_checkpoints_in_step_order_and_their_wall_time(tmp_path):
+    """Checkpoints sorted by their step counts (not their names' text), the final model at
+    the run's step count, and the wall time of a step count from the episode log: the end of
+    the first episode that reached it."""
+    import crawl_goal
+
+    (tmp_path / "checkpoints").mkdir()
+    for steps in (900_000, 100_000, 1_000_000):
+        (tmp_path / "checkpoints" / f"rl_model_{steps}_steps.zip").write_bytes(b"")
+    (tmp_path / "model.zip").write_bytes(b"")
+    (tmp_path / "summary.json").write_text(json.dumps({"timesteps": 1_001_472}))
+    rows = "\n".join(f"1.0,2000,{10.0 * (k + 1)}" for k in range(600))
+    (tmp_path / "monitor.csv").write_text('#{"t_start": 0}\nr,l,t\n' + rows + "\n")
+    found = crawl_goal.checkpoints(tmp_path)
+    assert [s for s, _, _ in found] == [100_000, 900_000, 1_000_000, 1_001_472]
+    assert found[-1][1] == tmp_path / "model.zip"
+    # 100 000 steps are reached at the end of the 50th episode of 2000 steps.
+    assert crawl_goal.wall_seconds_at(tmp_path, 100_000) == 500.0
+    assert crawl_goal.wall_seconds_at(tmp_path, 100_001) == 510.0
+    assert crawl_goal.wall_seconds_at(tmp_path, 2_000_000) is None
+
+
+def test_paired_episodes_pairs_by_seed_and_tests_the_differences():
+    """Seeds in any order are paired; a policy faster on every seed by 1 cm/s gives Wilcoxon's
+    smallest p for 12 pairs (2 / 2¹²: every sign the same), and different seed sets are an
+    error."""
+    from research import paired_episodes
+
+    def evaluation(speeds, falls=()):
+        return {
+            "per_episode": [
+                {"seed": s, "forward_speed_cm_s": v, "fell": s in falls} for s, v in speeds.items()
+            ]
+        }
+
+    base = {s: 10.0 + 0.1 * s for s in range(12)}
+    faster = {s: v + 1.0 + 0.01 * s for s, v in reversed(base.items())}
+    r = paired_episodes.compare(evaluation(faster), evaluation(base, falls={3}))
+    assert r["episodes"] == 12 and r["a_faster_share"] == 1.0
+    assert r["wilcoxon_p"] == pytest.approx(2 / 2**12)
+    assert (r["falls_a"], r["falls_b"]) == (0, 1) and r["fisher_p"] == 1.0
+    with pytest.raises(SystemExit):
+        paired_episodes.compare(evaluation({0: 1.0}), evaluation({1: 1.0}))

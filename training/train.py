@@ -168,21 +168,24 @@ def train(args: argparse.Namespace) -> Path:
         with torch.no_grad():
             model.policy.log_std.fill_(args.log_std)
     callbacks = [
-        EvalCallback(
-            eval_env,
-            n_eval_episodes=args.eval_episodes,
-            eval_freq=max(1, args.eval_freq // n_envs),
-            log_path=str(run / "eval"),
-            best_model_save_path=str(run / "eval"),
-            deterministic=True,
-            verbose=0,
-        ),
         CheckpointCallback(
             save_freq=max(1, args.checkpoint_freq // n_envs),
             save_path=str(run / "checkpoints"),
             save_vecnormalize=True,
         ),
     ]
+    if args.eval_freq > 0:
+        callbacks.append(
+            EvalCallback(
+                eval_env,
+                n_eval_episodes=args.eval_episodes,
+                eval_freq=max(1, args.eval_freq // n_envs),
+                log_path=str(run / "eval"),
+                best_model_save_path=str(run / "eval"),
+                deterministic=True,
+                verbose=0,
+            )
+        )
     if args.speed_eval_freq:
         if resume:
             speed_eval.truncate(run / "speed_eval.csv", int(resume[2]))
@@ -294,7 +297,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--runs-dir", default="runs")
     p.add_argument("--hyperparams", default=None, help="zoo-format YAML")
     p.add_argument("--max-episode-steps", type=int, default=2000)
-    p.add_argument("--eval-freq", type=int, default=20_000)
+    p.add_argument(
+        "--eval-freq", type=int, default=20_000, help="env steps between evaluations (0: none)"
+    )
     p.add_argument("--eval-episodes", type=int, default=2)
     p.add_argument("--checkpoint-freq", type=int, default=100_000)
     p.add_argument(

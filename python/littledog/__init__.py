@@ -1,8 +1,9 @@
 """littledog: the LittleDog point-foot quadruped, its whole-body inverse kinematics, its
 rapier3d simulation and its Gymnasium environments.
 
-``import littledog`` registers ``littledog/Crawl-v1``, ``littledog/CrawlRough-v1``,
-``littledog/JointCrawl-v1`` and ``littledog/JointCrawlRough-v1`` (and version 0's
+``import littledog`` registers ``littledog/Crawl-v1``, ``littledog/CrawlBrisk-v1``,
+``littledog/CrawlRough-v1``, ``littledog/JointCrawl-v1``, ``littledog/JointCrawlBrisk-v1`` and
+``littledog/JointCrawlRough-v1`` (and version 0's
 ``Crawl-v0`` and ``JointCrawl-v0``) with Gymnasium
 (``gymnasium.make("littledog:littledog/Crawl-v1")`` imports it for you).
 :mod:`littledog.config` has the environments' configuration groups, :mod:`littledog.gaits`

@@ -6,6 +6,15 @@ the terrain goal's height), perception, and the reward the rough-terrain policie
 forward reward capped at 10 cm/s). The task-action variant adds the long crawl
 (:data:`littledog.gaits.LONG`) as its reference gait; the joint-action twin has none (the
 reference gait acts on task actions).
+
+``CRAWL`` is the learned flat crawl's reward (issue 40): the forward reward capped at 20 cm/s,
+twice the stability weight, and costs that make a crawl of a fast gait (slip at the contacts,
+a swing foot on the ground, a swing foot below 3 cm, a stance foot in the air, and a contact
+made or broken: a crawl makes about 6 a second, a skitter 90).
+``littledog/CrawlBrisk-v1`` adds it to the flat ground with :data:`littledog.gaits.BRISK` as the
+reference gait; ``littledog/JointCrawlBrisk-v1`` is its joint-action twin (the same reward and
+the same gait schedule, without the reference, which acts on task actions), the baseline of
+the comparison on crawls.
 """
 
 import gymnasium as gym
@@ -18,12 +27,26 @@ ROUGH = {
     "reward": {"forward_speed_cap": 0.1, "stability_reward_weight": 10.0, "healthy_reward": 2.0},
 }
 
+CRAWL = {
+    "reward": {
+        "forward_speed_cap": 0.2,
+        "stability_reward_weight": 10.0,
+        "slip_cost_weight": 10.0,
+        "swing_contact_cost_weight": 1.0,
+        "clearance_cost_weight": 30.0,
+        "stance_off_cost_weight": 2.0,
+        "contact_change_cost_weight": 1.0,
+    }
+}
+
 #: id -> (module, single class, vector class, registered arguments)
 SPECS = {
     "littledog/Crawl-v1": ("envs", "CrawlEnv", "CrawlVectorEnv", {}),
     "littledog/CrawlRough-v1": ("envs", "CrawlEnv", "CrawlVectorEnv", {**ROUGH, "gait": "long"}),
     "littledog/JointCrawl-v1": ("envs", "JointCrawlEnv", "JointCrawlVectorEnv", {}),
     "littledog/JointCrawlRough-v1": ("envs", "JointCrawlEnv", "JointCrawlVectorEnv", ROUGH),
+    "littledog/CrawlBrisk-v1": ("envs", "CrawlEnv", "CrawlVectorEnv", {**CRAWL, "gait": "brisk"}),
+    "littledog/JointCrawlBrisk-v1": ("envs", "JointCrawlEnv", "JointCrawlVectorEnv", CRAWL),
     "littledog/Crawl-v0": ("envs_v0", "CrawlEnv", "CrawlVectorEnv", {}),
     "littledog/JointCrawl-v0": ("envs_v0", "JointCrawlEnv", "JointCrawlVectorEnv", {}),
 }

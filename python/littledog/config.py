@@ -337,6 +337,26 @@ class Reward(Group):
         "per mean squared change of the action from the step before",
         _default("reward.action_rate_cost_weight"),
     )
+    clearance_cost_weight: float = _field(
+        _Real(),
+        "per m of swing clearance below clearance_target, per swing step",
+        _default("reward.clearance_cost_weight"),
+    )
+    clearance_target: float = _field(
+        _Real(),
+        "the swing clearance the clearance cost asks for, m (0 to 0.2)",
+        _default("reward.clearance_target"),
+    )
+    stance_off_cost_weight: float = _field(
+        _Real(),
+        "per step and stance foot without ground contact",
+        _default("reward.stance_off_cost_weight"),
+    )
+    contact_change_cost_weight: float = _field(
+        _Real(),
+        "per foot that touches down or lifts off in a step",
+        _default("reward.contact_change_cost_weight"),
+    )
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,8 @@
 """Gymnasium environments of the LittleDog crawl, version 1: ``littledog/Crawl-v1`` (6-D task
 action through the paper's whole-body IK) and ``littledog/JointCrawl-v1`` (12-D joint
-targets), their rough-terrain variants with perception (``CrawlRough-v1``,
-``JointCrawlRough-v1``), and the natively batched vector environments behind
+targets), their learned-crawl variants (``CrawlBrisk-v1``, ``JointCrawlBrisk-v1``: a
+reference crawl and a reward for a crawl's gait), their rough-terrain variants with perception
+(``CrawlRough-v1``, ``JointCrawlRough-v1``), and the natively batched vector environments behind
 ``gymnasium.make_vec``. Their arguments are the typed groups of :mod:`littledog.config`.
 
 The simulation, gait scheduler, controller, observation and reward live in Rust
@@ -254,9 +255,9 @@ class CrawlEnv(_CoreEnv):
 
     ## Rewards
     ``reward = forward + survive + ctrl + tilt + stability + slip + swing_contact +
-    action_rate``, each in ``info`` (``reward_forward`` … ``reward_action_rate``, as Ant-v5
-    names its terms) and adding up to the reward exactly; the weights are
-    :class:`littledog.config.Reward`'s:
+    action_rate + clearance + stance_off + contact_change``, each in ``info``
+    (``reward_forward`` … ``reward_contact_change``, as Ant-v5 names its terms) and adding up
+    to the reward exactly; the weights are :class:`littledog.config.Reward`'s:
 
     - ``forward``: ``forward_reward_weight`` × COM velocity along world +x (m/s), at most
       ``forward_speed_cap``;
@@ -264,12 +265,19 @@ class CrawlEnv(_CoreEnv):
     - ``ctrl``: −``ctrl_cost_weight`` × mean squared action;
     - ``tilt``: −``tilt_cost_weight`` × tilt² (rad², angle between body and world z);
     - ``stability``: ``stability_reward_weight`` × stability margin clipped to ±5 cm;
-    - ``slip``: −``slip_cost_weight`` × the summed horizontal speed (m/s) of the feet on the
-      ground at both ends of the step (off by default);
+    - ``slip``: −``slip_cost_weight`` × the summed slip speed (m/s, ``info["foot_slip"]`` / Δt)
+      of the feet on the ground at both ends of the step (off by default);
     - ``swing_contact``: −``swing_contact_cost_weight`` in a step whose swing foot touches the
       ground and goes on swinging (off by default);
     - ``action_rate``: −``action_rate_cost_weight`` × mean squared change of the (clipped)
-      action from the step before (off by default).
+      action from the step before (off by default);
+    - ``clearance``: −``clearance_cost_weight`` × how far (m) the swing foot's lowest point is
+      below ``clearance_target`` (3 cm) above the ground, in a step with a foot swinging (off
+      by default);
+    - ``stance_off``: −``stance_off_cost_weight`` per foot of the gait's stance (all four in a
+      four-foot phase, the other three in a swing) without ground contact (off by default);
+    - ``contact_change``: −``contact_change_cost_weight`` per foot that touched down or lifted
+      off in the step (off by default).
 
     ## Info
     ``step`` returns, and ``reset`` returns all but the reward terms: the reward terms,

@@ -25,6 +25,11 @@ measures); with zero actions each crawls on its own (``training/evaluate.py RUN 
   10.6 cm COM height, stance feet put back down, touch-down at a 6 N load, load compensation,
   and smaller margins (gate 4 mm, guard 5 mm, reach ±8.8 cm forward).
 
+- :data:`BRISK`: the flat crawl the learned crawl (``littledog/CrawlBrisk-v1``) adds to:
+  ``LONG`` with 0.3 s swings, four-foot phases of 30 ms, an 11 cm/s push, and the gate and
+  the guard on the COM itself rather than the extrapolated one (a static crawl: the COM in
+  the coming triangle before a foot lifts).
+
 ``LONG`` rounds the gait search's values (its trials gave, for example, a gate margin of
 0.003922881176241727 m) to the millimetre, the millisecond and the newton; the episodes differ
 from the search's unrounded crawl, not its statistics (``docs/presets.md`` has both).
@@ -75,6 +80,17 @@ LONG = TIMED.replace(
     load_compensation=True,
 )
 
+#: Project choices (issue 40), from 1 M-step PPO trials on the flat ground, seed 0 (its
+#: ``docs/training.md`` section has each trial's figures): 0.35 s swings reached 10.5 cm/s,
+#: 0.3 s ones 11.2; the capture-point gate let the COM lead out of the support in 4 % of the
+#: steps and the stance feet lift off in a third of the hind swings, the COM gate in none.
+BRISK = LONG.replace(
+    shift_s=0.03,
+    capture_point=False,
+    swing={"duration": 0.3},
+    com={"push": {"speed": 0.11}},
+)
+
 #: The presets by name (``gait="long"``).
 PRESETS: dict[str, Gait] = {
     "free": FREE,
@@ -82,6 +98,7 @@ PRESETS: dict[str, Gait] = {
     "reference": REFERENCE,
     "timed": TIMED,
     "long": LONG,
+    "brisk": BRISK,
 }
 
 

@@ -37,6 +37,8 @@ littledog/JointCrawl-v1: &jointcrawl
 
 littledog/CrawlRough-v1: *crawl
 littledog/JointCrawlRough-v1: *jointcrawl
+littledog/CrawlBrisk-v1: *crawl
+littledog/JointCrawlBrisk-v1: *jointcrawl
 
 # Version 0 (the flat keywords) trains as version 1.
 littledog/Crawl-v0: *crawl

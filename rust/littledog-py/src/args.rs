@@ -158,7 +158,7 @@ fn physics(v: &Bound<'_, PyAny>, o: &mut SimOptions) -> PyResult<()> {
 }
 
 /// The reward weights' names, in `RewardWeights`' order.
-const REWARD_KEYS: [&str; 9] = [
+const REWARD_KEYS: [&str; 13] = [
     "forward_reward_weight",
     "forward_speed_cap",
     "healthy_reward",
@@ -168,9 +168,13 @@ const REWARD_KEYS: [&str; 9] = [
     "slip_cost_weight",
     "swing_contact_cost_weight",
     "action_rate_cost_weight",
+    "clearance_cost_weight",
+    "clearance_target",
+    "stance_off_cost_weight",
+    "contact_change_cost_weight",
 ];
 
-fn reward_fields(w: &mut RewardWeights) -> [&mut f64; 9] {
+fn reward_fields(w: &mut RewardWeights) -> [&mut f64; 13] {
     [
         &mut w.forward_reward_weight,
         &mut w.forward_speed_cap,
@@ -181,6 +185,10 @@ fn reward_fields(w: &mut RewardWeights) -> [&mut f64; 9] {
         &mut w.slip_cost_weight,
         &mut w.swing_contact_cost_weight,
         &mut w.action_rate_cost_weight,
+        &mut w.clearance_cost_weight,
+        &mut w.clearance_target,
+        &mut w.stance_off_cost_weight,
+        &mut w.contact_change_cost_weight,
     ]
 }
 

@@ -19,9 +19,10 @@
 //! Truncation: an episode is truncated after `max_episode_steps` steps (if set), since
 //! `gymnasium.make_vec` applies no `TimeLimit` to a vector entry point.
 
-use super::crawl::{CrawlEnv, RewardTerms};
+use super::crawl::CrawlEnv;
 use super::info::StepInfo;
 use super::options::EnvOptions;
+use super::reward::RewardTerms;
 use super::workers::Workers;
 use crate::error::Error;
 use std::sync::Mutex;

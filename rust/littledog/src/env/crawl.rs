@@ -20,6 +20,7 @@ use super::options::{ActionMode, EnvOptions};
 use super::profile::StepTimings;
 use super::profile::{Phase, Stopwatch};
 use super::randomization::{observation_noise_scale, RANDOMIZATION_STREAM};
+use super::reward::{RewardTerms, StepFacts};
 use crate::cases::FallCause;
 use crate::controller::{Controller, MeasuredState, SwingTarget, TaskCommand};
 use crate::error::Error;
@@ -35,72 +36,6 @@ const DIVERGENCE_SPEED: f64 = 50.0;
 /// m (an episode of 20 s at 50 m/s). rapier can absorb an absurd impulse into a finite state
 /// thrown kilometres away with small velocities, which the speed bound alone misses.
 const DIVERGENCE_DISTANCE: f64 = 1000.0;
-
-/// The reward of one step, term by term; `total()` is the reward. The terms are named as
-/// Gymnasium's MuJoCo environments name theirs (Ant-v5's `reward_forward`, `reward_ctrl`,
-/// `reward_survive`); [`RewardTerms::NAMES`] are the `info` keys.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct RewardTerms {
-    /// Forward progress: w · min(Δx_COM / Δt, cap).
-    pub forward: f64,
-    /// Healthy (alive) bonus, 0 on the terminating step.
-    pub survive: f64,
-    /// Control cost: −w · mean(a²).
-    pub ctrl: f64,
-    /// Tilt cost: −w · tilt².
-    pub tilt: f64,
-    /// Stability: w · clip(margin, ±0.05 m).
-    pub stability: f64,
-    /// Foot slip: −w · Σ slip speed at the ground contact (`SimState::foot_slip` over the
-    /// step; the ball feet's rolling is not slip) of the feet on the ground at both ends of
-    /// the step.
-    pub slip: f64,
-    /// Grounded swing: −w while the swing foot touches the ground during its swing (the
-    /// step whose touch-down ends the swing excluded).
-    pub swing_contact: f64,
-    /// Action rate: −w · mean((a − a_previous)²).
-    pub action_rate: f64,
-}
-
-impl RewardTerms {
-    /// Each term's `info` key, in the order of [`RewardTerms::values`].
-    pub const NAMES: [&'static str; 8] = [
-        "reward_forward",
-        "reward_survive",
-        "reward_ctrl",
-        "reward_tilt",
-        "reward_stability",
-        "reward_slip",
-        "reward_swing_contact",
-        "reward_action_rate",
-    ];
-
-    /// The terms in the order of [`RewardTerms::NAMES`].
-    pub fn values(&self) -> [f64; 8] {
-        [
-            self.forward,
-            self.survive,
-            self.ctrl,
-            self.tilt,
-            self.stability,
-            self.slip,
-            self.swing_contact,
-            self.action_rate,
-        ]
-    }
-
-    /// The reward: the sum of the terms, in this fixed order.
-    pub fn total(&self) -> f64 {
-        self.forward
-            + self.survive
-            + self.ctrl
-            + self.tilt
-            + self.stability
-            + self.slip
-            + self.swing_contact
-            + self.action_rate
-    }
-}
 
 /// What one step returns besides the observation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -677,47 +612,45 @@ impl CrawlEnv {
         swing_end
     }
 
-    /// The reward terms of a step that did not diverge (`last_margin` already updated).
+    /// The reward terms of a step that did not diverge (`last_margin` already updated; the
+    /// gait advanced).
     fn reward(&self, a: &[f64], before: &Before, terminated: bool) -> RewardTerms {
-        let w = &self.options.reward;
         let s = self.sim.state();
-        let dt = self.options.sim.control_dt;
-        let slip_speed: f64 = (0..NUM_LEGS)
-            .filter(|&i| before.contacts[i] && s.contacts[i])
-            .map(|i| s.foot_slip[i] / dt)
-            .sum();
-        RewardTerms {
-            forward: w.forward_reward_weight
-                * ((s.com.x - before.com.x) / dt).min(w.forward_speed_cap),
-            survive: if terminated { 0.0 } else { w.healthy_reward },
-            ctrl: -w.ctrl_cost_weight * a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64,
-            tilt: -w.tilt_cost_weight * s.tilt().powi(2),
-            stability: w.stability_reward_weight * self.last_margin.clamp(-0.05, 0.05),
-            slip: -w.slip_cost_weight * slip_speed,
-            swing_contact: if self.gait.swinging() && s.contacts[self.gait.leg().index()] {
-                -w.swing_contact_cost_weight
-            } else {
-                0.0
-            },
-            action_rate: if w.action_rate_cost_weight == 0.0 {
-                0.0
-            } else {
-                // The previous step's action, clipped as this one was (zero before the first).
-                let n = a.len();
-                let previous = self
-                    .history
-                    .len()
-                    .checked_sub(n)
-                    .map(|k| &self.history[k..]);
-                let rate: f64 = (0..n)
-                    .map(|i| {
-                        let p = previous.map_or(0.0, |p| p[i].clamp(-1.0, 1.0));
-                        (a[i] - p).powi(2)
-                    })
-                    .sum();
-                -w.action_rate_cost_weight * rate / n as f64
-            },
+        let n = a.len();
+        // The previous step's action, clipped as this one was.
+        let previous = self
+            .history
+            .len()
+            .checked_sub(n)
+            .map(|k| &self.history[k..]);
+        let mut clipped = [0.0; NUM_JOINTS];
+        if let Some(p) = previous {
+            for (c, x) in clipped.iter_mut().zip(p) {
+                *c = x.clamp(-1.0, 1.0);
+            }
         }
+        let swing = self.gait.swinging().then(|| {
+            let i = self.gait.leg().index();
+            let f = s.feet[i];
+            (
+                i,
+                f.z - self.sim.model().foot_radius - self.sim.ground_height(f.x, f.y),
+            )
+        });
+        self.options.reward.terms(&StepFacts {
+            dt: self.options.sim.control_dt,
+            forward_travel: s.com.x - before.com.x,
+            terminated,
+            action: a,
+            previous_action: previous.map(|_| &clipped[..n]),
+            tilt: s.tilt(),
+            margin: self.last_margin,
+            contacts_before: before.contacts,
+            contacts: s.contacts,
+            foot_slip: s.foot_slip,
+            stance: self.gait.stance().flags(),
+            swing,
+        })
     }
 
     /// Time spent in each part of `step` since the last [`CrawlEnv::reset_timings`] (crate

@@ -11,11 +11,12 @@ pub mod options;
 pub mod perception;
 mod profile;
 pub mod randomization;
+mod reward;
 mod workers;
 
 pub use crate::gait::{GaitOptions, GaitScheduler, Phase, SwingEnd};
 pub use batch::{AutoReset, BatchStep, CrawlBatch};
-pub use crawl::{CrawlEnv, RewardTerms, StepOutcome};
+pub use crawl::{CrawlEnv, StepOutcome};
 pub use info::StepInfo;
 pub use observation::{obs_dim, OBS_BOUND, OBS_DIM};
 pub use options::{ActionMode, ActionScale, EnvOptions, RewardWeights};
@@ -23,3 +24,4 @@ pub use perception::PERCEPTION_DIM;
 #[cfg(feature = "profile")]
 pub use profile::StepTimings;
 pub use randomization::RandomizationOptions;
+pub use reward::RewardTerms;

@@ -100,6 +100,25 @@ pub struct RewardWeights {
     /// `mean_action_change`: 0.49 for the flat policy, 0.33 for the rough-ground one), shaking
     /// the body on its soft servos until a stance foot unloads.
     pub action_rate_cost_weight: f64,
+    /// Per metre by which the swing foot's lowest point is below [`Self::clearance_target`]
+    /// above the ground, in each step a foot swings (MuJoCo Playground's `feet_clearance`,
+    /// without its weighting by the foot's speed). Default 0 (off). Project choice for the
+    /// learned crawl (issue 40): residual policies lower the reference swing to 1.7 cm of
+    /// mean clearance, where LittleDog's crawls lift their feet by centimetres.
+    pub clearance_cost_weight: f64,
+    /// The swing clearance the clearance cost asks for, m. Default 0.03 (project choice: the
+    /// reference swing's 5 cm lift-off passes it, its 1.5 cm apex over the ground between
+    /// does not).
+    pub clearance_target: f64,
+    /// Per foot of the gait's stance (all four in a four-foot phase, the three others in a
+    /// swing) without ground contact after a step. Default 0 (off). Project choice for the
+    /// learned crawl (issue 40): fast residual policies tip onto a diagonal pair in half their
+    /// hind swings, a trot's support rather than a crawl's.
+    pub stance_off_cost_weight: f64,
+    /// Per foot that touches down or lifts off in a step. Default 0 (off). Project choice for
+    /// the comparison on crawls (issue 40): the joint-space policy won by skittering, 23
+    /// contact changes per foot per second where a crawl makes about 2.
+    pub contact_change_cost_weight: f64,
 }
 
 impl Default for RewardWeights {
@@ -114,6 +133,10 @@ impl Default for RewardWeights {
             slip_cost_weight: 0.0,
             swing_contact_cost_weight: 0.0,
             action_rate_cost_weight: 0.0,
+            clearance_cost_weight: 0.0,
+            clearance_target: 0.03,
+            stance_off_cost_weight: 0.0,
+            contact_change_cost_weight: 0.0,
         }
     }
 }
@@ -253,6 +276,12 @@ impl RewardWeights {
                 "reward.action_rate_cost_weight",
                 self.action_rate_cost_weight,
             ),
+            ("reward.clearance_cost_weight", self.clearance_cost_weight),
+            ("reward.stance_off_cost_weight", self.stance_off_cost_weight),
+            (
+                "reward.contact_change_cost_weight",
+                self.contact_change_cost_weight,
+            ),
             ("reward.forward_speed_cap", self.forward_speed_cap),
         ] {
             if !x.is_finite() || x.abs() > 1e6 {
@@ -261,6 +290,12 @@ impl RewardWeights {
                     format!("must be finite (|w| <= 1e6), got {x}"),
                 ));
             }
+        }
+        if !(0.0..=0.2).contains(&self.clearance_target) {
+            return Err(Error::invalid(
+                "reward.clearance_target",
+                format!("must be within [0, 0.2] m, got {}", self.clearance_target),
+            ));
         }
         if self.forward_speed_cap <= 0.0 {
             return Err(Error::invalid(

@@ -764,13 +764,8 @@ impl Simulation {
         });
         let poses = foot_poses(&w.bodies, &self.handles.foot_bodies);
         let directions = std::array::from_fn(|i| {
-            let foot = self.handles.feet[i];
-            contact_direction(
-                &w.narrow_phase,
-                foot,
-                &self.handles.ground,
-                self.model.foot_radius,
-            )
+            let (foot, ground) = (self.handles.feet[i], &self.handles.ground);
+            contact_direction(&w.narrow_phase, foot, ground, self.model.foot_radius)
         });
         let slip = match substeps {
             0 => {

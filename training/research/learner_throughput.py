@@ -1,0 +1,89 @@
+"""Training throughput against the batch's own step rate (issue 40: the learner should cost at
+most a fifth of the wall time): the native batch stepped with random actions and no learner,
+beside ``train.py``'s PPO on the same batch with a hyperparameter entry, in one process, one
+after the other, alternating, so that both meet the same machine.
+
+Usage::
+
+    python training/research/learner_throughput.py --env littledog/CrawlBrisk-v1 --repeats 3
+
+For each repeat: the batch alone for ``--batch-steps`` steps (env steps/s: ``n_envs`` per
+step), then PPO's ``learn`` for ``--train-steps`` (env steps/s over rollouts and updates, the
+rate ``train.py`` trains at); prints each and the medians, and their ratio.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # training/, for its siblings
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+import torch
+from run_args import load_hyperparams
+from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+from train import ZOO_ONLY, _evaluate
+
+from littledog.sb3 import SB3CrawlVecEnv
+
+HERE = Path(__file__).resolve().parents[1]
+
+
+def batch_rate(env_id: str, n_envs: int, steps: int, seed: int) -> float:
+    """Env steps/s of the batch alone, random actions in the box."""
+    venv = SB3CrawlVecEnv(env_id, num_envs=n_envs, seed=seed)
+    venv.reset()
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1, 1, (steps, n_envs, venv.action_space.shape[0])).astype(np.float32)
+    start = time.perf_counter()
+    for a in actions:
+        venv.step(a)
+    rate = steps * n_envs / (time.perf_counter() - start)
+    venv.close()
+    return rate
+
+
+def train_rate(env_id: str, hp: dict, steps: int, seed: int) -> float:
+    """Env steps/s of PPO learning on the batch with the entry's settings (``train.py``'s)."""
+    algo_kwargs = {k: v for k, v in hp.items() if k not in ZOO_ONLY}
+    if isinstance(algo_kwargs.get("policy_kwargs"), str):
+        algo_kwargs["policy_kwargs"] = _evaluate(algo_kwargs["policy_kwargs"])
+    venv = VecMonitor(SB3CrawlVecEnv(env_id, num_envs=int(hp["n_envs"]), seed=seed))
+    venv = VecNormalize(venv, **_evaluate(hp.get("normalize", "{}")))
+    model = PPO(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", **algo_kwargs)
+    start = time.perf_counter()
+    model.learn(steps)
+    rate = model.num_timesteps / (time.perf_counter() - start)
+    venv.close()
+    return rate
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--env", default="littledog/CrawlBrisk-v1")
+    p.add_argument("--hyperparams", type=Path, default=HERE / "hyperparams" / "ppo.yml")
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--batch-steps", type=int, default=4000, help="batch steps (× n_envs env steps)")
+    p.add_argument("--train-steps", type=int, default=40960, help="env steps of learning")
+    args = p.parse_args(argv)
+    torch.set_num_threads(1)
+    hp = load_hyperparams(args.hyperparams, args.env)
+    n_envs = int(hp["n_envs"])
+    batch, train = [], []
+    for r in range(args.repeats):
+        batch.append(batch_rate(args.env, n_envs, args.batch_steps, seed=r))
+        train.append(train_rate(args.env, hp, args.train_steps, seed=r))
+        print(f"repeat {r}: batch {batch[-1]:.0f} env steps/s, PPO {train[-1]:.0f} env steps/s")
+    b, t = statistics.median(batch), statistics.median(train)
+    print(f"median: batch {b:.0f}, PPO {t:.0f} env steps/s; PPO / batch = {t / b:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
