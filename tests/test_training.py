@@ -932,6 +932,9 @@ def test_crawl_goal_reads_checkpoints_in_step_order_and_their_wall_time(tmp_path
     assert crawl_goal.wall_seconds_at(tmp_path, 100_000) == 500.0
     assert crawl_goal.wall_seconds_at(tmp_path, 100_001) == 510.0
     assert crawl_goal.wall_seconds_at(tmp_path, 2_000_000) is None
+    # Past the last finished episode: the run's training time.
+    (tmp_path / "wall_s.txt").write_text("6012.5")
+    assert crawl_goal.wall_seconds_at(tmp_path, 1_200_001) == 6012.5
 
 
 def test_paired_episodes_pairs_by_seed_and_tests_the_differences():

@@ -77,13 +77,17 @@ def checkpoints(run: Path) -> list[tuple[int, Path, Path]]:
 def wall_seconds_at(run: Path, steps: int) -> float | None:
     """Seconds from the start of training until ``steps`` environment steps had been taken,
     from the episode log (each finished episode's length and time; the batch's envs finish
-    in turn, so this is within one episode of the truth), or None past its end."""
+    in turn, so this is within one episode of the truth); past the log's last finished
+    episode, the run's whole training time (``wall_s.txt``), or None without one."""
     with (run / "monitor.csv").open() as f:
         next(f)
         rows = list(csv.DictReader(f))
     taken = np.cumsum([int(r["l"]) for r in rows])
     i = int(np.searchsorted(taken, steps))
-    return float(rows[i]["t"]) if i < len(rows) else None
+    if i < len(rows):
+        return float(rows[i]["t"])
+    clock = run / "wall_s.txt"
+    return float(clock.read_text()) if clock.is_file() else None
 
 
 def evaluate(run: Path, model: Path, stats: Path, seeds: list[int], workers: int) -> dict:

@@ -616,6 +616,19 @@ def core_kwargs(groups: Mapping[str, Any]) -> dict[str, Any]:
 #: Each version 0 keyword (the core's flat keywords before version 1) and the path of the
 #: version 1 option it set: ``littledog.envs_v0`` converts with it, ``docs/arguments.md``
 #: lists it.
+#: The reward weights version 0 had (the later ones are version 1's only).
+_V0_REWARD = (
+    "forward_reward_weight",
+    "forward_speed_cap",
+    "healthy_reward",
+    "ctrl_cost_weight",
+    "tilt_cost_weight",
+    "stability_reward_weight",
+    "slip_cost_weight",
+    "swing_contact_cost_weight",
+    "action_rate_cost_weight",
+)
+
 CORE_KEYWORDS: dict[str, str] = {
     "controller": "controller",
     "control_hz": "physics.control_hz",
@@ -628,7 +641,7 @@ CORE_KEYWORDS: dict[str, str] = {
     "terrain": "terrain.kind",
     "terrain_difficulty": "terrain.difficulty",
     "perception": "perception",
-    **{name: f"reward.{name}" for name in (f.name for f in fields(Reward))},
+    **{name: f"reward.{name}" for name in _V0_REWARD},
     "shift_duration": "gait.shift_s",
     "swing_lift_height": "gait.lift_height",
     "swing_lift_margin": "gait.gate.margin",

@@ -1,0 +1,29 @@
+env_id: littledog/CrawlBrisk-v1
+algo: ppo
+seed: 0
+timesteps: 1000000
+n_envs: 8
+max_episode_steps: 2000
+env_kwargs:
+  controller: hybrid
+normalize:
+  norm_obs: true
+  norm_reward: true
+policy: MlpPolicy
+algo_kwargs:
+  n_steps: 256
+  batch_size: 512
+  gamma: 0.99
+  gae_lambda: 0.95
+  n_epochs: 5
+  learning_rate: 0.0003
+  ent_coef: 0.0
+  clip_range: 0.2
+  policy_kwargs: '{''net_arch'': {''pi'': [128, 128], ''vf'': [128, 128]}, ''log_std_init'':
+    -1.5}'
+init_from: null
+log_std: null
+terrain_curriculum: null
+curriculum_promote_x: null
+command: python training/train.py --env littledog/CrawlBrisk-v1 --seed 0 --eval-freq
+  0 --name brisk-0 --runs-dir /tmp/brisk --no-progress
