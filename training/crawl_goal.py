@@ -30,6 +30,13 @@ import gait_metrics
 import numpy as np
 from evaluate import seed_list
 
+from littledog import Robot
+
+#: How far below the goal's speed a checkpoint may be on the screening seeds and still be
+#: played on all of them, cm/s (project choice: room for the 20 seeds' mean to fall below
+#: the 100 seeds').
+SCREEN_SPEED_MARGIN = 0.3
+
 #: (metrics key, comparison, threshold): a crawl that goes at the program's IHMC speed
 #: without falling, lifts its feet and keeps the stance feet and the COM where a static crawl
 #: keeps them. ``falls`` is out of 100 episodes (scaled to the evaluation's episode count);
@@ -99,8 +106,6 @@ def evaluate(run: Path, model: Path, stats: Path, seeds: list[int], workers: int
         shutil.copy(model, d / "model.zip")
         shutil.copy(stats, d / "vecnormalize.pkl")
         eps = episodes.play(d, {}, seeds, max_steps=2000, workers=workers)
-        from littledog import Robot
-
         return gait_metrics.metrics(eps, Robot().total_mass)
 
 
@@ -111,7 +116,8 @@ def walk(run: Path, seeds: list[int], workers: int, screen: int) -> dict:
         row = {"steps": steps, "wall_s": wall_seconds_at(run, steps)}
         if screen and screen < len(seeds):
             m = evaluate(run, model, stats, seeds[:screen], workers)
-            if m["falls"] > 1 or m["mean_forward_speed_cm_s"] < GOAL[0][2] - 0.3:
+            speed = dict((k, t) for k, _, t in GOAL)["mean_forward_speed_cm_s"]
+            if m["falls"] > 1 or m["mean_forward_speed_cm_s"] < speed - SCREEN_SPEED_MARGIN:
                 row.update(screened_out=True, failed=failures(m), **_brief(m))
                 report["checkpoints"].append(row)
                 print(json.dumps(row))

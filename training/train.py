@@ -50,6 +50,16 @@ def _evaluate(expr: str) -> Any:
     return eval(expr, {"__builtins__": {}}, {"dict": dict, "nn": torch.nn})  # noqa: S307
 
 
+def zoo_arguments(hp: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """A zoo entry's algorithm arguments (its strings such as ``policy_kwargs`` evaluated, the
+    zoo-only keys left out) and its ``VecNormalize`` arguments (``{}`` without ``normalize``)."""
+    algo = {k: v for k, v in hp.items() if k not in ZOO_ONLY}
+    if isinstance(algo.get("policy_kwargs"), str):
+        algo["policy_kwargs"] = _evaluate(algo["policy_kwargs"])
+    normalize = _evaluate(hp["normalize"]) if "normalize" in hp else {}
+    return algo, normalize
+
+
 def make_venv(env_id, n_envs, seed, kwargs, max_episode_steps):
     return VecMonitor(
         SB3CrawlVecEnv(
@@ -64,10 +74,7 @@ def train(args: argparse.Namespace) -> Path:
     hp = load_hyperparams(Path(hp_path), args.env)
     n_envs = args.n_envs or int(hp.get("n_envs", 1))
     timesteps = int(args.timesteps or hp.get("n_timesteps", 1e5))
-    normalize = _evaluate(hp.get("normalize", "{}")) if "normalize" in hp else {}
-    algo_kwargs = {k: v for k, v in hp.items() if k not in ZOO_ONLY}
-    if isinstance(algo_kwargs.get("policy_kwargs"), str):
-        algo_kwargs["policy_kwargs"] = _evaluate(algo_kwargs["policy_kwargs"])
+    algo_kwargs, normalize = zoo_arguments(hp)
     for k, v in (args.set or {}).items():
         algo_kwargs[k] = v
     kwargs = env_kwargs(args.env, args.controller)
@@ -133,12 +140,6 @@ def train(args: argparse.Namespace) -> Path:
         venv.norm_reward = normalize.get("norm_reward", True)
     else:
         venv = VecNormalize(venv, **normalize)
-    eval_env = VecNormalize(
-        make_venv(args.env, 1, args.seed + 10_000, kwargs, args.max_episode_steps),
-        training=False,
-        norm_reward=False,
-        norm_obs=normalize.get("norm_obs", True),
-    )
     if resume:
         # The checkpoint's policy, value function, optimiser state and step count; the
         # environments restart from fresh episodes (seeded from the step count), so a resumed
@@ -175,6 +176,12 @@ def train(args: argparse.Namespace) -> Path:
         ),
     ]
     if args.eval_freq > 0:
+        eval_env = VecNormalize(
+            make_venv(args.env, 1, args.seed + 10_000, kwargs, args.max_episode_steps),
+            training=False,
+            norm_reward=False,
+            norm_obs=normalize.get("norm_obs", True),
+        )
         callbacks.append(
             EvalCallback(
                 eval_env,

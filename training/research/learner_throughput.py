@@ -28,7 +28,7 @@ import torch
 from run_args import load_hyperparams
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
-from train import ZOO_ONLY, _evaluate
+from train import zoo_arguments
 
 from littledog.sb3 import SB3CrawlVecEnv
 
@@ -51,11 +51,9 @@ def batch_rate(env_id: str, n_envs: int, steps: int, seed: int) -> float:
 
 def train_rate(env_id: str, hp: dict, steps: int, seed: int) -> float:
     """Env steps/s of PPO learning on the batch with the entry's settings (``train.py``'s)."""
-    algo_kwargs = {k: v for k, v in hp.items() if k not in ZOO_ONLY}
-    if isinstance(algo_kwargs.get("policy_kwargs"), str):
-        algo_kwargs["policy_kwargs"] = _evaluate(algo_kwargs["policy_kwargs"])
+    algo_kwargs, normalize = zoo_arguments(hp)
     venv = VecMonitor(SB3CrawlVecEnv(env_id, num_envs=int(hp["n_envs"]), seed=seed))
-    venv = VecNormalize(venv, **_evaluate(hp.get("normalize", "{}")))
+    venv = VecNormalize(venv, **normalize)
     model = PPO(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", **algo_kwargs)
     start = time.perf_counter()
     model.learn(steps)

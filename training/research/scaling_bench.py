@@ -69,8 +69,7 @@ def sb3_rates(iterations: int) -> tuple[float, float]:
     torch.set_num_threads(1)
     hp = run_args.load_hyperparams(HERE / "hyperparams" / "ppo.yml", "littledog/Crawl-v1")
     n_envs = int(hp["n_envs"])
-    kwargs = {k: v for k, v in hp.items() if k not in train.ZOO_ONLY}
-    kwargs["policy_kwargs"] = train._evaluate(kwargs["policy_kwargs"])
+    kwargs, _ = train.zoo_arguments(hp)
     venv = VecNormalize(VecMonitor(train.SB3CrawlVecEnv(num_envs=n_envs, seed=0)))
 
     class Timer(BaseCallback):

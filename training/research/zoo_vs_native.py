@@ -90,10 +90,7 @@ def step_rate(venv, steps: int, seed: int) -> float:
 
 def ppo_iteration(venv, hp: dict[str, Any], seed: int) -> dict[str, float]:
     """Times one PPO collection phase and one update with ``hp`` (a zoo entry)."""
-    normalize = train._evaluate(hp["normalize"]) if "normalize" in hp else {}
-    algo_kwargs = {k: v for k, v in hp.items() if k not in train.ZOO_ONLY}
-    if isinstance(algo_kwargs.get("policy_kwargs"), str):
-        algo_kwargs["policy_kwargs"] = train._evaluate(algo_kwargs["policy_kwargs"])
+    algo_kwargs, normalize = train.zoo_arguments(hp)
     if normalize:
         # As the zoo does: VecNormalize discounts rewards with the algorithm's gamma.
         venv = VecNormalize(venv, gamma=algo_kwargs.get("gamma", 0.99), **normalize)
