@@ -102,13 +102,16 @@ class SB3CrawlVecEnv(VecEnv):
         obs, rewards, terminated, truncated, infos = self._venv.step(actions)
         dones = terminated | truncated
         final = infos.get("final_obs")
-        out_infos: list[dict[str, Any]] = []
-        for i in range(self.num_envs):
-            info = {k: infos[k][i] for k in infos if not k.startswith("_") and k != "final_obs"}
-            if dones[i]:
-                info["terminal_observation"] = final[i]
-                info["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
-            out_infos.append(info)
+        # One dict per environment, built column-wise: zip over the arrays gives each
+        # environment's row (numpy scalars and arrays, as indexing would) without a per-key
+        # Python lookup per environment (issue 40: the adapter was ~10 % of PPO's step).
+        keys = [k for k in infos if not k.startswith("_") and k != "final_obs"]
+        out_infos: list[dict[str, Any]] = [
+            dict(zip(keys, row, strict=True)) for row in zip(*(infos[k] for k in keys), strict=True)
+        ]
+        for i in np.flatnonzero(dones):
+            out_infos[i]["terminal_observation"] = final[i]
+            out_infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
         return obs, rewards.astype(np.float32), dones, out_infos
 
     def close(self) -> None:
