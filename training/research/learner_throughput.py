@@ -6,6 +6,10 @@ after the other, alternating, so that both meet the same machine.
 Usage::
 
     python training/research/learner_throughput.py --env littledog/CrawlBrisk-v1 --repeats 3
+    python training/research/learner_throughput.py --n-envs 32 --set n_steps=64
+
+``--n-envs`` and ``--set KEY=VALUE`` change the entry as ``train.py``'s options do (the batch
+alone then has the same number of environments).
 
 For each repeat: the batch alone for ``--batch-steps`` steps (env steps/s: ``n_envs`` per
 step), then PPO's ``learn`` for ``--train-steps`` (env steps/s over rollouts and updates, the
@@ -25,7 +29,7 @@ import time
 
 import numpy as np
 import torch
-from run_args import load_hyperparams
+from run_args import key_value, load_hyperparams
 from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 from train import zoo_arguments
@@ -49,9 +53,10 @@ def batch_rate(env_id: str, n_envs: int, steps: int, seed: int) -> float:
     return rate
 
 
-def train_rate(env_id: str, hp: dict, steps: int, seed: int) -> float:
+def train_rate(env_id: str, hp: dict, steps: int, seed: int, overrides: dict) -> float:
     """Env steps/s of PPO learning on the batch with the entry's settings (``train.py``'s)."""
     algo_kwargs, normalize = zoo_arguments(hp)
+    algo_kwargs.update(overrides)
     venv = VecMonitor(SB3CrawlVecEnv(env_id, num_envs=int(hp["n_envs"]), seed=seed))
     venv = VecNormalize(venv, **normalize)
     model = PPO(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", **algo_kwargs)
@@ -69,14 +74,21 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--batch-steps", type=int, default=4000, help="batch steps (× n_envs env steps)")
     p.add_argument("--train-steps", type=int, default=40960, help="env steps of learning")
+    p.add_argument("--n-envs", type=int, default=None, help="override n_envs")
+    p.add_argument(
+        "--set", type=key_value, action="append", default=[], help="KEY=VALUE (YAML value)"
+    )
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     hp = load_hyperparams(args.hyperparams, args.env)
+    if args.n_envs:
+        hp["n_envs"] = args.n_envs
     n_envs = int(hp["n_envs"])
+    overrides = dict(args.set)
     batch, train = [], []
     for r in range(args.repeats):
         batch.append(batch_rate(args.env, n_envs, args.batch_steps, seed=r))
-        train.append(train_rate(args.env, hp, args.train_steps, seed=r))
+        train.append(train_rate(args.env, hp, args.train_steps, seed=r, overrides=overrides))
         print(f"repeat {r}: batch {batch[-1]:.0f} env steps/s, PPO {train[-1]:.0f} env steps/s")
     b, t = statistics.median(batch), statistics.median(train)
     print(f"median: batch {b:.0f}, PPO {t:.0f} env steps/s; PPO / batch = {t / b:.2f}")
