@@ -160,3 +160,30 @@ def test_vector_env_and_pickling_with_randomization():
     for a in ACTIONS[120:200]:
         x, y = env.step(a), clone.step(a)
         np.testing.assert_array_equal(x[0], y[0])
+
+
+@pytest.mark.parametrize("env_id", ["littledog/CrawlBrisk-v1", "littledog/JointCrawlBrisk-v1"])
+def test_the_learned_crawls_environments_draw_only_the_servo_gains(env_id):
+    """``CrawlBrisk-v1`` and its joint twin draw the servos' kp and kd within ±25 % per episode
+    (spread over the range) and nothing else; the registration steps exactly as the same
+    randomisation given as an argument (the committed policy's config.yml) and differs from
+    the nominal gains."""
+    env = gym.make(env_id).unwrapped
+    draws = []
+    for seed in range(40):
+        env.reset(seed=seed)
+        draws.append(env.physics_variation())
+    for key in ("kp_scale", "kd_scale"):
+        x = np.array([v[key] for v in draws])
+        assert x.min() >= 0.75 and x.max() <= 1.25 and x.max() - x.min() > 0.35, key
+    assert {v["friction"] for v in draws} == {None}  # the physics' own friction
+    assert {v["body_mass_scale"] for v in draws} == {1.0}
+    assert all(np.all(np.asarray(v["body_com_offset"]) == 0) for v in draws)
+    explicit = only(servo_gain_scale=[0.75, 1.25])
+    actions = np.random.default_rng(5).uniform(-0.3, 0.3, (300, env.action_space.shape[0]))
+    np.testing.assert_array_equal(
+        trace(gym.make(env_id).unwrapped, 3, actions),
+        trace(gym.make(env_id, domain_randomization=explicit).unwrapped, 3, actions),
+    )
+    nominal = trace(gym.make(env_id, domain_randomization=False).unwrapped, 3, actions)
+    assert not np.array_equal(trace(gym.make(env_id).unwrapped, 3, actions), nominal)

@@ -10,7 +10,9 @@ reference gait acts on task actions).
 ``CRAWL`` is the learned flat crawl's reward (issue 40): the forward reward capped at 20 cm/s,
 twice the stability weight, and costs that make a crawl of a fast gait (slip at the contacts,
 a swing foot on the ground, a swing foot below 3 cm, a stance foot in the air, and a contact
-made or broken: a crawl makes about 6 a second, a skitter 90).
+made or broken: a crawl makes about 6 a second, a skitter 90), with the servos' gains drawn per
+episode within ±25 % (the crawl must stand ±20 %; its reference gait alone falls in most
+episodes at 0.8 times the gains).
 ``littledog/CrawlBrisk-v1`` adds it to the flat ground with :data:`littledog.gaits.BRISK` as the
 reference gait; ``littledog/JointCrawlBrisk-v1`` is its joint-action twin (the same reward and
 the same gait schedule, without the reference, which acts on task actions), the baseline of
@@ -36,7 +38,18 @@ CRAWL = {
         "clearance_cost_weight": 30.0,
         "stance_off_cost_weight": 2.0,
         "contact_change_cost_weight": 1.0,
-    }
+    },
+    # Servo gains drawn per episode within ±25 % (project choice: a margin over the ±20 % the
+    # crawl must stand, issue 40); every other randomisation off.
+    "domain_randomization": {
+        "friction": None,
+        "body_mass_scale": None,
+        "body_com_offset": 0.0,
+        "servo_gain_scale": (0.75, 1.25),
+        "action_latency": False,
+        "observation_noise": 0.0,
+        "push_impulse": 0.0,
+    },
 }
 
 #: id -> (module, single class, vector class, registered arguments)
