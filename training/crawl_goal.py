@@ -28,6 +28,7 @@ from pathlib import Path
 import episodes
 import gait_metrics
 import numpy as np
+import yaml
 from evaluate import seed_list
 
 from littledog import Robot
@@ -137,13 +138,71 @@ def _brief(m: dict) -> dict:
     return {k: m[k] for k in keys}
 
 
+def table(runs: list[Path]) -> list[str]:
+    """A markdown table of the runs' walks (``RUN/crawl_goal.json``, and ``RUN/summary.json``
+    for the training time): per run its seed, when it first met the goal and with what
+    figures, and what failed at the checkpoints before; then the median time to the goal."""
+    lines = [
+        "| seed | training wall time | first checkpoint meeting the goal | its wall time "
+        "| its figures (falls, cm/s, clearance cm, grounded %, slip m/m, duty, COM outside %) "
+        "| checkpoints before it: what failed |",
+        "|---|---|---|---|---|---|",
+    ]
+    times = []
+    for run in runs:
+        report = json.loads((run / "crawl_goal.json").read_text())
+        summary = json.loads((run / "summary.json").read_text())
+        seed = yaml.safe_load((run / "config.yml").read_text())["seed"]
+        rows = report["checkpoints"]
+        before = "; ".join(
+            f"{r['steps'] // 1000} k: "
+            + ", ".join(f.replace("mean_forward_speed_cm_s", "speed") for f in r["failed"])
+            for r in rows
+            if r["failed"]
+        )
+        met = report.get("first_met")
+        if met is None:
+            last = rows[-1]["steps"] // 1000 if rows else 0
+            lines.append(
+                f"| {seed} | {summary['wall_s']:.0f} s | none by {last} k | | | {before} |"
+            )
+            continue
+        m = next(r for r in rows if not r["failed"])
+        figures = (
+            f"{m['falls']}, {m['mean_forward_speed_cm_s']:.2f}, "
+            f"{100 * m['swing_clearance_m']:.1f}, "
+            f"{100 * m['grounded_swing']:.1f}, {m['stance_slip_per_m']:.3f}, "
+            f"{m['duty_factor']:.3f}, {100 * m['com_outside_support_share']:.2f}"
+        )
+        times.append(met["wall_s"])
+        lines.append(
+            f"| {seed} | {summary['wall_s']:.0f} s | {met['steps'] // 1000} k "
+            f"| {met['wall_s']:.0f} s | {figures} | {before or '–'} |"
+        )
+    if times:
+        lines.append("")
+        lines.append(
+            f"{len(times)} of {len(runs)} runs met the goal; median time to it "
+            f"{float(np.median(times)):.0f} s."
+        )
+    return lines
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("runs", type=Path, nargs="+")
     p.add_argument("--seeds", type=seed_list, default=seed_list("70000-70099"))
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--screen", type=int, default=20, help="seeds of the quick first pass (0: none)")
+    p.add_argument(
+        "--table",
+        action="store_true",
+        help="print the runs' walks (their crawl_goal.json) as a markdown table; no evaluation",
+    )
     args = p.parse_args(argv)
+    if args.table:
+        print("\n".join(table(args.runs)))
+        return 0
     for run in args.runs:
         report = walk(run, args.seeds, args.workers, args.screen)
         (run / "crawl_goal.json").write_text(json.dumps(report, indent=1))
