@@ -13,7 +13,8 @@ alone then has the same number of environments).
 
 For each repeat: the batch alone for ``--batch-steps`` steps (env steps/s: ``n_envs`` per
 step), then PPO's ``learn`` for ``--train-steps`` (env steps/s over rollouts and updates, the
-rate ``train.py`` trains at); prints each and the medians, and their ratio.
+rate ``train.py`` trains at, split into the batch's own ``step``, the rest of the rollout and
+the updates); prints each and the medians, and their ratio.
 """
 
 from __future__ import annotations
@@ -53,18 +54,66 @@ def batch_rate(env_id: str, n_envs: int, steps: int, seed: int) -> float:
     return rate
 
 
-def train_rate(env_id: str, hp: dict, steps: int, seed: int, overrides: dict) -> float:
-    """Env steps/s of PPO learning on the batch with the entry's settings (``train.py``'s)."""
+class _Timed:
+    """Wall seconds spent inside one method of an object, the method replaced by a timed one
+    (``_TimedBatch`` for the core's batch, whose methods cannot be replaced)."""
+
+    def __init__(self, obj, name: str):
+        self.seconds = 0.0
+        inner = getattr(obj, name)
+
+        def timed(*args, **kwargs):
+            start = time.perf_counter()
+            try:
+                return inner(*args, **kwargs)
+            finally:
+                self.seconds += time.perf_counter() - start
+
+        setattr(obj, name, timed)
+
+
+class _TimedBatch:
+    """The core's batch with its ``step`` timed; everything else passed through."""
+
+    def __init__(self, batch):
+        self._inner = batch
+        self.seconds = 0.0
+
+    def step(self, actions):
+        start = time.perf_counter()
+        try:
+            return self._inner.step(actions)
+        finally:
+            self.seconds += time.perf_counter() - start
+
+    def __getattr__(self, name):
+        return getattr(self._inner, name)
+
+
+def train_rate(
+    env_id: str, hp: dict, steps: int, seed: int, overrides: dict
+) -> tuple[float, dict[str, float]]:
+    """Env steps/s of PPO learning on the batch with the entry's settings (``train.py``'s), and
+    where the time went, µs per env step: the batch's own ``step`` (the physics and the core),
+    the rest of the rollout (policy, wrappers, buffer) and the updates."""
     algo_kwargs, normalize = zoo_arguments(hp)
     algo_kwargs.update(overrides)
-    venv = VecMonitor(SB3CrawlVecEnv(env_id, num_envs=int(hp["n_envs"]), seed=seed))
-    venv = VecNormalize(venv, **normalize)
+    inner = SB3CrawlVecEnv(env_id, num_envs=int(hp["n_envs"]), seed=seed)
+    venv = VecNormalize(VecMonitor(inner), **normalize)
     model = PPO(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", **algo_kwargs)
+    core = inner._venv._batch = _TimedBatch(inner._venv._batch)
+    rollout, update = _Timed(model, "collect_rollouts"), _Timed(model, "train")
     start = time.perf_counter()
     model.learn(steps)
-    rate = model.num_timesteps / (time.perf_counter() - start)
+    n = model.num_timesteps
+    rate = n / (time.perf_counter() - start)
     venv.close()
-    return rate
+    split = {
+        "batch step": 1e6 * core.seconds / n,
+        "rest of rollout": 1e6 * (rollout.seconds - core.seconds) / n,
+        "updates": 1e6 * update.seconds / n,
+    }
+    return rate, split
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -88,8 +137,13 @@ def main(argv: list[str] | None = None) -> int:
     batch, train = [], []
     for r in range(args.repeats):
         batch.append(batch_rate(args.env, n_envs, args.batch_steps, seed=r))
-        train.append(train_rate(args.env, hp, args.train_steps, seed=r, overrides=overrides))
-        print(f"repeat {r}: batch {batch[-1]:.0f} env steps/s, PPO {train[-1]:.0f} env steps/s")
+        rate, split = train_rate(args.env, hp, args.train_steps, seed=r, overrides=overrides)
+        train.append(rate)
+        where = ", ".join(f"{k} {v:.0f}" for k, v in split.items())
+        print(
+            f"repeat {r}: batch {batch[-1]:.0f} env steps/s, PPO {rate:.0f} env steps/s "
+            f"(µs per env step: {where})"
+        )
     b, t = statistics.median(batch), statistics.median(train)
     print(f"median: batch {b:.0f}, PPO {t:.0f} env steps/s; PPO / batch = {t / b:.2f}")
     return 0
