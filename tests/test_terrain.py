@@ -127,8 +127,13 @@ def test_perception_reads_the_documented_grid_on_a_slope():
     body sees the ramp before the feet reach it."""
     import episodes
 
-    _, model, norm = episodes.load_run(POLICY)
-    env = CrawlEnv(terrain="slope", terrain_difficulty=0.3, perception=True)
+    config, model, norm = episodes.load_run(POLICY)
+    env = gym.make(
+        config["env_id"],
+        **config["env_kwargs"],
+        terrain={"kind": "slope", "difficulty": 0.3},
+        perception=True,
+    ).unwrapped
     obs, info = env.reset(seed=0)
     ramp_seen = False
     for step in range(500):

@@ -4,6 +4,7 @@ import argparse
 import csv
 import json
 import math
+import re
 from pathlib import Path
 
 import episodes  # training/, on pytest's pythonpath (pyproject.toml)
@@ -588,7 +589,7 @@ POLICY = Path(__file__).resolve().parents[1] / "policies" / "crawl-hybrid"
 
 def test_committed_policy_walks_without_falling(tmp_path):
     """The committed hybrid policy at the default physics: 5 s from seed 0 without a fall, at
-    more than the 7.2 cm/s target (the full 20 × 20 s evaluation is in the README)."""
+    more than the 7.2 cm/s target (the full 100 × 20 s evaluation is in its REPRODUCE.md)."""
     out = tmp_path / "policy"
     evaluate.main(
         [
@@ -607,6 +608,28 @@ def test_committed_policy_walks_without_falling(tmp_path):
     m = json.loads((out / "metrics.json").read_text())
     assert m["falls"] == 0
     assert m["mean_forward_speed_cm_s"] > 7.2
+
+
+def test_committed_policy_is_faster_than_its_reference_crawl_on_every_seed(tmp_path):
+    """The committed policy against its environment's own reference crawl (``gaits.BRISK``,
+    zero actions) on the same 8 unseen seeds, 10 s each: better on every one, standing and
+    faster, or standing where the reference fell (a one-sided sign test gives p = 2^-8 =
+    0.004; REPRODUCE.md has the 100-seed tests), and a crawl: swing feet lifted by more than
+    2 cm, stance feet slipping less than 5 cm per metre."""
+    common = ["--seeds", "81000-81007", "--max-seconds", "10", "--no-gif", "--workers", "2"]
+    evaluate.main([str(POLICY), *common, "--out", str(tmp_path / "policy")])
+    evaluate.main([str(POLICY), "--zero-actions", *common, "--out", str(tmp_path / "zero")])
+    a = json.loads((tmp_path / "policy" / "metrics.json").read_text())
+    b = json.loads((tmp_path / "zero" / "metrics.json").read_text())
+    pairs = list(zip(a["per_episode"], b["per_episode"], strict=True))
+    assert (
+        [p["seed"] for p, _ in pairs] == [z["seed"] for _, z in pairs] == list(range(81000, 81008))
+    )
+    for p, z in pairs:
+        assert not p["fell"]
+        # a reference that falls may dive forward faster than it walks
+        assert z["fell"] or p["forward_speed_cm_s"] > z["forward_speed_cm_s"], p["seed"]
+    assert a["swing_clearance_m"] > 0.02 and a["stance_slip_per_m"] < 0.05
 
 
 ROUGH_POLICY = Path(__file__).resolve().parents[1] / "policies" / "crawl-rough"
@@ -937,6 +960,38 @@ def test_crawl_goal_reads_checkpoints_in_step_order_and_their_wall_time(tmp_path
     assert crawl_goal.wall_seconds_at(tmp_path, 1_200_001) == 6012.5
 
 
+def test_crawl_goal_table_reports_each_run_and_the_median_time(tmp_path, capsys):
+    """``crawl_goal.py --table``: one row per run with its seed, the first checkpoint that met
+    the goal, its wall time and figures, the failures before it; a run that never met it says
+    so; the median is over the runs that met it."""
+    import crawl_goal
+
+    good = {
+        "episodes": 100, "falls": 0, "mean_forward_speed_cm_s": 11.3, "swing_clearance_m": 0.023,
+        "grounded_swing": 0.04, "stance_slip_per_m": 0.01, "duty_factor": 0.8,
+        "com_outside_support_share": 0.0,
+    }  # fmt: skip
+    runs = []
+    for seed, first in [(0, 600_000), (1, 800_000), (2, 400_000), (3, None)]:
+        run = tmp_path / f"run-{seed}"
+        run.mkdir()
+        (run / "config.yml").write_text(f"seed: {seed}\n")
+        (run / "summary.json").write_text(json.dumps({"wall_s": 700.0 + seed}))
+        checkpoints = [{"steps": 200_000, "wall_s": 100.0, "failed": ["speed 10.1 < 11.2"]}]
+        report = {"checkpoints": checkpoints}
+        if first:
+            checkpoints.append({"steps": first, "wall_s": first / 1000, "failed": [], **good})
+            report["first_met"] = {"steps": first, "wall_s": first / 1000}
+        (run / "crawl_goal.json").write_text(json.dumps(report))
+        runs.append(str(run))
+    assert crawl_goal.main([*runs, "--table"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[2].startswith("| 0 | 700 s | 600 k | 600 s | 0, 11.30, 2.3, 4.0, 0.010, 0.800, 0.00")
+    assert out[2].endswith("| 200 k: speed 10.1 < 11.2 |")
+    assert out[5].startswith("| 3 | 703 s | none by 200 k |")
+    assert out[-1] == "3 of 4 runs met the goal; median time to it 600 s."
+
+
 def test_paired_episodes_pairs_by_seed_and_tests_the_differences():
     """Seeds in any order are paired; a policy faster on every seed by 1 cm/s gives Wilcoxon's
     smallest p for 12 pairs (2 / 2¹²: every sign the same), and different seed sets are an
@@ -958,3 +1013,22 @@ def test_paired_episodes_pairs_by_seed_and_tests_the_differences():
     assert (r["falls_a"], r["falls_b"]) == (0, 1) and r["fisher_p"] == 1.0
     with pytest.raises(SystemExit):
         paired_episodes.compare(evaluation({0: 1.0}), evaluation({1: 1.0}))
+
+
+def test_learner_throughput_measures_both_rates_with_the_overrides(capsys):
+    """research/learner_throughput.py on a tiny budget with train.py's overrides: both rates
+    printed and positive, PPO no faster than the batch it steps (it adds the learner)."""
+    from research import learner_throughput
+
+    argv = [
+        "--repeats", "1", "--batch-steps", "50", "--train-steps", "512",
+        "--n-envs", "2", "--set", "n_steps=256", "--set", "batch_size=128",
+    ]  # fmt: skip
+    assert learner_throughput.main(argv) == 0
+    out = capsys.readouterr().out.strip().splitlines()
+    batch, ppo = (float(v) for v in re.findall(r"batch (\d+), PPO (\d+)", out[-1])[0])
+    assert batch > 0 and 0 < ppo < batch
+    # The split of PPO's time: each part positive, together within its whole time per step.
+    parts = re.findall(r"batch step (\d+), rest of rollout (\d+), updates (\d+)", out[0])[0]
+    parts = [float(v) for v in parts]
+    assert all(v > 0 for v in parts) and sum(parts) <= 1e6 / ppo + 3  # rounding

@@ -1,33 +1,41 @@
-env_id: littledog/Crawl-v1
+env_id: littledog/CrawlBrisk-v1
 algo: ppo
-seed: 8
-timesteps: 800000
-n_envs: 4
+seed: 0
+timesteps: 1000000
+n_envs: 8
 max_episode_steps: 2000
 env_kwargs:
   controller: hybrid
-  reward:
-    forward_speed_cap: 0.1
+  domain_randomization:
+    friction: null
+    body_mass_scale: null
+    body_com_offset: 0
+    servo_gain_scale:
+    - 0.75
+    - 1.25
+    action_latency: false
+    observation_noise: 0
+    push_impulse: 0
 normalize:
   norm_obs: true
   norm_reward: true
 policy: MlpPolicy
 algo_kwargs:
-  n_steps: 512
-  batch_size: 256
-  gamma: 0.995
+  n_steps: 256
+  batch_size: 512
+  gamma: 0.99
   gae_lambda: 0.95
-  n_epochs: 10
-  learning_rate: 0.0001
+  n_epochs: 5
+  learning_rate: 0.0003
   ent_coef: 0.0
   clip_range: 0.2
   policy_kwargs: '{''net_arch'': {''pi'': [128, 128], ''vf'': [128, 128]}, ''log_std_init'':
-    -1.0}'
-init_from: /tmp/runs13/ft13d
-log_std: -2.0
-command: python training/train.py --env littledog/Crawl-v0 --controller hybrid --timesteps
-  800000 --seed 8 --name ft13e --runs-dir /tmp/runs13 --env-kwarg forward_speed_cap=0.1
-  --set learning_rate=0.0001 --init-from /tmp/runs13/ft13d --log-std -2.0 --eval-freq
-  1000000000 --checkpoint-freq 100000 --no-progress
-command_note: the run was made on littledog/Crawl-v0 with the same configuration (v1
-  steps exactly as v0 did)
+    -1.5}'
+init_from: null
+log_std: null
+terrain_curriculum: null
+curriculum_promote_x: null
+command: 'python training/train.py --env littledog/CrawlBrisk-v1 --seed 0 --eval-freq
+  0 --name dr-a0 --runs-dir /tmp/r41 --no-progress --env-kwarg domain_randomization={friction:
+  null, body_mass_scale: null, body_com_offset: 0, servo_gain_scale: [0.75, 1.25],
+  action_latency: false, observation_noise: 0, push_impulse: 0}'

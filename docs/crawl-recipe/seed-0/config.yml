@@ -6,6 +6,16 @@ n_envs: 8
 max_episode_steps: 2000
 env_kwargs:
   controller: hybrid
+  domain_randomization:
+    friction: null
+    body_mass_scale: null
+    body_com_offset: 0
+    servo_gain_scale:
+    - 0.75
+    - 1.25
+    action_latency: false
+    observation_noise: 0
+    push_impulse: 0
 normalize:
   norm_obs: true
   norm_reward: true
@@ -25,5 +35,7 @@ init_from: null
 log_std: null
 terrain_curriculum: null
 curriculum_promote_x: null
-command: python training/train.py --env littledog/CrawlBrisk-v1 --seed 0 --eval-freq
-  0 --name brisk-0 --runs-dir /tmp/brisk --no-progress
+command: 'python training/train.py --env littledog/CrawlBrisk-v1 --seed 0 --eval-freq
+  0 --name dr-a0 --runs-dir /tmp/r41 --no-progress --env-kwarg domain_randomization={friction:
+  null, body_mass_scale: null, body_com_offset: 0, servo_gain_scale: [0.75, 1.25],
+  action_latency: false, observation_noise: 0, push_impulse: 0}'
