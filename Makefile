@@ -63,8 +63,9 @@ $(RAY_STAMP): $(RAY_PY) $(SOURCES)
 test-distributed: $(RAY_STAMP)
 	$(RAY_PY) -m pytest -q -p no:cacheprovider tests/test_envs.py tests/test_reliability.py tests/test_sb3.py tests/distributed
 
-# The demo's short training: PPO from scratch on the hybrid Crawl-v1 for DEMO_STEPS steps at
-# the default physics (5 ms steps of five 1 ms substeps of 4 PGS sweeps).
+# The demo's short training: the crawl recipe (PPO from scratch on CrawlBrisk-v1, the hybrid
+# controller, training/hyperparams/ppo.yml) for DEMO_STEPS of its 1 M steps, at the default
+# physics (5 ms steps of five 1 ms substeps of 4 PGS sweeps).
 DEMO_STEPS ?= 100000
 
 demo: build
@@ -76,7 +77,7 @@ demo: build
 	./target/release/littledog cases --conditions paper --replay --out $(OUT)/cases-paper
 	$(PY) -m littledog.cases --plot $(OUT)/cases-paper
 	$(PY) training/evaluate.py policies/crawl-hybrid --episodes 20 --seed 0 --workers 2 --out $(OUT)/policy
-	$(PY) training/train.py --env littledog/Crawl-v1 --controller hybrid --timesteps $(DEMO_STEPS) --seed 0 --name demo-hybrid --runs-dir $(OUT)/runs --eval-freq 1000000000
+	$(PY) training/train.py --env littledog/CrawlBrisk-v1 --timesteps $(DEMO_STEPS) --seed 0 --name demo-hybrid --runs-dir $(OUT)/runs --eval-freq 0
 	$(PY) training/progress.py $(OUT)/runs/demo-hybrid
 	@echo "Outputs: $(OUT)/littledog.urdf; the four cases at the hardware gains: $(OUT)/cases/cases.csv and *.png, in the paper's conditions: $(OUT)/cases-paper/ (with the replay);"
 	@echo "  the committed policy: $(OUT)/policy/metrics.json, com_path.png, gait.png, speed.png, episode.gif;"

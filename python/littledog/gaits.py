@@ -9,8 +9,7 @@
 Each preset is one step of the reference crawl (``docs/presets.md`` says what each replaced and
 measures); with zero actions each crawls on its own (``training/evaluate.py RUN --zero-actions``).
 
-- :data:`FREE`: no reference gait; the policy's actions alone (``Crawl-v1``'s default, the
-  gait of ``policies/crawl-hybrid``).
+- :data:`FREE`: no reference gait; the policy's actions alone (``Crawl-v1``'s default).
 - :data:`STATIC`: the static crawl's safeguards for a learned gait: a 5 cm lift-off, the
   lift-off gate (1 cm in the coming triangle, no time limit), the COM guard (1 cm, the coming
   triangle in four-foot phases) and the touch-down search (0.2 m/s).
@@ -25,10 +24,10 @@ measures); with zero actions each crawls on its own (``training/evaluate.py RUN 
   10.6 cm COM height, stance feet put back down, touch-down at a 6 N load, load compensation,
   and smaller margins (gate 4 mm, guard 5 mm, reach ±8.8 cm forward).
 
-- :data:`BRISK`: the flat crawl the learned crawl (``littledog/CrawlBrisk-v1``) adds to:
-  ``LONG`` with 0.3 s swings, four-foot phases of 30 ms, an 11 cm/s push, and the gate and
-  the guard on the COM itself rather than the extrapolated one (a static crawl: the COM in
-  the coming triangle before a foot lifts).
+- :data:`BRISK`: the flat crawl the learned crawl (``littledog/CrawlBrisk-v1``,
+  ``policies/crawl-hybrid``) adds to: ``LONG`` with 0.3 s swings, four-foot phases of 30 ms,
+  an 11 cm/s push, and the gate and the guard on the COM itself rather than the extrapolated
+  one (a static crawl: the COM in the coming triangle before a foot lifts).
 
 ``LONG`` rounds the gait search's values (its trials gave, for example, a gate margin of
 0.003922881176241727 m) to the millimetre, the millisecond and the newton; the episodes differ
