@@ -124,11 +124,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--batch-steps", type=int, default=4000, help="batch steps (× n_envs env steps)")
     p.add_argument("--train-steps", type=int, default=40960, help="env steps of learning")
     p.add_argument("--n-envs", type=int, default=None, help="override n_envs")
+    p.add_argument("--torch-threads", type=int, default=1, help="train.py uses 1")
     p.add_argument(
         "--set", type=key_value, action="append", default=[], help="KEY=VALUE (YAML value)"
     )
     args = p.parse_args(argv)
-    torch.set_num_threads(1)
+    torch.set_num_threads(args.torch_threads)
     hp = load_hyperparams(args.hyperparams, args.env)
     if args.n_envs:
         hp["n_envs"] = args.n_envs
