@@ -340,7 +340,9 @@ class CrawlEnv(_CoreEnv):
     - v1: the arguments grouped (:mod:`littledog.config`), gait presets
       (:mod:`littledog.gaits`) and the rough-terrain variants registered by name
       (``CrawlRough-v1``: ``terrain`` rough at 0.4, ``perception``, ``gait="long"``, the
-      rough policies' reward). The same configuration steps exactly as v0 did.
+      rough policies' reward), and the learned flat crawl's (``CrawlBrisk-v1``:
+      ``gait="brisk"``, the crawl reward, the servo gains drawn within ±25 % per episode). The
+      same configuration steps exactly as v0 did.
     - v0: the flat keywords (:mod:`littledog.envs_v0`); ``docs/versions.md`` has its history.
     """
 
@@ -397,7 +399,8 @@ class JointCrawlEnv(CrawlEnv):
 
     ## Version History
     - v1: the arguments grouped, as :class:`CrawlEnv`'s (``JointCrawlRough-v1``: the
-      rough-terrain twin of ``CrawlRough-v1``, without its gait).
+      rough-terrain twin of ``CrawlRough-v1``, without its gait; ``JointCrawlBrisk-v1``:
+      ``CrawlBrisk-v1``'s reward and servo draws, without its reference gait).
     - v0: the flat keywords; its servo targets became rate-limited at the joint speed limits
       (``docs/versions.md``).
     """
