@@ -621,14 +621,12 @@ def test_committed_policy_is_faster_than_its_reference_crawl_on_every_seed(tmp_p
     evaluate.main([str(POLICY), "--zero-actions", *common, "--out", str(tmp_path / "zero")])
     a = json.loads((tmp_path / "policy" / "metrics.json").read_text())
     b = json.loads((tmp_path / "zero" / "metrics.json").read_text())
-    pairs = list(zip(a["per_episode"], b["per_episode"], strict=True))
-    assert (
-        [p["seed"] for p, _ in pairs] == [z["seed"] for _, z in pairs] == list(range(81000, 81008))
-    )
-    for p, z in pairs:
-        assert not p["fell"]
-        # a reference that falls may dive forward faster than it walks
-        assert z["fell"] or p["forward_speed_cm_s"] > z["forward_speed_cm_s"], p["seed"]
+    from research import paired_episodes  # training/research/paired_episodes.py
+
+    paired = paired_episodes.compare(a, b)
+    assert paired["episodes"] == 8 and paired["falls_a"] == 0
+    # standing and faster, or standing where the reference fell (it may dive forward faster)
+    assert paired["a_better_share"] == 1.0
     assert a["swing_clearance_m"] > 0.02 and a["stance_slip_per_m"] < 0.05
 
 
@@ -1011,6 +1009,12 @@ def test_paired_episodes_pairs_by_seed_and_tests_the_differences():
     assert r["episodes"] == 12 and r["a_faster_share"] == 1.0
     assert r["wilcoxon_p"] == pytest.approx(2 / 2**12)
     assert (r["falls_a"], r["falls_b"]) == (0, 1) and r["fisher_p"] == 1.0
+    # Better: standing and faster, or standing where the other fell, even if slower there.
+    slower_where_b_fell = {**faster, 3: 0.5}
+    r = paired_episodes.compare(evaluation(slower_where_b_fell), evaluation(base, falls={3}))
+    assert r["a_faster_share"] == 11 / 12 and r["a_better_share"] == 1.0
+    r = paired_episodes.compare(evaluation(faster, falls={5}), evaluation(base))
+    assert r["a_better_share"] == 11 / 12
     with pytest.raises(SystemExit):
         paired_episodes.compare(evaluation({0: 1.0}), evaluation({1: 1.0}))
 

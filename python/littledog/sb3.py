@@ -104,7 +104,7 @@ class SB3CrawlVecEnv(VecEnv):
         final = infos.get("final_obs")
         # One dict per environment, built column-wise: zip over the arrays gives each
         # environment's row (numpy scalars and arrays, as indexing would) without a per-key
-        # Python lookup per environment (issue 40: the adapter was ~10 % of PPO's step).
+        # Python lookup per environment (issue 40: this runs every PPO step).
         keys = [k for k in infos if not k.startswith("_") and k != "final_obs"]
         out_infos: list[dict[str, Any]] = [
             dict(zip(keys, row, strict=True)) for row in zip(*(infos[k] for k in keys), strict=True)

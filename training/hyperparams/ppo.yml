@@ -47,9 +47,9 @@ littledog/JointCrawlRough-v1:
   gamma: 0.998
 
 # The learned flat crawl (issue 40; docs/training.md, "The crawl recipe"): a residual on the
-# brisk crawl from scratch. 8 environments × 256 steps, 5 epochs of 512-sample minibatches (the
-# learner's share of the wall time stays small: training/research/learner_throughput.py),
-# gamma 0.99, and a small initial action noise (σ = 0.22 of the action box): σ = 1 drowns the
+# brisk crawl from scratch. 8 environments × 256 steps, 5 epochs of 512-sample minibatches
+# (32 × 64 trains faster but learned a worse crawl; the learner's share of the wall time:
+# training/research/learner_throughput.py, docs/training.md), gamma 0.99, and a small initial action noise (σ = 0.22 of the action box): σ = 1 drowns the
 # reference gait.
 littledog/CrawlBrisk-v1: &brisk
   n_envs: 8

@@ -1,7 +1,8 @@
 """Two evaluations of the same seeds compared episode by episode (issue 40: the policy must do
 clearly better than its reference gait's zero actions): each seed's forward speed in both,
-Wilcoxon's signed-rank test on the paired differences, and the falls in both with Fisher's
-exact test (``scipy.stats``).
+Wilcoxon's signed-rank test on the paired differences, the falls in both with Fisher's exact
+test (``scipy.stats``), and the share of seeds where ``a`` did better, standing and faster or
+standing where ``b`` fell (a falling gait can dive forward faster than it walks).
 
 Usage::
 
@@ -29,8 +30,9 @@ def compare(a: dict, b: dict) -> dict:
     seeds = sorted(ea)
     va = np.array([ea[s]["forward_speed_cm_s"] for s in seeds])
     vb = np.array([eb[s]["forward_speed_cm_s"] for s in seeds])
-    fa = sum(ea[s]["fell"] for s in seeds)
-    fb = sum(eb[s]["fell"] for s in seeds)
+    fell_a = np.array([ea[s]["fell"] for s in seeds], dtype=bool)
+    fell_b = np.array([eb[s]["fell"] for s in seeds], dtype=bool)
+    fa, fb = int(fell_a.sum()), int(fell_b.sum())
     n = len(seeds)
     return {
         "episodes": n,
@@ -38,9 +40,10 @@ def compare(a: dict, b: dict) -> dict:
         "speed_b_cm_s": float(vb.mean()),
         "speed_difference_median_cm_s": float(np.median(va - vb)),
         "a_faster_share": float(np.mean(va > vb)),
+        "a_better_share": float(np.mean(~fell_a & (fell_b | (va > vb)))),
         "wilcoxon_p": float(stats.wilcoxon(va, vb).pvalue),
-        "falls_a": int(fa),
-        "falls_b": int(fb),
+        "falls_a": fa,
+        "falls_b": fb,
         "fisher_p": float(stats.fisher_exact([[fa, n - fa], [fb, n - fb]]).pvalue),
     }
 
